@@ -1,0 +1,14 @@
+# renderer/: light and pixels, no commands. Geometry description in, images out.
+add_library(hashire_renderer
+  bare_trace.cpp
+  camera.cpp
+  embree_device.cpp
+  image_output.cpp
+  integrator.cpp
+  render_frame.cpp
+  render_settings.cpp
+  traceable_scene.cpp)
+target_include_directories(hashire_renderer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hashire_renderer
+  PUBLIC hashire_geometry embree glm::glm TBB::tbb
+  PRIVATE OpenImageIO::OpenImageIO fmt::fmt hashire_warnings)

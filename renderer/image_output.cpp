@@ -1,0 +1,128 @@
+#include "renderer/image_output.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+#include "base/user_error.h"
+
+namespace hashire::render {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string extensionOf(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& message) {
+  throw UserError(SourceLocation{path, 0, 0, {}}, message);
+}
+
+// A sibling of the target, hidden, with the same extension so that OIIO picks the same format.
+fs::path temporaryPathFor(const fs::path& target) {
+  return target.parent_path() /
+         fmt::format(".{}.partial-{}{}", target.stem().string(), static_cast<long>(::getpid()), target.extension().string());
+}
+
+void addMetadata(OIIO::ImageSpec& spec, const ImageMetadata& metadata) {
+  for (const auto& [k, v] : metadata.strings) spec.attribute(k, v);
+  for (const auto& [k, v] : metadata.ints) spec.attribute(k, v);
+  for (const auto& [k, v] : metadata.floats) spec.attribute(k, v);
+}
+
+OIIO::ImageSpec linearSpec(const Film& film, const OutputOptions& options) {
+  const OIIO::TypeDesc colour = options.floatExr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF;
+  OIIO::ImageSpec spec(film.width(), film.height(), Film::kChannels, colour);
+  spec.channelnames.assign(Film::kChannelNames.begin(), Film::kChannelNames.end());
+  spec.channelformats.assign(Film::kChannels, colour);
+  spec.channelformats[Film::kZ] = OIIO::TypeDesc::FLOAT;
+  spec.channelformats[Film::kId] = OIIO::TypeDesc::FLOAT;
+  spec.alpha_channel = Film::kA;
+  spec.z_channel = Film::kZ;
+  spec.attribute("oiio:ColorSpace", "Linear");
+  spec.attribute("compression", "zip");
+  return spec;
+}
+
+std::vector<unsigned char> displayPixels(const Film& film, float exposureEv) {
+  const float scale = std::exp2(exposureEv);
+  std::vector<unsigned char> out(static_cast<std::size_t>(film.width()) * film.height() * 3);
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) {
+      const float* p = film.pixel(x, y);
+      unsigned char* q = &out[(static_cast<std::size_t>(y) * film.width() + x) * 3];
+      for (int c = 0; c < 3; ++c) q[c] = encodeDisplay(p[Film::kR + c], scale);
+    }
+  return out;
+}
+
+}  // namespace
+
+unsigned char encodeDisplay(float linear, float exposureScale) {
+  const float v = std::clamp(linear * exposureScale, 0.0f, 1.0f);  // NaN-free inputs by construction
+  const float encoded = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+  return static_cast<unsigned char>(std::lround(encoded * 255.0f));
+}
+
+bool isLinearFormat(const std::string& path) { return extensionOf(path) == ".exr"; }
+
+void checkOutputPath(const std::string& path) {
+  const fs::path target(path);
+  if (target.filename().empty() || target.extension().empty())
+    fail(path, "output needs a file name with an image extension (.exr, .png, .jpg, .tif)");
+  if (!OIIO::ImageOutput::create(path)) fail(path, fmt::format("no image format writes '{}' files", target.extension().string()));
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) fail(path, fmt::format("output folder '{}' does not exist", folder.string()));
+  if (::access(folder.c_str(), W_OK) != 0) fail(path, fmt::format("output folder '{}' is not writable", folder.string()));
+  if (fs::is_directory(target, ec)) fail(path, "output path is a folder");
+}
+
+void writeImage(const Film& film, const std::string& path, const OutputOptions& options, const ImageMetadata& metadata) {
+  checkOutputPath(path);
+  const fs::path target(path);
+  const fs::path temporary = temporaryPathFor(target);
+  auto out = OIIO::ImageOutput::create(temporary.string());
+  if (!out) fail(path, "cannot create an image writer: " + OIIO::geterror());
+
+  const bool linear = isLinearFormat(path);
+  OIIO::ImageSpec spec = linear ? linearSpec(film, options)
+                                : OIIO::ImageSpec(film.width(), film.height(), 3, OIIO::TypeDesc::UINT8);
+  if (!linear) spec.attribute("oiio:ColorSpace", "sRGB");
+  addMetadata(spec, metadata);
+  if (linear) spec.attribute("worldToCamera", OIIO::TypeMatrix44, &metadata.worldToCamera);
+
+  bool ok = out->open(temporary.string(), spec);
+  if (ok) {
+    if (linear) {
+      ok = out->write_image(OIIO::TypeDesc::FLOAT, film.data().data());
+    } else {
+      const auto pixels = displayPixels(film, options.exposureEv);
+      ok = out->write_image(OIIO::TypeDesc::UINT8, pixels.data());
+    }
+  }
+  ok = out->close() && ok;
+  std::error_code ec;
+  if (!ok) {
+    const std::string why = out->geterror();
+    fs::remove(temporary, ec);
+    fail(path, "cannot write image: " + (why.empty() ? std::string("unknown error") : why));
+  }
+  fs::rename(temporary, target, ec);
+  if (ec) {
+    fs::remove(temporary, ec);
+    fail(path, "cannot move the finished image into place: " + ec.message());
+  }
+}
+
+}  // namespace hashire::render

@@ -1,0 +1,43 @@
+#pragma once
+// Writes a Film through OpenImageIO, the format chosen by the file's extension:
+// - .exr: linear scene radiance with every AOV (half floats by default, 32-bit with `floatExr`;
+//   Z and id are always 32-bit, as half would quantise depth to centimetres at 10 m);
+// - anything else OIIO writes (.png, .jpg, .tif, ...): 8-bit display RGB, tone-mapped as
+//   display = sRGB_OETF(clamp(radiance · 2^exposure, 0, 1)), rounded to nearest.
+// The file is written under a temporary name in the target folder and renamed when complete, so a
+// failed or interrupted write never leaves a partial image under the real name.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "renderer/film.h"
+
+namespace hashire::render {
+
+struct OutputOptions {
+  bool floatExr = false;
+  float exposureEv = 0.0f;  // display formats only
+};
+
+struct ImageMetadata {
+  std::vector<std::pair<std::string, std::string>> strings;  // e.g. {"Software", "hashire 0.1.0"}
+  std::vector<std::pair<std::string, int>> ints;
+  std::vector<std::pair<std::string, float>> floats;
+  glm::mat4 worldToCamera{1.0f};
+};
+
+bool isLinearFormat(const std::string& path);  // .exr
+
+// Refuses, before any rendering, a path OIIO cannot write (unknown extension) or whose folder is
+// missing or not writable. Throws UserError naming the path.
+void checkOutputPath(const std::string& path);
+
+void writeImage(const Film& film, const std::string& path, const OutputOptions& options, const ImageMetadata& metadata);
+
+// The PNG/JPEG transfer: linear radiance → 8-bit sRGB code value.
+unsigned char encodeDisplay(float linear, float exposureScale);
+
+}  // namespace hashire::render

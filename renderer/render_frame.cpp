@@ -1,0 +1,102 @@
+#include "renderer/render_frame.h"
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+namespace hashire::render {
+
+glm::vec2 sampleFilterOffset(glm::vec2 u) {
+  // Radial inverse CDF of the 2D Gaussian restricted to r ≤ R (Box–Muller with the tail cut off).
+  constexpr float tail = 1.0f - 0.011108996538242306f;  // 1 − exp(−R²/2σ²) for R = 3σ
+  const float r = kFilterSigma * std::sqrt(-2.0f * std::log(1.0f - u.x * tail));
+  const glm::vec2 sc = sinCosTurn(u.y);
+  return {r * sc.y, r * sc.x};
+}
+
+OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, int height, const Bounds& bounds) {
+  const OrthographicCamera probe(desc, width, height, 0.0f);
+  float distance = 10.0f;  // at least this far, so that Z is comparable between frames of a walk
+  if (!bounds.empty()) {
+    const glm::vec3 back = -probe.forward();
+    const glm::vec3 target(desc.target);
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::vec3 p((corner & 1) ? bounds.hi.x : bounds.lo.x, (corner & 2) ? bounds.hi.y : bounds.lo.y,
+                        (corner & 4) ? bounds.hi.z : bounds.lo.z);
+      distance = std::max(distance, glm::dot(p - target, back) + 1.0f);
+    }
+  }
+  return OrthographicCamera(desc, width, height, distance);
+}
+
+namespace {
+
+void renderPixel(const Integrator& integrator, const OrthographicCamera& camera, const RenderSettings& settings,
+                 int px, int py, float* out, RayCounts& counts) {
+  const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed,
+                             settings.spp, settings.bounces);
+  glm::vec3 radiance(0.0f), normal(0.0f), albedo(0.0f);
+  float coverage = 0.0f;
+  // Z and id are not averaged (a mean depth or id across an edge is meaningless): they come from the
+  // sample nearest the pixel centre.
+  float nearest = 1e30f, depth = Film::kBackgroundDepth;
+  int object = kNoObject;
+  for (int s = 0; s < settings.spp; ++s) {
+    const auto index = static_cast<std::uint32_t>(s);
+    const glm::vec2 offset = sampleFilterOffset(sampler.get2D(index, dims::kPixel));
+    const Ray ray = camera.generate(pixelCentre(px, py) + offset);
+    const PathSample sample = integrator.trace(ray, sampler, index, counts);
+    radiance += sample.radiance;
+    if (sample.object != kNoObject) {
+      coverage += 1.0f;
+      normal += sample.normal;
+      albedo += sample.albedo;
+    }
+    if (const float d2 = glm::dot(offset, offset); d2 < nearest) {
+      nearest = d2;
+      object = sample.object;
+      depth = sample.object == kNoObject ? Film::kBackgroundDepth : sample.depth;
+    }
+  }
+  const float inv = 1.0f / static_cast<float>(settings.spp);
+  for (int c = 0; c < 3; ++c) {
+    out[Film::kR + c] = radiance[c] * inv;
+    out[Film::kNormal + c] = normal[c] * inv;
+    out[Film::kAlbedo + c] = albedo[c] * inv;
+  }
+  out[Film::kA] = coverage * inv;
+  out[Film::kZ] = depth;
+  out[Film::kId] = static_cast<float>(object);
+}
+
+}  // namespace
+
+FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& desc, const RenderSettings& settings) {
+  validate(settings);
+  const auto start = std::chrono::steady_clock::now();
+  FrameResult result{Film(settings.width, settings.height),
+                     makeCamera(desc.camera, settings.width, settings.height, scene.bodyBounds()), {}, 0.0};
+  const Integrator integrator(scene, desc, settings.bounces);
+  std::mutex countsMutex;
+  constexpr int kTile = 16;
+  tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, settings.height, kTile, 0, settings.width, kTile),
+                      [&](const tbb::blocked_range2d<int>& tile) {
+                        RayCounts local;
+                        for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
+                          for (int x = tile.cols().begin(); x < tile.cols().end(); ++x)
+                            renderPixel(integrator, result.camera, settings, x, y, result.film.pixel(x, y), local);
+                        std::lock_guard lock(countsMutex);
+                        result.rays += local;
+                      });
+  });
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace hashire::render

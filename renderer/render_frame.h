@@ -1,0 +1,33 @@
+#pragma once
+// Renders one frame: tiles in parallel (oneTBB), every pixel from its own counter-based samples, so the
+// result is bit-identical for any thread count and tile order.
+
+#include "geometry/scene_description.h"
+#include "renderer/camera.h"
+#include "renderer/film.h"
+#include "renderer/integrator.h"
+#include "renderer/render_settings.h"
+#include "renderer/traceable_scene.h"
+
+namespace hashire::render {
+
+// The reconstruction filter: a Gaussian of σ = 0.5 px truncated at 1.5 px, importance-sampled (each
+// sample lands where the filter puts weight, with weight 1), so pixels never share samples.
+constexpr float kFilterSigma = 0.5f;
+constexpr float kFilterRadius = 1.5f;
+glm::vec2 sampleFilterOffset(glm::vec2 u);
+inline glm::vec2 pixelCentre(int px, int py) { return {static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f}; }
+
+// The camera for a description and resolution, its ray-start plane clear of everything in `bounds`.
+OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, int height, const Bounds& bounds);
+
+struct FrameResult {
+  Film film;
+  OrthographicCamera camera;
+  RayCounts rays;
+  double seconds = 0.0;
+};
+
+FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& desc, const RenderSettings& settings);
+
+}  // namespace hashire::render

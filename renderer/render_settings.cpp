@@ -1,0 +1,34 @@
+#include "renderer/render_settings.h"
+
+#include <fmt/format.h>
+
+#include "base/user_error.h"
+#include "renderer/film.h"
+
+namespace hashire::render {
+
+std::uint64_t estimateImageBytes(int width, int height) {
+  return static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) * Film::bytesPerPixel() * 2;
+}
+
+namespace {
+void checkRange(const char* name, long long value, long long lo, long long hi) {
+  if (value < lo || value > hi)
+    throw UserError(SourceLocation{{}, 0, 0, name}, fmt::format("must be in [{}, {}] (got {})", lo, hi, value));
+}
+}  // namespace
+
+void validate(const RenderSettings& s) {
+  checkRange("width", s.width, 1, RenderLimits::kMaxSide);
+  checkRange("height", s.height, 1, RenderLimits::kMaxSide);
+  checkRange("spp", s.spp, 1, RenderLimits::kMaxSpp);
+  checkRange("bounces", s.bounces, 0, RenderLimits::kMaxBounces);
+  checkRange("threads", s.threads, 0, RenderLimits::kMaxThreads);
+  if (const auto bytes = estimateImageBytes(s.width, s.height); bytes > RenderLimits::kMaxImageBytes)
+    throw UserError(SourceLocation{{}, 0, 0, "resolution"},
+                    fmt::format("{}x{} needs about {:.1f} GB of image memory; the limit is {:.1f} GB", s.width,
+                                s.height, static_cast<double>(bytes) * 1e-9,
+                                static_cast<double>(RenderLimits::kMaxImageBytes) * 1e-9));
+}
+
+}  // namespace hashire::render

@@ -1,0 +1,34 @@
+#pragma once
+// How one frame is rendered (not what: that is the SceneDescription), with its documented limits.
+
+#include <cstdint>
+
+namespace hashire::render {
+
+struct RenderSettings {
+  int width = 1280;
+  int height = 720;
+  int spp = 16;      // samples per pixel; powers of two stratify best
+  int bounces = 1;   // diffuse bounces after the first hit; the sun is sampled at every vertex
+  int threads = 0;   // 0 = every core; the image does not depend on it
+  std::uint32_t frame = 0;  // decorrelates noise between frames of a sequence
+  std::uint64_t seed = 0;
+};
+
+// Limits (docs/renderer.md). The memory one is what the film and the output conversion need, so a
+// typo like 192000 is refused with an estimate before any allocation.
+struct RenderLimits {
+  static constexpr int kMaxSide = 16384;
+  static constexpr int kMaxSpp = 65536;
+  static constexpr int kMaxBounces = 64;
+  static constexpr int kMaxThreads = 1024;
+  static constexpr std::uint64_t kMaxImageBytes = 4'000'000'000ULL;
+};
+
+// Film plus the largest output buffer (the same size again), in bytes.
+std::uint64_t estimateImageBytes(int width, int height);
+
+// Throws UserError naming the setting when a value is outside its limit.
+void validate(const RenderSettings& settings);
+
+}  // namespace hashire::render

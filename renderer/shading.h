@@ -1,0 +1,121 @@
+#pragma once
+// What a surface point reflects and what lights it: per-object diffuse albedo, the ground checker,
+// the sun (a cone of directions sampled uniformly) and the sky gradient, prepared once per frame
+// from the description so that the per-sample code does no lookups by name.
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "geometry/scene_description.h"
+#include "renderer/traceable_scene.h"
+
+namespace hashire::render {
+
+constexpr float kPi = 3.14159265358979323846f;
+
+// An orthonormal basis around a unit vector n (Duff et al., "Building an Orthonormal Basis,
+// Revisited", JCGT 2017): no branch on the direction other than its sign.
+struct Frame {
+  glm::vec3 t, b, n;
+  explicit Frame(glm::vec3 normal) : n(normal) {
+    const float sign = std::copysign(1.0f, n.z);
+    const float a = -1.0f / (sign + n.z);
+    const float c = n.x * n.y * a;
+    t = glm::vec3(1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x);
+    b = glm::vec3(c, sign + n.y * n.y * a, -n.y);
+  }
+  glm::vec3 toWorld(glm::vec3 v) const { return t * v.x + b * v.y + n * v.z; }
+};
+
+// sin(2πu) and cos(2πu) for any finite u, without a libm call (every angle the sampler makes is a
+// fraction of a turn). Reduced to an eighth of a turn, then Taylor to degree 9/8: error below 4e-7.
+inline glm::vec2 sinCosTurn(float u) {
+  const float x = u - std::nearbyint(u);          // [-1/2, 1/2] turn
+  const float quadrant = std::nearbyint(4.0f * x);  // -2..2
+  const float a = 2.0f * kPi * (x - 0.25f * quadrant);  // [-π/4, π/4]
+  const float a2 = a * a;
+  const float sn = a * (1.0f + a2 * (-1.0f / 6 + a2 * (1.0f / 120 + a2 * (-1.0f / 5040 + a2 * (1.0f / 362880)))));
+  const float cs = 1.0f + a2 * (-0.5f + a2 * (1.0f / 24 + a2 * (-1.0f / 720 + a2 * (1.0f / 40320))));
+  switch (static_cast<int>(quadrant) & 3) {
+    case 0: return {sn, cs};
+    case 1: return {cs, -sn};
+    case 2: return {-sn, -cs};
+    default: return {-cs, sn};
+  }
+}
+
+// Cosine-weighted direction about n; with this pdf the diffuse throughput is exactly the albedo.
+inline glm::vec3 sampleCosineHemisphere(const Frame& frame, glm::vec2 u) {
+  const float r = std::sqrt(u.x);
+  const glm::vec2 sc = sinCosTurn(u.y);
+  const float z = std::sqrt(std::max(0.0f, 1.0f - u.x));
+  return frame.toWorld(glm::vec3(r * sc.y, r * sc.x, z));
+}
+
+class Sunlight {
+ public:
+  explicit Sunlight(const Sun& sun)
+      : frame_(glm::normalize(glm::vec3(sun.direction))),
+        cosMax_(std::cos(glm::radians(static_cast<float>(sun.angular_diameter_deg)) * 0.5f)),
+        irradiance_(sun.irradiance) {}
+
+  // A direction towards a uniformly chosen point of the sun's disc. With this pdf (1/solid angle),
+  // the estimate of direct light is albedo/π · irradiance · cosθ: no division by the solid angle.
+  glm::vec3 sampleDirection(glm::vec2 u) const {
+    const float cosTheta = 1.0f - u.x * (1.0f - cosMax_);
+    const float sinTheta = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
+    const glm::vec2 sc = sinCosTurn(u.y);
+    return frame_.toWorld(glm::vec3(sinTheta * sc.y, sinTheta * sc.x, cosTheta));
+  }
+  glm::vec3 irradiance() const { return irradiance_; }
+  bool enabled() const { return irradiance_.x > 0.0f || irradiance_.y > 0.0f || irradiance_.z > 0.0f; }
+
+ private:
+  Frame frame_;
+  float cosMax_;
+  glm::vec3 irradiance_;
+};
+
+class Skylight {
+ public:
+  explicit Skylight(const Sky& sky) : zenith_(sky.zenith), horizon_(sky.horizon) {}
+  // Linear in the direction's height above the horizon; below it (only seen without ground), horizon.
+  glm::vec3 radiance(glm::vec3 direction) const {
+    const float h = std::clamp(direction.y, 0.0f, 1.0f);
+    return horizon_ + (zenith_ - horizon_) * h;
+  }
+
+ private:
+  glm::vec3 zenith_, horizon_;
+};
+
+class SurfaceAlbedo {
+ public:
+  explicit SurfaceAlbedo(const SceneDescription& scene)
+      : ground_(scene.ground.albedo),
+        checker_(scene.ground.checker_albedo),
+        invChecker_(static_cast<float>(1.0 / scene.ground.checker_size_m)) {
+    for (const auto& c : scene.capsules) objects_.emplace_back(scene.materials.at(c.material).albedo);
+    for (const auto& s : scene.spheres) objects_.emplace_back(scene.materials.at(s.material).albedo);
+  }
+
+  glm::vec3 at(int object, glm::vec3 p) const {
+    if (object != kGroundId) return objects_[static_cast<std::size_t>(object - 1)];
+    const auto cx = static_cast<long>(std::floor(p.x * invChecker_));
+    const auto cz = static_cast<long>(std::floor(p.z * invChecker_));
+    return ((cx + cz) & 1) ? checker_ : ground_;
+  }
+
+ private:
+  glm::vec3 ground_, checker_;
+  float invChecker_;
+  std::vector<glm::vec3> objects_;
+};
+
+}  // namespace hashire::render

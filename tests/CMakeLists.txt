@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit and analytic tests, one binary per library as in pbrt-v4.
+add_executable(geometry_tests geometry/scene_json_test.cpp)
+target_link_libraries(geometry_tests PRIVATE hashire_geometry GTest::gtest_main hashire_warnings)
+target_compile_definitions(geometry_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(geometry_tests)
+
+add_executable(renderer_tests
+  renderer/camera_test.cpp
+  renderer/determinism_test.cpp
+  renderer/end_caps_test.cpp
+  renderer/furnace_test.cpp
+  renderer/image_output_test.cpp
+  renderer/sampler_test.cpp
+  renderer/settings_test.cpp
+  renderer/silhouette_test.cpp
+  renderer/traceable_scene_test.cpp)
+target_link_libraries(renderer_tests PRIVATE hashire_renderer OpenImageIO::OpenImageIO GTest::gtest_main hashire_warnings)
+target_compile_definitions(renderer_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(renderer_tests)
+
+# The architecture as a test: motion/ and geometry/ never see Embree or OIIO; renderer/ never sees motion/.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+
+add_subdirectory(cli)

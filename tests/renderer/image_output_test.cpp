@@ -1,0 +1,129 @@
+#include "renderer/image_output.h"
+
+#include <filesystem>
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include "base/user_error.h"
+
+namespace hashire::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ImageOutput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("hashire-image-test-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    for (int y = 0; y < film_.height(); ++y)
+      for (int x = 0; x < film_.width(); ++x) {
+        float* p = film_.pixel(x, y);
+        for (int c = 0; c < Film::kChannels; ++c) p[c] = 0.01f * static_cast<float>(x + 10 * y + 100 * c);
+        p[Film::kZ] = 12.345678f + static_cast<float>(x);  // needs 32 bits
+        p[Film::kId] = static_cast<float>(x % 3) - 1.0f;
+      }
+    metadata_.strings = {{"Software", "hashire test"}};
+    metadata_.ints = {{"hashire:spp", 4}};
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+    return names;
+  }
+
+  fs::path dir_;
+  Film film_{5, 3};
+  ImageMetadata metadata_;
+};
+
+TEST_F(ImageOutput, ExrHasStandardChannelsValuesAndMetadata) {
+  const std::string path = (dir_ / "frame.exr").string();
+  writeImage(film_, path, {}, metadata_);
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in);
+  const OIIO::ImageSpec& spec = in->spec();
+  EXPECT_EQ(spec.width, 5);
+  EXPECT_EQ(spec.height, 3);
+  std::set<std::string> names(spec.channelnames.begin(), spec.channelnames.end());
+  for (const char* name : Film::kChannelNames) EXPECT_TRUE(names.count(name)) << name;
+  EXPECT_EQ(spec.get_string_attribute("Software"), "hashire test");
+  EXPECT_EQ(spec.get_int_attribute("hashire:spp"), 4);
+  EXPECT_TRUE(spec.find_attribute("worldToCamera"));
+  EXPECT_EQ(spec.channelformat(spec.channelindex("R")), OIIO::TypeDesc::HALF);
+  EXPECT_EQ(spec.channelformat(spec.channelindex("Z")), OIIO::TypeDesc::FLOAT);
+  std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+  ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()));
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 5; ++x)
+      for (int c = 0; c < Film::kChannels; ++c) {
+        const float got = pixels[(static_cast<std::size_t>(y) * 5 + x) * spec.nchannels + spec.channelindex(Film::kChannelNames[c])];
+        const float want = film_.pixel(x, y)[c];
+        if (c == Film::kZ || c == Film::kId)
+          EXPECT_EQ(got, want) << Film::kChannelNames[c];  // 32-bit, exact
+        else
+          EXPECT_NEAR(got, want, std::abs(want) * 1e-3f + 1e-4f) << Film::kChannelNames[c];  // half
+      }
+  EXPECT_EQ(files(), std::vector<std::string>{"frame.exr"});  // no temporary left behind
+}
+
+TEST_F(ImageOutput, FloatExrKeepsFullPrecision) {
+  const std::string path = (dir_ / "f.exr").string();
+  writeImage(film_, path, OutputOptions{.floatExr = true}, metadata_);
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in);
+  const int g = in->spec().channelindex("G");
+  std::vector<float> green(5 * 3);
+  ASSERT_TRUE(in->read_image(0, 0, g, g + 1, OIIO::TypeDesc::FLOAT, green.data()));
+  for (int i = 0; i < 15; ++i) EXPECT_EQ(green[i], film_.pixel(i % 5, i / 5)[Film::kG]);
+}
+
+TEST_F(ImageOutput, DisplayTransferIsClampedSrgb) {
+  EXPECT_EQ(encodeDisplay(0.0f, 1.0f), 0);
+  EXPECT_EQ(encodeDisplay(1.0f, 1.0f), 255);
+  EXPECT_EQ(encodeDisplay(7.0f, 1.0f), 255);
+  EXPECT_EQ(encodeDisplay(-1.0f, 1.0f), 0);
+  EXPECT_EQ(encodeDisplay(0.5f, 1.0f), 188);   // sRGB(0.5) = 0.7354
+  EXPECT_EQ(encodeDisplay(0.25f, 2.0f), 188);  // one stop up
+  EXPECT_EQ(encodeDisplay(0.002f, 1.0f), 7);   // linear toe: 12.92 · 0.002 · 255 = 6.6
+}
+
+TEST_F(ImageOutput, PngIsEightBitDisplayRgb) {
+  const std::string path = (dir_ / "frame.png").string();
+  writeImage(film_, path, {}, metadata_);
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in);
+  ASSERT_EQ(in->spec().nchannels, 3);
+  ASSERT_EQ(in->spec().format, OIIO::TypeDesc::UINT8);
+  std::vector<unsigned char> px(5 * 3 * 3);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 5; ++x)
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(px[(y * 5 + x) * 3 + c], encodeDisplay(film_.pixel(x, y)[c], 1.0f));
+}
+
+TEST_F(ImageOutput, RefusesBadPathsBeforeWritingAnything) {
+  EXPECT_THROW(checkOutputPath((dir_ / "missing" / "a.exr").string()), UserError);
+  EXPECT_THROW(checkOutputPath((dir_ / "a.nosuchformat").string()), UserError);
+  EXPECT_THROW(checkOutputPath((dir_ / "noextension").string()), UserError);
+  EXPECT_THROW(checkOutputPath(dir_.string() + "/"), UserError);
+  EXPECT_THROW(writeImage(film_, (dir_ / "missing" / "a.exr").string(), {}, metadata_), UserError);
+  EXPECT_TRUE(files().empty());
+}
+
+TEST_F(ImageOutput, ReplacesAnExistingFileWhole) {
+  const std::string path = (dir_ / "frame.png").string();
+  writeImage(film_, path, {}, metadata_);
+  film_.pixel(0, 0)[0] = 1.0f;
+  writeImage(film_, path, {}, metadata_);
+  auto in = OIIO::ImageInput::open(path);
+  unsigned char rgb[5 * 3];
+  ASSERT_TRUE(in->read_scanline(0, 0, OIIO::TypeDesc::UINT8, rgb));
+  EXPECT_EQ(rgb[0], 255);
+  EXPECT_EQ(files(), std::vector<std::string>{"frame.png"});
+}
+
+}  // namespace
+}  // namespace hashire::render

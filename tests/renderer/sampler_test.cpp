@@ -1,0 +1,67 @@
+#include "renderer/sampler.h"
+
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "renderer/render_frame.h"
+#include "renderer/shading.h"
+
+namespace hashire::render {
+namespace {
+
+// Owen-scrambled Sobol' points are a (0, m, 2)-net: each of the 2^m elementary intervals of every shape
+// (1×16, 2×8, 4×4, 8×2, 16×1 for 16 points) holds exactly one point, in every pixel and pair.
+TEST(Sampler, SixteenSamplesStratifyEveryElementaryInterval) {
+  for (std::uint32_t px = 0; px < 8; ++px)
+    for (std::uint32_t pair = 0; pair < 5; ++pair) {
+      const PixelSampler sampler(px, 3, 0, 0, 16, 1);
+      for (int bx = 1; bx <= 16; bx *= 2) {
+        const int by = 16 / bx;
+        std::set<int> cells;
+        for (std::uint32_t i = 0; i < 16; ++i) {
+          const glm::vec2 u = sampler.get2D(i, pair);
+          ASSERT_GE(u.x, 0.0f);
+          ASSERT_LT(u.x, 1.0f);
+          ASSERT_GE(u.y, 0.0f);
+          ASSERT_LT(u.y, 1.0f);
+          cells.insert(static_cast<int>(u.x * static_cast<float>(bx)) * by + static_cast<int>(u.y * static_cast<float>(by)));
+        }
+        EXPECT_EQ(cells.size(), 16u) << "pixel " << px << " pair " << pair << " intervals " << bx << "x" << by;
+      }
+    }
+}
+
+TEST(Sampler, PixelsAndPairsAreDecorrelated) {
+  const PixelSampler a(0, 0, 0, 0, 16, 1), b(1, 0, 0, 0, 16, 1), c(0, 0, 1, 0, 16, 1);
+  EXPECT_NE(a.get2D(0, 0), b.get2D(0, 0));
+  EXPECT_NE(a.get2D(0, 0), a.get2D(0, 1));
+  EXPECT_NE(a.get2D(0, 0), c.get2D(0, 0));  // another frame
+  EXPECT_EQ(a.get2D(5, 2), PixelSampler(0, 0, 0, 0, 16, 1).get2D(5, 2));  // and nothing else matters
+}
+
+TEST(Sampler, SinCosTurnIsAccurate) {
+  for (int i = -2000; i <= 2000; ++i) {
+    const float u = static_cast<float>(i) / 1000.0f + 0.000123f;
+    const glm::vec2 sc = sinCosTurn(u);
+    EXPECT_NEAR(sc.x, std::sin(2.0 * M_PI * u), 1e-6);
+    EXPECT_NEAR(sc.y, std::cos(2.0 * M_PI * u), 1e-6);
+  }
+}
+
+TEST(Sampler, FilterOffsetsStayInsideTheRadiusWithGaussianSpread) {
+  double sum2 = 0.0;
+  const int n = 4096;
+  for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(n); ++i) {
+    const PixelSampler s(i, 0, 0, 0, 1, 0);
+    const glm::vec2 o = sampleFilterOffset(s.get2D(0, dims::kPixel));
+    ASSERT_LE(glm::length(o), kFilterRadius * 1.0001f);
+    sum2 += glm::dot(o, o);
+  }
+  // E[r²] of a 2D Gaussian truncated at 3σ is 2σ²·(1 − 4.5·e^−4.5/(1 − e^−4.5)) ≈ 1.899 σ².
+  EXPECT_NEAR(sum2 / n, 1.899 * kFilterSigma * kFilterSigma, 0.05);
+}
+
+}  // namespace
+}  // namespace hashire::render

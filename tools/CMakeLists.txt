@@ -1,0 +1,9 @@
+# tools/: the hashire executable. One file per subcommand; argument parsing and exit codes live here.
+add_executable(hashire
+  main.cpp
+  cmd_render_geometry.cpp
+  cmd_bench.cpp
+  render_options.cpp)
+target_link_libraries(hashire PRIVATE hashire_renderer hashire_geometry CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json hashire_warnings)
+target_compile_definitions(hashire PRIVATE HASHIRE_VERSION="${PROJECT_VERSION}"
+                                           HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

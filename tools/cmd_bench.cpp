@@ -1,0 +1,103 @@
+// hashire bench: the reference frame against the Embree floor, in one process (see BENCHMARKS.md).
+// Each configuration is run `--repeat` times, interleaved so that load from the shared machine hits
+// them alike, and the best time of each is kept.
+
+#include <algorithm>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "geometry/scene_json.h"
+#include "renderer/bare_trace.h"
+#include "renderer/embree_device.h"
+#include "renderer/render_frame.h"
+#include "renderer/traceable_scene.h"
+#include "tools/subcommands.h"
+
+namespace hashire::tools {
+
+namespace {
+
+struct Args {
+  std::string scene = HASHIRE_SOURCE_DIR "/scenes/bench/pose.json";
+  bool json = false;
+  int repeat = 3;
+  int threads = 0;
+};
+
+struct Measurement {
+  std::string name;
+  double seconds = 1e30;
+  render::RayCounts rays;
+  double mrays() const { return render::millions(rays.total()) / seconds; }
+};
+
+int run(const Args& args) {
+  const SceneDescription scene = loadScene(args.scene);
+  render::RenderSettings settings;  // the bench settings: 1280x720, 16 spp, 1 bounce
+  settings.threads = args.threads;
+  settings.bounces = 1;
+  const render::EmbreeDevice device;
+
+  // What each shortcut buys: the ground as Embree geometry, the ground analytic, then box culling.
+  const render::TraceableScene embreeGround(device, scene, {.analyticGround = false, .cullByBounds = false});
+  const render::TraceableScene analyticGround(device, scene, {.analyticGround = true, .cullByBounds = false});
+  const render::TraceableScene full(device, scene, {.analyticGround = true, .cullByBounds = true});
+  std::vector<Measurement> m = {
+      {"floor", 1e30, {}}, {"frame", 1e30, {}}, {"frame, ground as Embree quad", 1e30, {}}, {"frame, no box culling", 1e30, {}}};
+  for (int r = 0; r < args.repeat; ++r) {
+    const auto floor = render::traceFloor(device, scene, settings);
+    if (floor.seconds < m[0].seconds) m[0].seconds = floor.seconds, m[0].rays = floor.rays;
+    const render::TraceableScene* variants[] = {&full, &embreeGround, &analyticGround};
+    for (int v = 0; v < 3; ++v) {
+      const auto frame = render::renderFrame(*variants[v], scene, settings);
+      if (frame.seconds < m[1 + v].seconds) m[1 + v].seconds = frame.seconds, m[1 + v].rays = frame.rays;
+    }
+  }
+  const double ratio = m[1].seconds / m[0].seconds;
+  const unsigned threads = args.threads > 0 ? static_cast<unsigned>(args.threads) : std::thread::hardware_concurrency();
+  if (args.json) {
+    nlohmann::json out = {{"scene", args.scene},
+                          {"width", settings.width},
+                          {"height", settings.height},
+                          {"spp", settings.spp},
+                          {"bounces", settings.bounces},
+                          {"threads", threads},
+                          {"repeat", args.repeat},
+                          {"ratio_frame_over_floor", ratio}};
+    for (const auto& x : m)
+      out["runs"].push_back({{"name", x.name},
+                             {"seconds", x.seconds},
+                             {"camera_rays", x.rays.camera},
+                             {"shadow_rays", x.rays.shadow},
+                             {"bounce_rays", x.rays.bounce},
+                             {"mrays_per_s", x.mrays()}});
+    fmt::print("{}\n", out.dump(1));
+    return 0;
+  }
+  fmt::print("bench: {}\n  {}x{}, {} spp, {} bounce, {} threads, best of {}\n", args.scene, settings.width,
+             settings.height, settings.spp, settings.bounces, threads, args.repeat);
+  for (const auto& x : m)
+    fmt::print("  {:<30} {:7.3f} s  {:6.2f} M rays (camera {:.2f}, shadow {:.2f}, bounce {:.2f})  {:6.1f} Mrays/s\n",
+               x.name, x.seconds, render::millions(x.rays.total()), render::millions(x.rays.camera),
+               render::millions(x.rays.shadow), render::millions(x.rays.bounce), x.mrays());
+  fmt::print("  ratio frame/floor: {:.3f}\n", ratio);
+  return 0;
+}
+
+}  // namespace
+
+Runner addBench(CLI::App& app) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("bench", "time the reference frame against the bare Embree floor");
+  cmd->add_option("--scene", args->scene, "geometry JSON to render")->capture_default_str();
+  cmd->add_flag("--json", args->json, "print one JSON object instead of a table");
+  cmd->add_option("--repeat", args->repeat, "runs of each configuration; the best is kept")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--threads", args->threads, "worker threads, 0 = all cores")->capture_default_str()->check(CLI::Range(0, 1024));
+  return [cmd, args] { return cmd->parsed() ? run(*args) : -1; };
+}
+
+}  // namespace hashire::tools

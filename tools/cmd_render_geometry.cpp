@@ -1,0 +1,57 @@
+// hashire render-geometry GEOMETRY.json -o OUT [-o OUT2 ...]: renders one static scene.
+
+#include <fmt/format.h>
+
+#include "base/user_error.h"
+#include "geometry/scene_json.h"
+#include "renderer/embree_device.h"
+#include "renderer/traceable_scene.h"
+#include "tools/render_options.h"
+#include "tools/subcommands.h"
+
+namespace hashire::tools {
+
+namespace {
+
+struct Args {
+  std::string geometry;
+  std::vector<std::string> outputs;
+  RenderOptions render;
+  bool quiet = false;
+};
+
+int run(const Args& args) {
+  // Every check that can fail on user input happens before the first ray.
+  render::validate(args.render.settings);
+  for (const auto& out : args.outputs) render::checkOutputPath(out);
+  const SceneDescription scene = loadScene(args.geometry);
+
+  const render::EmbreeDevice device;
+  const render::TraceableScene traceable(device, scene);
+  const render::FrameResult frame = render::renderFrame(traceable, scene, args.render.settings);
+  const auto metadata = describeRender(args.render.settings, scene, frame.camera, args.geometry);
+  for (const auto& out : args.outputs) {
+    render::writeImage(frame.film, out, args.render.output, metadata);
+    if (!args.quiet) fmt::print("wrote {}\n", out);
+  }
+  if (!args.quiet)
+    fmt::print("{}x{}, {} spp: {:.2f} s, {:.1f} M rays ({:.1f} Mrays/s)\n", args.render.settings.width,
+               args.render.settings.height, args.render.settings.spp, frame.seconds, render::millions(frame.rays.total()),
+               render::millions(frame.rays.total()) / frame.seconds);
+  return 0;
+}
+
+}  // namespace
+
+Runner addRenderGeometry(CLI::App& app) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("render-geometry", "render a static capsule/sphere scene (docs/geometry.md)");
+  cmd->add_option("geometry", args->geometry, "scene JSON file")->required();
+  cmd->add_option("-o,--output", args->outputs, "output image (.exr linear with AOVs, .png/.jpg/.tif display); repeatable")
+      ->required();
+  addRenderOptions(*cmd, args->render);
+  cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
+  return [cmd, args] { return cmd->parsed() ? run(*args) : -1; };
+}
+
+}  // namespace hashire::tools

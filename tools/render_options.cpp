@@ -1,0 +1,46 @@
+#include "tools/render_options.h"
+
+#include <fmt/format.h>
+
+namespace hashire::tools {
+
+void addRenderOptions(CLI::App& command, RenderOptions& o) {
+  auto& s = o.settings;
+  command.add_option("--width", s.width, "image width in pixels")->capture_default_str();
+  command.add_option("--height", s.height, "image height in pixels")->capture_default_str();
+  command.add_option("--spp", s.spp, "samples per pixel (powers of two stratify best)")->capture_default_str();
+  command.add_option("--bounces", s.bounces, "diffuse bounces after the first hit")->capture_default_str();
+  command.add_option("--threads", s.threads, "worker threads, 0 = all cores (the image does not depend on it)")
+      ->capture_default_str();
+  command.add_option("--seed", s.seed, "sampling seed")->capture_default_str();
+  command.add_option("--frame", s.frame, "frame number (decorrelates noise between frames)")->capture_default_str();
+  command.add_flag("--float", o.output.floatExr, "write 32-bit float EXR channels instead of half");
+  command.add_option("--exposure", o.output.exposureEv, "exposure in stops for PNG/JPEG output")
+      ->capture_default_str()
+      ->check(CLI::Range(-20.0f, 20.0f));
+}
+
+render::ImageMetadata describeRender(const render::RenderSettings& settings, const SceneDescription& scene,
+                                     const render::OrthographicCamera& camera, const std::string& source) {
+  render::ImageMetadata m;
+  const auto& c = scene.camera;
+  std::string objects = "ground";
+  for (const auto& name : scene.objectNames()) objects += "," + name;
+  m.strings = {
+      {"Software", "hashire " HASHIRE_VERSION},
+      {"hashire:source", source},
+      {"hashire:camera", fmt::format("oblique_orthographic target=({},{},{}) azimuth_deg={} elevation_deg={} view_height={}",
+                                     c.target.x, c.target.y, c.target.z, c.azimuth_deg, c.elevation_deg, c.view_height)},
+      {"hashire:filter", fmt::format("gaussian sigma={}px radius={}px", render::kFilterSigma, render::kFilterRadius)},
+      {"hashire:objects", objects},  // the id channel indexes this list: 0 = ground, -1 = sky
+  };
+  m.ints = {{"hashire:spp", settings.spp},
+            {"hashire:bounces", settings.bounces},
+            {"hashire:frame", static_cast<int>(settings.frame)},
+            {"hashire:seed", static_cast<int>(settings.seed)}};
+  m.floats = {{"hashire:view_width_m", camera.viewWidth()}, {"hashire:view_height_m", camera.viewHeight()}};
+  m.worldToCamera = camera.worldToCamera();
+  return m;
+}
+
+}  // namespace hashire::tools

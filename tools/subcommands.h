@@ -1,0 +1,16 @@
+#pragma once
+// Each subcommand registers its options on the app and returns the function that runs it once the
+// command line has been parsed. Runners return the process exit code and throw UserError for mistakes.
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace hashire::tools {
+
+using Runner = std::function<int()>;
+
+Runner addRenderGeometry(CLI::App& app);
+Runner addBench(CLI::App& app);
+
+}  // namespace hashire::tools
