@@ -143,7 +143,8 @@ void readSurfaces(const Reader& r, const json& doc, SceneDescription& scene) {
   }
 }
 
-// nlohmann reports a byte offset; editors want line:column.
+// nlohmann reports the byte offset of the last character it read (the end of the offending token);
+// editors want line:column.
 SourceLocation locate(const std::string& text, std::size_t byte, const std::string& file) {
   SourceLocation where{file, 1, 1, {}};
   for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {

@@ -76,6 +76,11 @@ unsigned char encodeDisplay(float linear, float exposureScale) {
 
 bool isLinearFormat(const std::string& path) { return extensionOf(path) == ".exr"; }
 
+void validate(const OutputOptions& options) {
+  if (!(std::abs(options.exposureEv) <= 20.0f))  // NaN fails too
+    throw UserError(SourceLocation{{}, 0, 0, "exposure"}, fmt::format("must be a finite number of stops in [-20, 20] (got {})", options.exposureEv));
+}
+
 void checkOutputPath(const std::string& path) {
   const fs::path target(path);
   if (target.filename().empty() || target.extension().empty())

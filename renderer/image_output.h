@@ -31,6 +31,9 @@ struct ImageMetadata {
 
 bool isLinearFormat(const std::string& path);  // .exr
 
+// Throws UserError when an option is out of range (exposure must be finite, within ±20 stops).
+void validate(const OutputOptions& options);
+
 // Refuses, before any rendering, a path OIIO cannot write (unknown extension) or whose folder is
 // missing or not writable. Throws UserError naming the path.
 void checkOutputPath(const std::string& path);

@@ -23,6 +23,7 @@ struct Args {
 int run(const Args& args) {
   // Every check that can fail on user input happens before the first ray.
   render::validate(args.render.settings);
+  render::validate(args.render.output);
   for (const auto& out : args.outputs) render::checkOutputPath(out);
   const SceneDescription scene = loadScene(args.geometry);
 

@@ -15,9 +15,7 @@ void addRenderOptions(CLI::App& command, RenderOptions& o) {
   command.add_option("--seed", s.seed, "sampling seed")->capture_default_str();
   command.add_option("--frame", s.frame, "frame number (decorrelates noise between frames)")->capture_default_str();
   command.add_flag("--float", o.output.floatExr, "write 32-bit float EXR channels instead of half");
-  command.add_option("--exposure", o.output.exposureEv, "exposure in stops for PNG/JPEG output")
-      ->capture_default_str()
-      ->check(CLI::Range(-20.0f, 20.0f));
+  command.add_option("--exposure", o.output.exposureEv, "exposure in stops for PNG/JPEG output")->capture_default_str();
 }
 
 render::ImageMetadata describeRender(const render::RenderSettings& settings, const SceneDescription& scene,

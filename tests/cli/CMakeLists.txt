@@ -1,1 +1,62 @@
+# CLI tests on exact messages (ozz style): each bad input must print one exact line, exit 2 and leave
+# no output. The commands run from this folder so that paths in messages are short and stable.
+find_program(IINFO iinfo REQUIRED)
+set(cli_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(out_root ${CMAKE_CURRENT_BINARY_DIR}/out)
 
+function(cli_error name expect)
+  set(out ${out_root}/${name}/image.exr)
+  string(REPLACE "@OUT@" "${out}" args "${ARGN}")
+  add_test(NAME cli.error.${name}
+           COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> "-DARGS=${args}" "-DEXPECT=${expect}"
+                   -DOUTPUT=${out} -DWORKDIR=${cli_dir} -P ${cli_dir}/expect_error.cmake)
+endfunction()
+
+function(cli_success name files)
+  add_test(NAME cli.ok.${name}
+           COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> "-DARGS=${ARGN}" "-DFILES=${files}"
+                   -DIINFO=${IINFO} -DWORKDIR=${cli_dir} -P ${cli_dir}/expect_success.cmake)
+endfunction()
+
+set(pose ${PROJECT_SOURCE_DIR}/scenes/bench/pose.json)
+set(small --width 64 --height 36 --spp 2)
+
+cli_error(missing_file "hashire: error: no/such.json: cannot open file" render-geometry no/such.json -o @OUT@)
+cli_error(empty_file "hashire: error: bad/empty.json:1:1: invalid JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"
+          render-geometry bad/empty.json -o @OUT@)
+cli_error(syntax "hashire: error: bad/syntax.json:3:23: invalid JSON: syntax error while parsing object - unexpected string literal; expected '}'"
+          render-geometry bad/syntax.json -o @OUT@)
+cli_error(nan_radius "hashire: error: bad/nan_radius.json:3:48: invalid JSON: syntax error while parsing value - invalid literal"
+          render-geometry bad/nan_radius.json -o @OUT@)
+cli_error(huge_coordinate "hashire: error: bad/huge_coordinate.json:2:30: invalid JSON: number 1e400 is out of range"
+          render-geometry bad/huge_coordinate.json -o @OUT@)
+cli_error(negative_radius "hashire: error: bad/negative_radius.json: capsules[1].radius: must be a finite number > 0 (got -0.05)"
+          render-geometry bad/negative_radius.json -o @OUT@)
+cli_error(unknown_field "hashire: error: bad/unknown_field.json: spheres[0].colour: unknown field (expected one of: name, center, radius, material)"
+          render-geometry bad/unknown_field.json -o @OUT@)
+cli_error(unknown_material "hashire: error: bad/unknown_material.json: spheres[0].material: unknown material 'chrome' (known: body, hair, shirt, shoe, shorts, skin, white)"
+          render-geometry bad/unknown_material.json -o @OUT@)
+cli_error(zero_width "hashire: error: width: must be in [1, 16384] (got 0)" render-geometry ${pose} -o @OUT@ --width 0)
+cli_error(absurd_resolution "hashire: error: resolution: 16000x16000 needs about 24.6 GB of image memory; the limit is 4.0 GB"
+          render-geometry ${pose} -o @OUT@ --width 16000 --height 16000)
+cli_error(zero_spp "hashire: error: spp: must be in [1, 65536] (got 0)" render-geometry ${pose} -o @OUT@ --spp 0)
+cli_error(negative_bounces "hashire: error: bounces: must be in [0, 64] (got -1)" render-geometry ${pose} -o @OUT@ --bounces -1)
+cli_error(width_not_a_number "hashire: error: Could not convert: --width = abc" render-geometry ${pose} -o @OUT@ --width abc)
+cli_error(exposure_nan "hashire: error: exposure: must be a finite number of stops in [-20, 20] (got nan)" render-geometry ${pose} -o @OUT@ --exposure nan)
+cli_error(missing_folder "hashire: error: no-such-folder/x.exr: output folder 'no-such-folder' does not exist"
+          render-geometry ${pose} -o no-such-folder/x.exr)
+cli_error(unknown_extension "hashire: error: image.xyz: no image format writes '.xyz' files" render-geometry ${pose} -o image.xyz)
+cli_error(no_extension "hashire: error: image: output needs a file name with an image extension (.exr, .png, .jpg, .tif)"
+          render-geometry ${pose} -o image)
+cli_error(output_is_folder "hashire: error: bad.exr: output path is a folder" render-geometry ${pose} -o bad.exr)
+cli_error(no_output "hashire: error: --output is required" render-geometry ${pose})
+cli_error(unknown_option "hashire: error: The following argument was not expected: --fast" render-geometry ${pose} -o @OUT@ --fast)
+cli_error(no_subcommand "hashire: error: A subcommand is required")
+cli_error(bench_missing_scene "hashire: error: nothing.json: cannot open file" bench --scene nothing.json)
+
+set(ok_dir ${CMAKE_CURRENT_BINARY_DIR}/ok)
+file(MAKE_DIRECTORY ${ok_dir})
+cli_success(render_geometry_exr_png "${ok_dir}/pose.exr;${ok_dir}/pose.png"
+            render-geometry ${pose} -o ${ok_dir}/pose.exr -o ${ok_dir}/pose.png ${small})
+cli_success(render_geometry_jpg_tif "${ok_dir}/pose.jpg;${ok_dir}/pose.tif"
+            render-geometry ${pose} -o ${ok_dir}/pose.jpg -o ${ok_dir}/pose.tif ${small} --float)

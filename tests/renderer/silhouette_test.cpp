@@ -33,6 +33,7 @@ struct Case {
   const char* name;
   glm::dvec3 a, b;
   double radius, azimuth, elevation;
+  friend void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 };
 
 class Silhouette : public ::testing::TestWithParam<Case> {};

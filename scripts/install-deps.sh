@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12 packages, whatever hashire needs that is missing. Idempotent: when
+# everything is present it asks apt nothing and returns at once.
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ pkg-config
+  libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev
+  libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  googletest libgtest-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+  sudo=sudo
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Quick start, second command: install what is missing, build, run the whole test suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+cd "${BUILD_DIR:-build}"
+ctest --output-on-failure --parallel "$(nproc)" --timeout 600

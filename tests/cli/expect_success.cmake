@@ -1,0 +1,15 @@
+# Runs one hashire command that must succeed and write every file in FILES (readable by OIIO's iinfo).
+# -DHASHIRE=exe -DARGS="..." -DFILES="a;b" -DIINFO=iinfo -DWORKDIR=dir
+foreach(f IN LISTS FILES)
+  file(REMOVE "${f}")
+endforeach()
+execute_process(COMMAND ${HASHIRE} ${ARGS} WORKING_DIRECTORY "${WORKDIR}" RESULT_VARIABLE code ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "hashire ${ARGS}: exit code ${code}: ${err}")
+endif()
+foreach(f IN LISTS FILES)
+  execute_process(COMMAND ${IINFO} "${f}" RESULT_VARIABLE ok OUTPUT_QUIET ERROR_QUIET)
+  if(NOT ok EQUAL 0)
+    message(FATAL_ERROR "${f} is missing or not a readable image")
+  endif()
+endforeach()
