@@ -10,6 +10,7 @@ gtest_discover_tests(geometry_tests)
 add_executable(renderer_tests
   renderer/camera_test.cpp
   renderer/determinism_test.cpp
+  renderer/embree_device_test.cpp
   renderer/end_caps_test.cpp
   renderer/furnace_test.cpp
   renderer/image_output_test.cpp
