@@ -26,3 +26,8 @@ gtest_discover_tests(renderer_tests)
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
 
 add_subdirectory(cli)
+
+add_executable(motion_tests motion/bvh_test.cpp)
+target_link_libraries(motion_tests PRIVATE hashire_motion GTest::gtest_main hashire_warnings)
+target_compile_definitions(motion_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(motion_tests)

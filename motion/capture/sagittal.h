@@ -1,0 +1,54 @@
+#pragma once
+// From a BVH clip to what the models are fitted on: per frame, the eight sagittal angles of the right
+// side, the root's position along the direction of travel and its height above the ground, and the
+// feet heights. The sagittal plane is the vertical plane containing the direction of travel: the
+// horizontal displacement of the root over the analysed frames.
+
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "motion/angles.h"
+#include "motion/bvh/bvh.h"
+
+namespace hashire::motion {
+
+// Which joints of the capture stand for the paper's nine markers (defaults: the CMU skeleton).
+struct MarkerJoints {
+  std::string root = "Hips";                  // waist
+  std::string head = "Head";                  // head joint; its End Site is the top of the head
+  std::string rightShoulder = "RightArm", leftShoulder = "LeftArm";
+  std::string rightElbow = "RightForeArm", rightWrist = "RightHand";
+  std::string rightHip = "RightUpLeg", rightKnee = "RightLeg", rightAnkle = "RightFoot", rightToe = "RightToeBase";
+  std::string leftAnkle = "LeftFoot", leftToe = "LeftToeBase";
+};
+
+struct CaptureSettings {
+  double metresPerUnit = 0.056444;  // CMU's units (≈ 1/0.45 inch... per the database notes)
+  int skipFrames = 1;               // CMU's BVH conversion starts with a T-pose reference frame
+  MarkerJoints joints;
+};
+
+struct SagittalFrame {
+  double time = 0.0;  // seconds from the first analysed frame
+  Angles angles{};    // degrees, right side
+  double rootForward = 0.0;  // metres along the direction of travel from the first frame's root
+  double rootHeight = 0.0;   // metres above the ground
+  double rightAnkleHeight = 0.0, rightToeHeight = 0.0, leftAnkleHeight = 0.0, leftToeHeight = 0.0;
+};
+
+struct SagittalClip {
+  std::string source;
+  double frameTime = 0.0;
+  glm::dvec3 forward{1.0, 0.0, 0.0};  // unit, horizontal, in the capture's axes
+  double speedKmh = 0.0;              // mean horizontal root speed along `forward`
+  double groundHeight = 0.0;          // capture height (metres) taken as the ground: the lowest foot joint
+  std::vector<SagittalFrame> frames;
+};
+
+// Throws UserError naming the file for a missing joint, too few frames or a clip that does not move
+// horizontally (no direction of travel).
+SagittalClip analyseClip(const BvhClip& clip, const CaptureSettings& settings);
+
+}  // namespace hashire::motion

@@ -1,0 +1,162 @@
+#include "motion/fit/fit_running.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+#include "base/user_error.h"
+#include "motion/fit/gait_events.h"
+
+namespace hashire::motion {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
+
+// Least-squares line through (x, y); with one distinct x it degenerates to a constant.
+Linear fitLine(const std::vector<double>& x, const std::vector<double>& y) {
+  Eigen::MatrixXd design(static_cast<Eigen::Index>(x.size()), 2);
+  for (std::size_t i = 0; i < x.size(); ++i) design(static_cast<Eigen::Index>(i), 0) = x[i], design(static_cast<Eigen::Index>(i), 1) = 1.0;
+  const Eigen::VectorXd rhs = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
+  const Eigen::VectorXd c = design.colPivHouseholderQr().solve(rhs);
+  return {c(0), c(1)};
+}
+
+// Phases are angles: bring each onto the branch nearest the first, so that a line through them
+// does not jump by 2π between clips.
+std::vector<double> unwrapNear(std::vector<double> phases) {
+  for (std::size_t i = 1; i < phases.size(); ++i) phases[i] -= kTwoPi * std::round((phases[i] - phases[0]) / kTwoPi);
+  return phases;
+}
+
+std::vector<std::vector<double>> angleSignals(const SagittalClip& clip, std::size_t from, std::size_t to) {
+  std::vector<std::vector<double>> s(kAngleCount);
+  for (std::size_t f = from; f < to; ++f)
+    for (int i = 0; i < kAngleCount; ++i) s[i].push_back(clip.frames[f].angles[i]);
+  return s;
+}
+
+}  // namespace
+
+RunClipFit fitRunClip(const SagittalClip& clip) {
+  const auto fail = [&](const std::string& m) { throw UserError(SourceLocation{clip.source, 0, 0, {}}, m); };
+  std::vector<double> time, ankle;
+  for (const auto& f : clip.frames) time.push_back(f.time), ankle.push_back(f.rightAnkleHeight);
+  const auto strikes = footStrikes(time, ankle);
+  if (strikes.empty()) fail("no right foot strike found (the right ankle never comes down to the ground)");
+
+  // The stride period from the whole clip first, then whole strides from a strike.
+  const double omegaMin = kTwoPi * kMinStrideHz, omegaMax = kTwoPi * kMaxStrideHz;
+  const auto all = fitSharedFrequency(time, angleSignals(clip, 0, clip.frames.size()), omegaMin, omegaMax, 1);
+  const double duration = time.back();
+  double period = kTwoPi / all.omega;
+  int strides = static_cast<int>(std::floor(duration / period + 1e-6));
+  if (strides < 1)
+    fail(fmt::format("the clip lasts {:.2f} s, less than one stride ({:.2f} s)", duration, period));
+  RunClipFit fit;
+  fit.source = clip.source;
+  fit.speedKmh = clip.speedKmh;
+  // The window starts at the first strike that leaves room for whole strides, else ends at the clip's end.
+  double start = duration - strides * period;
+  for (double s : strikes)
+    if (s + strides * period <= duration + 1e-9) {
+      start = s;
+      break;
+    }
+  fit.windowStart = std::max(0.0, start);
+  fit.windowEnd = fit.windowStart + strides * period;
+  fit.strides = strides;
+  // The phase reference: the strike nearest the window start.
+  fit.strikeTime = *std::min_element(strikes.begin(), strikes.end(), [&](double a, double b) {
+    return std::abs(a - fit.windowStart) < std::abs(b - fit.windowStart);
+  });
+
+  std::size_t from = 0, to = clip.frames.size();
+  while (from < to && time[from] < fit.windowStart - 1e-9) ++from;
+  while (to > from && time[to - 1] > fit.windowEnd + 1e-9) --to;
+  for (std::size_t f = from; f < to; ++f) fit.time.push_back(time[f] - fit.strikeTime);
+  fit.angles = angleSignals(clip, from, to);
+  for (std::size_t f = from; f < to; ++f) fit.rootHeight.push_back(clip.frames[f].rootHeight);
+
+  fit.sine = fitSharedFrequency(fit.time, fit.angles, omegaMin, omegaMax, 1);
+  fit.rootFit = fitAtFrequency(fit.time, {fit.rootHeight}, 2.0 * fit.sine.omega, 1);
+  return fit;
+}
+
+RunningModelParameters regressRunning(const std::vector<RunClipFit>& clips, RunningForm form, int harmonics) {
+  if (clips.size() < 2) throw UserError("the running model needs at least two running clips");
+  RunningModelParameters p;
+  p.form = form;
+  p.harmonics = form == RunningForm::kSine ? 1 : harmonics;
+  std::vector<double> v, omega;
+  for (const auto& c : clips) v.push_back(c.speedKmh), omega.push_back(c.sine.omega);
+  p.omega = fitLine(v, omega);
+
+  for (int i = 0; i < kAngleCount; ++i) {
+    if (form == RunningForm::kSine) {
+      std::vector<double> amp, phase, off;
+      for (const auto& c : clips) {
+        amp.push_back(c.sine.series[i].amplitude());
+        phase.push_back(c.sine.series[i].phase());
+        off.push_back(c.sine.series[i].c);
+      }
+      p.amplitude[i] = fitLine(v, amp);
+      p.phase[i] = fitLine(v, unwrapNear(phase));
+      p.offset[i] = fitLine(v, off);
+    } else {
+      // Each clip's K harmonics at its own ω; the coefficients are linear in v.
+      std::vector<FourierSeries> series;
+      for (const auto& c : clips) series.push_back(fitAtFrequency(c.time, {c.angles[i]}, c.sine.omega, p.harmonics).series[0]);
+      std::vector<double> off;
+      for (const auto& s : series) off.push_back(s.c);
+      p.offset[i] = fitLine(v, off);
+      for (int k = 0; k < p.harmonics; ++k) {
+        std::vector<double> a, b;
+        for (const auto& s : series) a.push_back(s.a[k]), b.push_back(s.b[k]);
+        p.sinTerms[i].push_back(fitLine(v, a));
+        p.cosTerms[i].push_back(fitLine(v, b));
+      }
+    }
+  }
+  std::vector<double> rootOff, rootAmp, rootPhase;
+  for (const auto& c : clips) {
+    rootOff.push_back(c.rootFit.series[0].c);
+    rootAmp.push_back(c.rootFit.series[0].amplitude());
+    rootPhase.push_back(c.rootFit.series[0].phase());
+  }
+  p.rootOffset = fitLine(v, rootOff);
+  p.rootAmplitude = fitLine(v, rootAmp);
+  p.rootPhase = fitLine(v, unwrapNear(rootPhase));
+
+  // Valid speeds: from half the slowest to 1.25× the fastest capture, cut where any amplitude or ω
+  // would reach zero (the linear laws stop meaning anything there).
+  const auto [vmin, vmax] = std::minmax_element(v.begin(), v.end());
+  double lo = 0.5 * *vmin, hi = 1.25 * *vmax;
+  auto positiveFrom = [&](const Linear& x) {
+    if (x.slope > 0) lo = std::max(lo, -x.intercept / x.slope + 0.5);
+    if (x.slope < 0) hi = std::min(hi, -x.intercept / x.slope - 0.5);
+  };
+  positiveFrom(p.omega);
+  positiveFrom(p.rootAmplitude);
+  if (form == RunningForm::kSine)
+    for (const auto& a : p.amplitude) positiveFrom(a);
+  p.minSpeedKmh = lo;
+  p.maxSpeedKmh = hi;
+  return p;
+}
+
+Angles rmse(const RunningModel& model, const RunClipFit& clip) {
+  Angles sum{};
+  const double w = model.omega(clip.speedKmh);
+  for (std::size_t s = 0; s < clip.time.size(); ++s) {
+    const Angles a = model.angles(clip.speedKmh, w * clip.time[s]);
+    for (int i = 0; i < kAngleCount; ++i) sum[i] += (a[i] - clip.angles[i][s]) * (a[i] - clip.angles[i][s]);
+  }
+  for (auto& x : sum) x = std::sqrt(x / static_cast<double>(clip.time.size()));
+  return sum;
+}
+
+}  // namespace hashire::motion

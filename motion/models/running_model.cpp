@@ -1,0 +1,40 @@
+#include "motion/models/running_model.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hashire::motion {
+
+RunningModel::RunningModel(RunningModelParameters p) : p_(std::move(p)) {
+  if (p_.harmonics < 1) throw std::invalid_argument("running model: harmonics must be >= 1");
+  if (p_.form == RunningForm::kFourier)
+    for (int i = 0; i < kAngleCount; ++i)
+      if (p_.sinTerms[i].size() != static_cast<std::size_t>(p_.harmonics) || p_.cosTerms[i].size() != p_.sinTerms[i].size())
+        throw std::invalid_argument("running model: every angle needs K sine and K cosine terms");
+  if (!(p_.minSpeedKmh < p_.maxSpeedKmh)) throw std::invalid_argument("running model: empty valid speed range");
+}
+
+double RunningModel::strideSeconds(double v) const { return 2.0 * 3.14159265358979323846 / omega(v); }
+
+Angles RunningModel::angles(double v, double phase) const {
+  Angles out{};
+  for (int i = 0; i < kAngleCount; ++i) {
+    if (p_.form == RunningForm::kSine) {
+      out[i] = p_.amplitude[i](v) * std::sin(phase - p_.phase[i](v)) + p_.offset[i](v);
+    } else {
+      double x = p_.offset[i](v);
+      for (int k = 0; k < p_.harmonics; ++k) {
+        const double kp = (k + 1) * phase;
+        x += p_.sinTerms[i][k](v) * std::sin(kp) + p_.cosTerms[i][k](v) * std::cos(kp);
+      }
+      out[i] = x;
+    }
+  }
+  return out;
+}
+
+double RunningModel::rootHeight(double v, double phase) const {
+  return p_.rootOffset(v) + p_.rootAmplitude(v) * std::sin(2.0 * phase - p_.rootPhase(v));
+}
+
+}  // namespace hashire::motion
