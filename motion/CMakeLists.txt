@@ -1,12 +1,29 @@
 # motion/: bodies and words, no pixels. Rule enforced by tests/layering: nothing here includes an
 # Embree or OIIO header.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# The runtime: BVH files, fitted models, the body. What the timeline and the renderer's caller use.
 add_library(hashire_motion
+  body/body_dimensions.cpp
+  body/model_poses.cpp
+  body/skeleton.cpp
   bvh/bvh.cpp
-  capture/sagittal.cpp
-  fit/fit_running.cpp
-  fit/gait_events.cpp
-  fit/harmonic_fit.cpp
+  models/jumping_model.cpp
+  models/model_files.cpp
   models/running_model.cpp)
 target_include_directories(hashire_motion PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hashire_motion PUBLIC hashire_base hashire_geometry glm::glm fmt::fmt PRIVATE Eigen3::Eigen hashire_warnings)
+target_link_libraries(hashire_motion PUBLIC hashire_base hashire_geometry glm::glm fmt::fmt
+                      PRIVATE nlohmann_json::nlohmann_json hashire_warnings)
+
+# Fitting: captures → model parameters. Depends on the runtime, never the reverse (as ozz's offline
+# library on its runtime).
+add_library(hashire_motion_fit
+  capture/sagittal.cpp
+  fit/clip_manifest.cpp
+  fit/fit_jumping.cpp
+  fit/fit_models.cpp
+  fit/fit_running.cpp
+  fit/gait_events.cpp
+  fit/harmonic_fit.cpp)
+target_include_directories(hashire_motion_fit PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hashire_motion_fit PUBLIC hashire_motion PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json hashire_warnings)

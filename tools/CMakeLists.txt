@@ -3,7 +3,12 @@ add_executable(hashire
   main.cpp
   cmd_render_geometry.cpp
   cmd_bench.cpp
-  render_options.cpp)
-target_link_libraries(hashire PRIVATE hashire_renderer hashire_geometry CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json hashire_warnings)
+  cmd_fit.cpp
+  cmd_sample.cpp
+  model_loading.cpp
+  render_options.cpp
+  report/line_plot.cpp
+  text_output.cpp)
+target_link_libraries(hashire PRIVATE hashire_renderer hashire_geometry hashire_motion hashire_motion_fit OpenImageIO::OpenImageIO CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json hashire_warnings)
 target_compile_definitions(hashire PRIVATE HASHIRE_VERSION="${PROJECT_VERSION}"
                                            HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "hashire " HASHIRE_VERSION);
   app.require_subcommand(1);
   using hashire::tools::Runner;
-  const std::vector<Runner> runners = {hashire::tools::addRenderGeometry(app), hashire::tools::addBench(app)};
+  const std::vector<Runner> runners = {hashire::tools::addRenderGeometry(app), hashire::tools::addBench(app),
+                                       hashire::tools::addFit(app), hashire::tools::addSample(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

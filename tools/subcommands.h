@@ -12,5 +12,7 @@ using Runner = std::function<int()>;
 
 Runner addRenderGeometry(CLI::App& app);
 Runner addBench(CLI::App& app);
+Runner addFit(CLI::App& app);
+Runner addSample(CLI::App& app);
 
 }  // namespace hashire::tools

@@ -1,5 +1,6 @@
 #include "motion/bvh/bvh.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -80,13 +81,14 @@ class Tokens {
     throw UserError(SourceLocation{file_, line, col, {}}, message);
   }
   int line() const { return line_; }
+  int column() const { return static_cast<int>(pos_ - lineStart_) + 1; }
 
  private:
   void skipSpace(bool newlines = true) {
     while (pos_ < text_.size()) {
       const char c = text_[pos_];
+      if (!newlines && (c == '\n' || c == '\r')) return;  // so that LF and CRLF give the same columns
       if (c == '\n') {
-        if (!newlines) return;
         ++line_;
         lineStart_ = pos_ + 1;
       } else if (!std::isspace(static_cast<unsigned char>(c))) {
@@ -95,7 +97,6 @@ class Tokens {
       ++pos_;
     }
   }
-  int column() const { return static_cast<int>(pos_ - lineStart_) + 1; }
 
   const std::string& text_;
   std::string file_;
@@ -187,11 +188,12 @@ BvhClip parseBvh(const std::string& text, const std::string& file) {
       tokens.fail(timeToken, fmt::format("expected a frame time > 0 seconds, found '{}'", timeToken.text));
   }
   clip.frameTime = frameTime;
-  clip.values.reserve(static_cast<std::size_t>(frames) * clip.channelCount);
+  // Trust the declared count only as far as the text could hold it (a value and a separator each).
+  clip.values.reserve(std::min(static_cast<std::size_t>(frames) * clip.channelCount, text.size() / 2 + 1));
   for (int f = 0; f < frames; ++f)
     for (int c = 0; c < clip.channelCount; ++c) {
       if (tokens.atEnd())
-        tokens.fail(tokens.line(), 1, fmt::format("the file declares {} frames of {} channels but ends in frame {}", frames, clip.channelCount, f + 1));
+        tokens.fail(tokens.line(), tokens.column(), fmt::format("the file declares {} frames of {} channels but ends in frame {}", frames, clip.channelCount, f + 1));
       clip.values.push_back(tokens.number("a channel value"));
     }
   if (!tokens.atEnd()) {

@@ -1,6 +1,7 @@
 #include "motion/capture/sagittal.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -13,6 +14,35 @@ namespace hashire::motion {
 namespace {
 
 constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+
+// A segment whose projection on the sagittal plane is shorter than this fraction of its length (an arm
+// raised sideways) has no meaningful sagittal angle: such frames are bridged by interpolation.
+constexpr double kMinSagittalFraction = 0.3;
+
+double sagittalFraction(glm::dvec3 s, glm::dvec3 f) {
+  const double len = glm::length(s);
+  return len > 0.0 ? std::hypot(glm::dot(s, f), s.y) / len : 0.0;
+}
+
+// Makes one angle's series continuous: unwraps atan2's ±180° jumps between reliable frames and
+// interpolates linearly across unreliable ones (holding the nearest reliable value at the ends).
+void repairSeries(std::vector<double>& angle, const std::vector<bool>& reliable) {
+  std::vector<std::size_t> good;
+  for (std::size_t i = 0; i < angle.size(); ++i)
+    if (reliable[i]) good.push_back(i);
+  if (good.empty()) return;
+  for (std::size_t k = 1; k < good.size(); ++k) {
+    double& a = angle[good[k]];
+    a -= 360.0 * std::round((a - angle[good[k - 1]]) / 360.0);
+  }
+  for (std::size_t i = 0; i < good.front(); ++i) angle[i] = angle[good.front()];
+  for (std::size_t i = good.back() + 1; i < angle.size(); ++i) angle[i] = angle[good.back()];
+  for (std::size_t k = 1; k < good.size(); ++k)
+    for (std::size_t i = good[k - 1] + 1; i < good[k]; ++i) {
+      const double w = static_cast<double>(i - good[k - 1]) / static_cast<double>(good[k] - good[k - 1]);
+      angle[i] = (1.0 - w) * angle[good[k - 1]] + w * angle[good[k]];
+    }
+}
 
 // Angle of segment s in the sagittal plane (forward f, up u), from upward or downward vertical.
 double fromUp(glm::dvec3 s, glm::dvec3 f) { return std::atan2(glm::dot(s, f), s.y) * kDegrees; }
@@ -59,27 +89,39 @@ SagittalClip analyseClip(const BvhClip& clip, const CaptureSettings& settings) {
   for (const auto& p : positions)
     for (int j : {rAnkle, rToe, lAnkle, lToe}) out.groundHeight = std::min(out.groundHeight, p[j].y);
 
+  for (const auto& p : positions) out.legLength += glm::length(p[rKnee] - p[rHip]) + glm::length(p[rAnkle] - p[rKnee]);
+  out.legLength /= static_cast<double>(positions.size());
   const glm::dvec3 f = out.forward;
+  std::array<std::vector<bool>, kAngleCount> reliable;
   for (int i = 0; i < count; ++i) {
     const auto& p = positions[i];
     const glm::dvec3 shoulders = 0.5 * (p[rShoulder] + p[lShoulder]);
     SagittalFrame s;
     s.time = clip.frameTime * i;
-    s.angles[kHead] = fromUp(p[headTop] - p[head], f);
-    s.angles[kNeck] = fromUp(p[head] - shoulders, f);
-    s.angles[kTrunk] = fromUp(shoulders - p[root], f);
-    s.angles[kUpperArm] = fromDown(p[rElbow] - p[rShoulder], f);
-    s.angles[kForearm] = fromDown(p[rWrist] - p[rElbow], f);
-    s.angles[kThigh] = fromDown(p[rKnee] - p[rHip], f);
-    s.angles[kShank] = fromDown(p[rAnkle] - p[rKnee], f);
-    s.angles[kFoot] = fromForward(p[rToe] - p[rAnkle], f);
+    const std::array<glm::dvec3, kAngleCount> segments = {p[headTop] - p[head],     p[head] - shoulders,
+                                                          shoulders - p[root],       p[rElbow] - p[rShoulder],
+                                                          p[rWrist] - p[rElbow],     p[rKnee] - p[rHip],
+                                                          p[rAnkle] - p[rKnee],      p[rToe] - p[rAnkle]};
+    for (int a = 0; a < kAngleCount; ++a) {
+      const glm::dvec3 seg = segments[a];
+      s.angles[a] = a <= kTrunk ? fromUp(seg, f) : a == kFoot ? fromForward(seg, f) : fromDown(seg, f);
+      reliable[a].push_back(sagittalFraction(seg, f) >= kMinSagittalFraction);
+    }
     s.rootForward = glm::dot(p[root] - positions.front()[root], f);
     s.rootHeight = p[root].y - out.groundHeight;
     s.rightAnkleHeight = p[rAnkle].y - out.groundHeight;
     s.rightToeHeight = p[rToe].y - out.groundHeight;
     s.leftAnkleHeight = p[lAnkle].y - out.groundHeight;
     s.leftToeHeight = p[lToe].y - out.groundHeight;
+    s.rightAnkleForward = glm::dot(p[rAnkle] - positions.front()[root], f);
+    s.leftAnkleForward = glm::dot(p[lAnkle] - positions.front()[root], f);
     out.frames.push_back(s);
+  }
+  for (int a = 0; a < kAngleCount; ++a) {
+    std::vector<double> series;
+    for (const auto& fr : out.frames) series.push_back(fr.angles[a]);
+    repairSeries(series, reliable[a]);
+    for (std::size_t i = 0; i < series.size(); ++i) out.frames[i].angles[a] = series[i];
   }
   return out;
 }

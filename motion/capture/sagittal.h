@@ -36,6 +36,7 @@ struct SagittalFrame {
   double rootForward = 0.0;  // metres along the direction of travel from the first frame's root
   double rootHeight = 0.0;   // metres above the ground
   double rightAnkleHeight = 0.0, rightToeHeight = 0.0, leftAnkleHeight = 0.0, leftToeHeight = 0.0;
+  double rightAnkleForward = 0.0, leftAnkleForward = 0.0;  // metres along travel from the first frame's root
 };
 
 struct SagittalClip {
@@ -44,6 +45,7 @@ struct SagittalClip {
   glm::dvec3 forward{1.0, 0.0, 0.0};  // unit, horizontal, in the capture's axes
   double speedKmh = 0.0;              // mean horizontal root speed along `forward`
   double groundHeight = 0.0;          // capture height (metres) taken as the ground: the lowest foot joint
+  double legLength = 0.0;             // right hip to knee to ankle (metres), to scale heights between bodies
   std::vector<SagittalFrame> frames;
 };
 

@@ -79,7 +79,7 @@ RunClipFit fitRunClip(const SagittalClip& clip) {
   while (to > from && time[to - 1] > fit.windowEnd + 1e-9) --to;
   for (std::size_t f = from; f < to; ++f) fit.time.push_back(time[f] - fit.strikeTime);
   fit.angles = angleSignals(clip, from, to);
-  for (std::size_t f = from; f < to; ++f) fit.rootHeight.push_back(clip.frames[f].rootHeight);
+  for (std::size_t f = from; f < to; ++f) fit.rootHeight.push_back(clip.frames[f].rootHeight / clip.legLength);
 
   fit.sine = fitSharedFrequency(fit.time, fit.angles, omegaMin, omegaMax, 1);
   fit.rootFit = fitAtFrequency(fit.time, {fit.rootHeight}, 2.0 * fit.sine.omega, 1);
@@ -131,8 +131,10 @@ RunningModelParameters regressRunning(const std::vector<RunClipFit>& clips, Runn
   p.rootAmplitude = fitLine(v, rootAmp);
   p.rootPhase = fitLine(v, unwrapNear(rootPhase));
 
-  // Valid speeds: from half the slowest to 1.25× the fastest capture, cut where any amplitude or ω
-  // would reach zero (the linear laws stop meaning anything there).
+  // Valid speeds: from half the slowest to 1.25× the fastest capture, cut where ω or the swing of a
+  // limb (upper arm to foot) would reach zero: the linear laws stop meaning anything there. Head,
+  // neck and trunk barely oscillate (a few degrees, phase noisy between subjects); their amplitude
+  // may cross zero inside the captured range and is clamped at 0 when sampled instead.
   const auto [vmin, vmax] = std::minmax_element(v.begin(), v.end());
   double lo = 0.5 * *vmin, hi = 1.25 * *vmax;
   auto positiveFrom = [&](const Linear& x) {
@@ -142,7 +144,7 @@ RunningModelParameters regressRunning(const std::vector<RunClipFit>& clips, Runn
   positiveFrom(p.omega);
   positiveFrom(p.rootAmplitude);
   if (form == RunningForm::kSine)
-    for (const auto& a : p.amplitude) positiveFrom(a);
+    for (int i = kUpperArm; i < kAngleCount; ++i) positiveFrom(p.amplitude[i]);
   p.minSpeedKmh = lo;
   p.maxSpeedKmh = hi;
   return p;

@@ -24,7 +24,7 @@ struct RunClipFit {
   int strides = 0;
   std::vector<double> time;          // window samples, seconds from the strike
   std::vector<std::vector<double>> angles;  // [angle][sample], degrees
-  std::vector<double> rootHeight;    // [sample], metres
+  std::vector<double> rootHeight;    // [sample], in leg lengths (hip to ankle) so that it fits any body
   SharedFrequencyFit sine;           // K = 1
   SharedFrequencyFit rootFit;        // one sine at 2ω
 };

@@ -1,5 +1,6 @@
 #include "motion/models/running_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,7 +21,8 @@ Angles RunningModel::angles(double v, double phase) const {
   Angles out{};
   for (int i = 0; i < kAngleCount; ++i) {
     if (p_.form == RunningForm::kSine) {
-      out[i] = p_.amplitude[i](v) * std::sin(phase - p_.phase[i](v)) + p_.offset[i](v);
+      // A fitted amplitude extrapolated below zero means "no oscillation", not a phase flip.
+      out[i] = std::max(0.0, p_.amplitude[i](v)) * std::sin(phase - p_.phase[i](v)) + p_.offset[i](v);
     } else {
       double x = p_.offset[i](v);
       for (int k = 0; k < p_.harmonics; ++k) {

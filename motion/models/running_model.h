@@ -32,7 +32,8 @@ struct RunningModelParameters {
   std::array<Linear, kAngleCount> amplitude{}, phase{}, offset{};
   // Fourier form: per angle offset c (deg) and harmonic coefficients a_k, b_k (deg), k = 1…K.
   std::array<std::vector<Linear>, kAngleCount> sinTerms{}, cosTerms{};
-  // Root height above the ground (m): offset + amplitude·sin(2·phase − rootPhase): it bounces twice per stride.
+  // Root height above the ground in leg lengths (hip to ankle):
+  // offset + amplitude·sin(2·phase − rootPhase): it bounces twice per stride.
   Linear rootOffset, rootAmplitude, rootPhase;
   double minSpeedKmh = 0.0, maxSpeedKmh = 0.0;  // where the model is valid (see docs/motion.md)
 };
@@ -47,7 +48,7 @@ class RunningModel {
 
   // Right-side angles (degrees) at stride phase `phase` (radians; 0 = right foot strike).
   Angles angles(double speedKmh, double phase) const;
-  double rootHeight(double speedKmh, double phase) const;
+  double rootHeight(double speedKmh, double phase) const;  // leg lengths
 
   // Speed range within which every amplitude is positive and ω > 0, intersected with the range
   // stored when fitting.

@@ -1,0 +1,54 @@
+#include "motion/fit/clip_manifest.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "base/user_error.h"
+#include "motion/models/model_files.h"
+
+namespace hashire::motion {
+
+ClipManifest loadManifest(const std::string& folder) {
+  const std::string path = (std::filesystem::path(folder) / "clips.json").string();
+  if (!std::filesystem::is_directory(folder)) throw UserError(SourceLocation{folder, 0, 0, {}}, "not a folder");
+  if (!std::filesystem::exists(path))
+    throw UserError(SourceLocation{path, 0, 0, {}}, "missing: the folder needs a clips.json listing its runs and jumps");
+  const auto fail = [&](const std::string& field, const std::string& m) { throw UserError(SourceLocation{path, 0, 0, field}, m); };
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(readTextFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    fail("", std::string("invalid JSON: ") + e.what());
+  }
+  ClipManifest m;
+  m.folder = folder;
+  if (!j.is_object()) fail("", "expected an object");
+  for (const auto& [key, value] : j.items())
+    if (key != "metres_per_unit" && key != "skip_frames" && key != "clips")
+      fail(key, "unknown field (expected one of: metres_per_unit, skip_frames, clips)");
+  if (!j.contains("metres_per_unit") || !j["metres_per_unit"].is_number() || !(j["metres_per_unit"].get<double>() > 0))
+    fail("metres_per_unit", "expected a number > 0");
+  m.metresPerUnit = j["metres_per_unit"].get<double>();
+  if (j.contains("skip_frames")) {
+    if (!j["skip_frames"].is_number_integer() || j["skip_frames"].get<int>() < 0) fail("skip_frames", "expected an integer >= 0");
+    m.skipFrames = j["skip_frames"].get<int>();
+  }
+  if (!j.contains("clips") || !j["clips"].is_array() || j["clips"].empty()) fail("clips", "expected a non-empty array");
+  for (std::size_t i = 0; i < j["clips"].size(); ++i) {
+    const auto& c = j["clips"][i];
+    const std::string at = fmt::format("clips[{}]", i);
+    if (!c.is_object() || !c.contains("file") || !c["file"].is_string()) fail(at + ".file", "expected a file name");
+    if (!c.contains("kind") || !c["kind"].is_string()) fail(at + ".kind", "expected \"run\" or \"jump\"");
+    for (const auto& [key, value] : c.items())
+      if (key != "file" && key != "kind") fail(at + "." + key, "unknown field (expected one of: file, kind)");
+    const std::string kind = c["kind"].get<std::string>();
+    if (kind != "run" && kind != "jump") fail(at + ".kind", fmt::format("expected \"run\" or \"jump\", found \"{}\"", kind));
+    m.clips.push_back({c["file"].get<std::string>(), kind == "run" ? ClipKind::kRun : ClipKind::kJump});
+  }
+  return m;
+}
+
+}  // namespace hashire::motion

@@ -1,0 +1,56 @@
+#include "motion/models/jumping_model.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace hashire::motion {
+
+JumpingModel::JumpingModel(JumpingModelParameters p) : p_(std::move(p)) {
+  const std::size_t n = p_.tau.size();
+  if (n < 2) throw std::invalid_argument("jumping model: needs at least two time samples");
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(p_.tau[i] > p_.tau[i - 1])) throw std::invalid_argument("jumping model: tau must increase");
+  for (const auto& a : p_.angles)
+    if (a.size() != n) throw std::invalid_argument("jumping model: every angle needs one law per sample");
+  if (p_.rootForward.size() != n || p_.rootHeight.size() != n) throw std::invalid_argument("jumping model: root laws");
+  if (!(p_.minDistance < p_.maxDistance)) throw std::invalid_argument("jumping model: empty valid distance range");
+  for (int k = 0; k < kJumpPhaseCount; ++k)
+    for (double d : {p_.minDistance, p_.maxDistance})
+      if (!(phaseSeconds(k, d) > 0.0)) throw std::invalid_argument("jumping model: a phase lasts no time within the valid range");
+}
+
+double JumpingModel::durationSeconds(double d) const {
+  double total = 0.0;
+  for (int k = 0; k < kJumpPhaseCount; ++k) total += phaseSeconds(k, d);
+  return total;
+}
+
+double JumpingModel::tauAt(double d, double s) const {
+  if (s <= 0.0) return 0.0;
+  for (int k = 0; k < kJumpPhaseCount; ++k) {
+    const double length = phaseSeconds(k, d);
+    if (s < length) return k + s / length;
+    s -= length;
+  }
+  return kJumpPhaseCount;
+}
+
+JumpPose JumpingModel::pose(double d, double seconds) const { return poseAtTau(d, tauAt(d, seconds)); }
+
+JumpPose JumpingModel::poseAtTau(double d, double tau) const { return evaluateAtTau(p_, d, tau); }
+
+JumpPose evaluateAtTau(const JumpingModelParameters& p_, double d, double tau) {
+  const auto& t = p_.tau;
+  tau = std::clamp(tau, t.front(), t.back());
+  const std::size_t hi = std::min<std::size_t>(t.size() - 1, static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), tau) - t.begin()));
+  const std::size_t lo = hi - 1;
+  const double w = (tau - t[lo]) / (t[hi] - t[lo]);
+  auto at = [&](const std::vector<Linear>& laws) { return (1.0 - w) * laws[lo](d) + w * laws[hi](d); };
+  JumpPose pose;
+  for (int i = 0; i < kAngleCount; ++i) pose.angles[i] = at(p_.angles[i]);
+  pose.rootForward = at(p_.rootForward);
+  pose.rootHeight = at(p_.rootHeight);
+  return pose;
+}
+
+}  // namespace hashire::motion

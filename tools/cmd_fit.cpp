@@ -1,0 +1,166 @@
+// hashire fit MOCAP_DIR -o OUT_DIR [--report DIR]: fits the running and jumping models to the clips
+// listed in MOCAP_DIR/clips.json, writes the model files and a report (plots and an RMSE table).
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "base/user_error.h"
+#include "motion/fit/fit_models.h"
+#include "tools/report/line_plot.h"
+#include "tools/subcommands.h"
+#include "tools/text_output.h"
+
+namespace hashire::tools {
+
+namespace {
+
+using namespace hashire::motion;
+
+struct Args {
+  std::string mocap;
+  std::string out;
+  std::string report;  // default: OUT/report
+  bool quiet = false;
+};
+
+constexpr std::array<std::array<float, 3>, 6> kClipColours = {{{0.12f, 0.35f, 0.75f},
+                                                               {0.80f, 0.25f, 0.10f},
+                                                               {0.10f, 0.55f, 0.20f},
+                                                               {0.55f, 0.20f, 0.65f},
+                                                               {0.85f, 0.55f, 0.05f},
+                                                               {0.20f, 0.60f, 0.65f}}};
+
+std::string clipName(const std::string& file) { return std::filesystem::path(file).stem().string(); }
+
+// Measured samples (dots) and the model at the clip's speed (line), per angle, against stride phase.
+void plotRunning(const std::string& path, const std::string& title, const RunningModel& model,
+                 const std::vector<RunClipFit>& runs, const ModelProvenance& prov) {
+  std::vector<PlotPanel> panels(kAngleCount);
+  for (int i = 0; i < kAngleCount; ++i) {
+    panels[i].title = fmt::format("theta{} {}", i + 1, kAngleNames[i]);
+    panels[i].xLabel = "stride phase from right foot strike (%)";
+    panels[i].yLabel = "deg";
+  }
+  for (std::size_t c = 0; c < runs.size(); ++c) {
+    const auto& run = runs[c];
+    const auto colour = kClipColours[c % kClipColours.size()];
+    const std::string label = fmt::format("{} {:.1f} km/h", clipName(prov.clips[c].file), run.speedKmh);
+    for (int i = 0; i < kAngleCount; ++i) {
+      PlotSeries measured{{}, {}, colour, false, true, label}, fitted{{}, {}, colour, false, false, ""};
+      for (std::size_t s = 0; s < run.time.size(); ++s) {
+        // Periodic: a window that starts before its strike wraps into the plotted strides.
+        const double percent = 100.0 * run.sine.omega * run.time[s] / (2.0 * M_PI);
+        const double span = 100.0 * run.strides;
+        measured.x.push_back(percent - span * std::floor(percent / span));
+        measured.y.push_back(run.angles[i][s]);
+      }
+      for (int k = 0; k <= 100; ++k) {
+        const double phase = 2.0 * M_PI * k / 100.0 * run.strides;
+        fitted.x.push_back(100.0 * phase / (2.0 * M_PI));
+        fitted.y.push_back(model.angles(run.speedKmh, phase)[i]);
+      }
+      panels[i].series.push_back(measured);
+      panels[i].series.push_back(fitted);
+    }
+  }
+  writeLinePlots(path, title, panels, 4);
+}
+
+void plotJumping(const std::string& path, const JumpingModel& model, const std::vector<JumpClipFit>& jumps,
+                 const ModelProvenance& prov) {
+  std::vector<PlotPanel> panels(kAngleCount);
+  for (int i = 0; i < kAngleCount; ++i) {
+    panels[i].title = fmt::format("theta{} {}", i + 1, kAngleNames[i]);
+    panels[i].xLabel = "jump time tau (0 crouch start, 1 lowest, 2 take-off, 3 landing)";
+    panels[i].yLabel = "deg";
+  }
+  const auto& tau = model.parameters().tau;
+  for (std::size_t c = 0; c < jumps.size(); ++c) {
+    const auto colour = kClipColours[c % kClipColours.size()];
+    const double d = jumps[c].events.distance;
+    const std::string label = fmt::format("{} {:.2f} m", clipName(prov.clips[c].file), d);
+    for (int i = 0; i < kAngleCount; ++i) {
+      PlotSeries measured{tau, jumps[c].angles[i], colour, false, true, label}, fitted{{}, {}, colour, false, false, ""};
+      for (double t : tau) fitted.x.push_back(t), fitted.y.push_back(model.poseAtTau(d, t).angles[i]);
+      panels[i].series.push_back(measured);
+      panels[i].series.push_back(fitted);
+    }
+  }
+  writeLinePlots(path, "Jumping model (eq. 3-6): measured (dots) vs model at each clip's distance (lines)", panels, 4);
+}
+
+std::string rmseTable(const char* title, const char* measureName, const ModelProvenance& prov) {
+  std::string s = fmt::format("## {}\n\n| clip | {} |", title, measureName);
+  for (auto n : kAngleNames) s += fmt::format(" {} |", n);
+  s += " mean |\n|---|---:|";
+  for (int i = 0; i <= kAngleCount; ++i) s += "---:|";
+  s += "\n";
+  auto row = [&](const std::string& name, double measure, const Angles& a) {
+    double mean = 0.0;
+    s += fmt::format("| {} | {:.2f} |", name, measure);
+    for (double x : a) s += fmt::format(" {:.1f} |", x), mean += x / static_cast<double>(kAngleCount);
+    s += fmt::format(" {:.1f} |\n", mean);
+  };
+  for (const auto& c : prov.clips) row(c.file, c.measure, c.rmseDeg);
+  for (const auto& c : prov.clips) row(c.file + " (leave-one-out)", c.measure, c.leaveOneOutRmseDeg);
+  return s + "\n";
+}
+
+int run(const Args& args) {
+  namespace fs = std::filesystem;
+  const ClipManifest manifest = loadManifest(args.mocap);
+  if (!fs::is_directory(args.out)) throw UserError(SourceLocation{args.out, 0, 0, {}}, "output folder does not exist");
+  const std::string reportDir = args.report.empty() ? (fs::path(args.out) / "report").string() : args.report;
+  fs::create_directories(reportDir);
+
+  const FitResults r = fitModels(manifest);
+  auto provenance = [&](ModelProvenance p) {
+    p.source = fmt::format("hashire fit {} (clips.json)", fs::path(args.mocap).filename().string());
+    return p;
+  };
+  const auto out = [&](const char* name) { return (fs::path(args.out) / name).string(); };
+  writeTextAtomically(out("running_sine.json"), runningModelToJson(r.sine, provenance(r.sineProvenance)));
+  writeTextAtomically(out("running_fourier.json"), runningModelToJson(r.fourier, provenance(r.fourierProvenance)));
+  writeTextAtomically(out("jumping.json"), jumpingModelToJson(r.jumping, provenance(r.jumpingProvenance)));
+
+  const auto rep = [&](const char* name) { return (fs::path(reportDir) / name).string(); };
+  plotRunning(rep("running_sine.png"), "Running, paper's sine model (eq. 1-2): measured (dots) vs model at each clip's speed (lines)",
+              RunningModel(r.sine), r.runs, r.sineProvenance);
+  plotRunning(rep("running_fourier.png"),
+              fmt::format("Running, Fourier model with {} harmonics: measured (dots) vs model (lines)", r.fourier.harmonics),
+              RunningModel(r.fourier), r.runs, r.fourierProvenance);
+  plotJumping(rep("jumping.png"), JumpingModel(r.jumping), r.jumps, r.jumpingProvenance);
+
+  std::string table = "# Fit report\n\nRMSE in degrees of each model against each clip (in sample), and of the model fitted "
+                      "without that clip (leave-one-out). Written by `hashire fit`.\n\n";
+  table += rmseTable("Running, sine (the paper's model)", "km/h", r.sineProvenance);
+  table += rmseTable(fmt::format("Running, Fourier, K = {}", r.fourier.harmonics).c_str(), "km/h", r.fourierProvenance);
+  table += "Mean leave-one-out RMSE by harmonics: " + fmt::format("K = 1 (sine): {:.2f}°", r.sineLeaveOneOut);
+  for (const auto& [k, loo] : r.fourierLeaveOneOut) table += fmt::format("; K = {}: {:.2f}°", k, loo);
+  table += "\n\n" + rmseTable("Jumping", "m", r.jumpingProvenance);
+  writeTextAtomically(rep("rmse.md"), table);
+
+  if (!args.quiet) {
+    fmt::print("running (sine): valid {:.1f}–{:.1f} km/h, mean LOO RMSE {:.2f}°\n", r.sine.minSpeedKmh, r.sine.maxSpeedKmh, r.sineLeaveOneOut);
+    fmt::print("running (Fourier, K = {}): valid {:.1f}–{:.1f} km/h\n", r.fourier.harmonics, r.fourier.minSpeedKmh, r.fourier.maxSpeedKmh);
+    fmt::print("jumping: valid {:.2f}–{:.2f} m\n", r.jumping.minDistance, r.jumping.maxDistance);
+    fmt::print("wrote {}/running_sine.json, running_fourier.json, jumping.json; report in {}\n", args.out, reportDir);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Runner addFit(CLI::App& app) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("fit", "fit the running and jumping models to motion capture (docs/motion.md)");
+  cmd->add_option("mocap", args->mocap, "folder with BVH clips and clips.json")->required();
+  cmd->add_option("-o,--output", args->out, "folder for the model files (e.g. motion/models)")->required();
+  cmd->add_option("--report", args->report, "folder for the report (default: OUTPUT/report)");
+  cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
+  return [cmd, args] { return cmd->parsed() ? run(*args) : -1; };
+}
+
+}  // namespace hashire::tools

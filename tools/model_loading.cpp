@@ -1,0 +1,33 @@
+#include "tools/model_loading.h"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "base/user_error.h"
+#include "motion/models/model_files.h"
+
+namespace hashire::tools {
+
+namespace {
+template <typename Model, typename Read>
+Model build(const std::string& path, Read read) {
+  try {
+    return Model(read(motion::readTextFile(path), path));
+  } catch (const std::invalid_argument& e) {
+    throw UserError(SourceLocation{path, 0, 0, {}}, e.what());
+  }
+}
+}  // namespace
+
+motion::RunningModel loadRunningModel(const std::string& dir, const std::string& form) {
+  if (form != "sine" && form != "fourier")
+    throw UserError(SourceLocation{{}, 0, 0, "--form"}, "expected sine (the paper's model) or fourier, got '" + form + "'");
+  return build<motion::RunningModel>((std::filesystem::path(dir) / ("running_" + form + ".json")).string(),
+                                     motion::runningModelFromJson);
+}
+
+motion::JumpingModel loadJumpingModel(const std::string& dir) {
+  return build<motion::JumpingModel>((std::filesystem::path(dir) / "jumping.json").string(), motion::jumpingModelFromJson);
+}
+
+}  // namespace hashire::tools

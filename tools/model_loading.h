@@ -1,0 +1,18 @@
+#pragma once
+// Where the fitted models live and how tools load them.
+
+#include <string>
+
+#include "motion/models/jumping_model.h"
+#include "motion/models/running_model.h"
+
+namespace hashire::tools {
+
+// The committed models of this checkout (motion/models/).
+inline const char* kDefaultModelDir = HASHIRE_SOURCE_DIR "/motion/models";
+
+// form: "sine" (the paper's model) or "fourier".
+motion::RunningModel loadRunningModel(const std::string& dir, const std::string& form);
+motion::JumpingModel loadJumpingModel(const std::string& dir);
+
+}  // namespace hashire::tools
