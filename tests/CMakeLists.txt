@@ -27,7 +27,16 @@ add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DI
 
 add_subdirectory(cli)
 
-add_executable(motion_tests motion/bvh_test.cpp)
-target_link_libraries(motion_tests PRIVATE hashire_motion GTest::gtest_main hashire_warnings)
+add_executable(motion_tests
+  motion/bvh_test.cpp
+  motion/body_test.cpp
+  motion/fit_round_trip_test.cpp
+  motion/model_files_test.cpp)
+target_link_libraries(motion_tests PRIVATE hashire_motion hashire_motion_fit GTest::gtest_main hashire_warnings)
 target_compile_definitions(motion_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(motion_tests)
+
+# The committed models are exactly what `hashire fit` makes of the vendored clips.
+add_test(NAME committed_models_are_reproducible
+         COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/refit -P ${CMAKE_CURRENT_SOURCE_DIR}/refit_models.cmake)

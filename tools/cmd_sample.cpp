@@ -17,7 +17,8 @@ namespace {
 using namespace hashire::motion;
 
 struct Args {
-  double run = NAN, jump = NAN;
+  double run = 0.0, jump = 0.0;
+  bool running = false, jumping = false;  // which of --run / --jump was given
   double seconds = NAN;  // default: two strides, or the whole jump
   double fps = 24.0;
   bool csv = false;
@@ -35,23 +36,24 @@ double clampWithWarning(double value, double lo, double hi, const char* what, co
 }
 
 int run(const Args& a) {
-  if (std::isnan(a.run) == std::isnan(a.jump)) throw UserError("give exactly one of --run KMH or --jump METRES");
+  if (a.running == a.jumping) throw UserError("give exactly one of --run KMH or --jump METRES");
   if (!(a.fps > 0 && a.fps <= 1000)) throw UserError(SourceLocation{{}, 0, 0, "--fps"}, fmt::format("must be in (0, 1000] (got {})", a.fps));
   if (!std::isnan(a.seconds) && !(a.seconds > 0 && a.seconds <= 3600))
     throw UserError(SourceLocation{{}, 0, 0, "--seconds"}, fmt::format("must be in (0, 3600] (got {})", a.seconds));
-  if (!std::isfinite(std::isnan(a.run) ? a.jump : a.run))
-    throw UserError(SourceLocation{{}, 0, 0, std::isnan(a.run) ? "--jump" : "--run"}, "must be a finite number");
+  if (!std::isfinite(a.running ? a.run : a.jump))
+    throw UserError(SourceLocation{{}, 0, 0, a.running ? "--run" : "--jump"}, "must be a finite number");
   const BodyDimensions body = BodyDimensions::fromHeight(a.bodyHeight);
 
   std::vector<std::pair<double, BodyPose>> rows;
-  if (!std::isnan(a.run)) {
+  if (a.running) {
     const RunningModel model = loadRunningModel(a.models, a.form);
     const double v = clampWithWarning(a.run, model.minSpeed(), model.maxSpeed(), "speed", "km/h");
     const double seconds = std::isnan(a.seconds) ? 2.0 * model.strideSeconds(v) : a.seconds;
+    const RunningStride stride(model, body, v);
     for (int f = 0; f <= static_cast<int>(std::floor(seconds * a.fps + 1e-9)); ++f) {
       const double t = f / a.fps;
-      BodyPose pose = runningPose(model, body, v, model.omega(v) * t);
-      pose.root.x = v / 3.6 * t;
+      BodyPose pose = stride.pose(model.omega(v) * t);
+      pose.root.x += v / 3.6 * t;
       rows.push_back({t, pose});
     }
   } else {
@@ -100,7 +102,12 @@ Runner addSample(CLI::App& app) {
   cmd->add_option("--models", args->models, "folder of fitted model files")->capture_default_str();
   cmd->add_option("--form", args->form, "running model: sine (the paper's) or fourier")->capture_default_str();
   cmd->add_option("--body-height", args->bodyHeight, "body height in metres")->capture_default_str();
-  return [cmd, args] { return cmd->parsed() ? run(*args) : -1; };
+  return [cmd, args] {
+    if (!cmd->parsed()) return -1;
+    args->running = cmd->count("--run") > 0;
+    args->jumping = cmd->count("--jump") > 0;
+    return run(*args);
+  };
 }
 
 }  // namespace hashire::tools

@@ -54,11 +54,12 @@ double fromForward(glm::dvec3 s, glm::dvec3 f) { return std::atan2(s.y, glm::dot
 SagittalClip analyseClip(const BvhClip& clip, const CaptureSettings& settings) {
   const auto fail = [&](const std::string& message) { throw UserError(SourceLocation{clip.source, 0, 0, {}}, message); };
   const MarkerJoints& m = settings.joints;
-  const int root = clip.require(m.root), head = clip.require(m.head);
+  (void)clip.require(m.root);
+  const int head = clip.require(m.head);
   const int headTop = clip.find(m.head + "_End");
   const int rShoulder = clip.require(m.rightShoulder), lShoulder = clip.require(m.leftShoulder);
   const int rElbow = clip.require(m.rightElbow), rWrist = clip.require(m.rightWrist);
-  const int rHip = clip.require(m.rightHip), rKnee = clip.require(m.rightKnee);
+  const int rHip = clip.require(m.rightHip), lHip = clip.require(m.leftHip), rKnee = clip.require(m.rightKnee);
   const int rAnkle = clip.require(m.rightAnkle), rToe = clip.require(m.rightToe);
   const int lAnkle = clip.require(m.leftAnkle), lToe = clip.require(m.leftToe);
   if (headTop < 0) fail(fmt::format("joint '{}' has no End Site (the top of the head)", m.head));
@@ -68,11 +69,14 @@ SagittalClip analyseClip(const BvhClip& clip, const CaptureSettings& settings) {
 
   std::vector<std::vector<glm::dvec3>> positions;
   positions.reserve(static_cast<std::size_t>(count));
+  const int waist = static_cast<int>(clip.joints.size());  // appended: the hip-joint midpoint
   for (int f = 0; f < count; ++f) {
     auto p = jointPositions(clip, first + f);
     for (auto& x : p) x *= settings.metresPerUnit;
+    p.push_back(0.5 * (p[rHip] + p[lHip]));
     positions.push_back(std::move(p));
   }
+  const int root = waist;
 
   SagittalClip out;
   out.source = clip.source;

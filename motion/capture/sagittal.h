@@ -16,11 +16,13 @@ namespace hashire::motion {
 
 // Which joints of the capture stand for the paper's nine markers (defaults: the CMU skeleton).
 struct MarkerJoints {
-  std::string root = "Hips";                  // waist
+  std::string root = "Hips";                  // the capture's root (checked to exist)
   std::string head = "Head";                  // head joint; its End Site is the top of the head
   std::string rightShoulder = "RightArm", leftShoulder = "LeftArm";
   std::string rightElbow = "RightForeArm", rightWrist = "RightHand";
-  std::string rightHip = "RightUpLeg", rightKnee = "RightLeg", rightAnkle = "RightFoot", rightToe = "RightToeBase";
+  // The waist marker is the midpoint of the hip joints (CMU's Hips joint sits ~10 cm above them).
+  std::string rightHip = "RightUpLeg", leftHip = "LeftUpLeg";
+  std::string rightKnee = "RightLeg", rightAnkle = "RightFoot", rightToe = "RightToeBase";
   std::string leftAnkle = "LeftFoot", leftToe = "LeftToeBase";
 };
 
@@ -33,8 +35,8 @@ struct CaptureSettings {
 struct SagittalFrame {
   double time = 0.0;  // seconds from the first analysed frame
   Angles angles{};    // degrees, right side
-  double rootForward = 0.0;  // metres along the direction of travel from the first frame's root
-  double rootHeight = 0.0;   // metres above the ground
+  double rootForward = 0.0;  // waist (hip-joint midpoint), metres along travel from its first position
+  double rootHeight = 0.0;   // waist, metres above the ground
   double rightAnkleHeight = 0.0, rightToeHeight = 0.0, leftAnkleHeight = 0.0, leftToeHeight = 0.0;
   double rightAnkleForward = 0.0, leftAnkleForward = 0.0;  // metres along travel from the first frame's root
 };

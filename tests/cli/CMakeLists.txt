@@ -60,3 +60,28 @@ cli_success(render_geometry_exr_png "${ok_dir}/pose.exr;${ok_dir}/pose.png"
             render-geometry ${pose} -o ${ok_dir}/pose.exr -o ${ok_dir}/pose.png ${small})
 cli_success(render_geometry_jpg_tif "${ok_dir}/pose.jpg;${ok_dir}/pose.tif"
             render-geometry ${pose} -o ${ok_dir}/pose.jpg -o ${ok_dir}/pose.tif ${small} --float)
+
+# fit and sample
+set(scratch ${CMAKE_CURRENT_BINARY_DIR})
+cli_error(fit_no_manifest "hashire: error: bad/mocap_no_manifest/clips.json: missing: the folder needs a clips.json listing its runs and jumps"
+          fit bad/mocap_no_manifest -o ${scratch})
+cli_error(fit_bad_kind "hashire: error: bad/mocap_bad_kind/clips.json: clips[0].kind: expected \"run\" or \"jump\", found \"sprint\""
+          fit bad/mocap_bad_kind -o ${scratch})
+cli_error(fit_malformed_bvh "hashire: error: bad/mocap_bad_bvh/run.bvh:5:63: unknown channel 'Wrotation' (expected X/Y/Z position or rotation)"
+          fit bad/mocap_bad_bvh -o ${scratch})
+cli_error(fit_missing_folder "hashire: error: nowhere: not a folder" fit nowhere -o ${scratch})
+cli_error(sample_both "hashire: error: --run excludes --jump" sample --run 13 --jump 1)
+cli_error(sample_neither "hashire: error: give exactly one of --run KMH or --jump METRES" sample)
+cli_error(sample_zero_fps "hashire: error: --fps: must be in (0, 1000] (got 0)" sample --run 13 --fps 0)
+cli_error(sample_nan_speed "hashire: error: --run: must be a finite number" sample --run nan)
+cli_error(sample_unknown_form "hashire: error: --form: expected sine (the paper's model) or fourier, got 'cubic'" sample --run 13 --form cubic)
+cli_error(sample_missing_models "hashire: error: nowhere/running_sine.json: cannot open file" sample --run 13 --models nowhere)
+cli_error(sample_body_height "hashire: error: body_height: must be between 0.5 and 2.5 m (got 3)" sample --jump 1 --body-height 3)
+
+# sample's CSV: a header, the requested frames, and clamping with a warning.
+add_test(NAME cli.ok.sample_csv COMMAND $<TARGET_FILE:hashire> sample --run 13 --seconds 1 --fps 10 --csv)
+set_tests_properties(cli.ok.sample_csv PROPERTIES PASS_REGULAR_EXPRESSION
+  "^t,head,neck,trunk,upper_arm,forearm,thigh,shank,foot,root_x,root_y\n0\\.0000,.*\n0\\.9000,[^\n]*\n1\\.0000,[^\n]*\n$")
+add_test(NAME cli.ok.sample_clamps_with_warning COMMAND $<TARGET_FILE:hashire> sample --run 40 --seconds 0.1)
+set_tests_properties(cli.ok.sample_clamps_with_warning PROPERTIES PASS_REGULAR_EXPRESSION
+  "hashire: warning: speed 40 km/h is outside the model's valid range \\[[0-9.]+, [0-9.]+\\]; using [0-9.]+")
