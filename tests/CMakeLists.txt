@@ -30,6 +30,7 @@ add_subdirectory(cli)
 add_executable(motion_tests
   motion/bvh_test.cpp
   motion/body_test.cpp
+  motion/capture_test.cpp
   motion/fit_round_trip_test.cpp
   motion/model_files_test.cpp)
 target_link_libraries(motion_tests PRIVATE hashire_motion hashire_motion_fit GTest::gtest_main hashire_warnings)

@@ -60,15 +60,16 @@ SharedFrequencyFit fitSharedFrequency(const std::vector<double>& t, const std::v
     const double w = omegaMin + step * i;
     if (const double r = rss(w); r < bestRss) best = w, bestRss = r;
   }
-  // Golden-section search in the bracketing grid cells.
+  // Golden-section search in the bracketing grid cells, with overtones.
+  auto refined = [&](double w) { return fitAtFrequency(t, signals, w, kRefineHarmonics).rss; };
   double lo = std::max(omegaMin, best - step), hi = std::min(omegaMax, best + step);
   const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = rss(x1), f2 = rss(x2);
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = refined(x1), f2 = refined(x2);
   for (int i = 0; i < 60; ++i) {
     if (f1 < f2) {
-      hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = rss(x1);
+      hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = refined(x1);
     } else {
-      lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = rss(x2);
+      lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = refined(x2);
     }
   }
   return fitAtFrequency(t, signals, 0.5 * (lo + hi), harmonics);

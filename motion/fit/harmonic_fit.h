@@ -1,9 +1,10 @@
 #pragma once
 // Least-squares fit of several signals sampled at the same times by Fourier series that share one
 // fundamental angular frequency ω: s_i(t) ≈ c_i + Σ_k a_ik·sin(kωt) + b_ik·cos(kωt), k = 1…K.
-// For a fixed ω the fit is linear (Eigen's QR); ω itself is found by a grid search over a given band
-// followed by golden-section refinement, always with K = 1 so that ω is the fundamental (with more
-// harmonics, ω/2 would fit as well).
+// For a fixed ω the fit is linear (Eigen's QR). ω itself is found by a grid search over a given band
+// with K = 1, so that it is the fundamental (with more harmonics ω/2 would fit as well), then refined
+// by golden-section search inside the best grid cell with kRefineHarmonics harmonics, so that the
+// signals' overtones (a shank is far from a sine) do not pull ω off the true stride frequency.
 
 #include <vector>
 
@@ -18,6 +19,8 @@ struct FourierSeries {
   double amplitude() const;
   double phase() const;
 };
+
+constexpr int kRefineHarmonics = 3;
 
 struct SharedFrequencyFit {
   double omega = 0.0;  // rad/s

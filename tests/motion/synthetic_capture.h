@@ -17,6 +17,7 @@ struct SyntheticRun {
   std::function<motion::Angles(double t)> right, left;  // degrees
   double speedMs = 3.0;
   std::function<double(double t)> waistHeight = [](double) { return 0.9; };
+  std::function<double(double t)> forward;  // root x (m); default speedMs·t
   double seconds = 2.5, fps = 120.0;
 };
 
@@ -57,7 +58,7 @@ inline std::string synthesiseBvh(const SyntheticRun& run) {
   for (int f = 0; f < frames; ++f) {
     const double t = f / run.fps;
     const Angles r = run.right(t), l = run.left(t);
-    h += fmt::format("{:.9f} {:.9f} 0 0 0 0", run.speedMs * t, run.waistHeight(t));
+    h += fmt::format("{:.9f} {:.9f} 0 0 0 0", run.forward ? run.forward(t) : run.speedMs * t, run.waistHeight(t));
     for (const Angles* a : {&r, &l}) {
       const Angles& x = *a;
       h += fmt::format(" {:.9f} 0 0 {:.9f} 0 0 {:.9f} 0 0 0 0 0", x[kThigh], x[kShank] - x[kThigh], x[kFoot] - x[kShank]);
