@@ -1,10 +1,12 @@
 #include "motion/fit/fit_models.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
 
 #include "base/user_error.h"
+#include "motion/body/model_poses.h"
 
 namespace hashire::motion {
 
@@ -51,6 +53,28 @@ double reportRunning(const std::vector<RunClipFit>& runs, const std::vector<std:
 
 }  // namespace
 
+void limitToPlantedFeet(RunningModelParameters& p) {
+  const RunningModel model(p);
+  const BodyDimensions body = BodyDimensions::fromHeight(1.70);
+  auto planted = [&](double v) {
+    const StanceSliding s = stanceSliding(model, body, v);
+    return s.stances <= 4 && s.maxMetres < kMaxStanceSlidingMetres;  // two strides: two stances a foot
+  };
+  constexpr double kStep = 0.25;
+  double bestLo = 0.0, bestHi = -1.0, runLo = 0.0;
+  bool inRun = false;
+  for (double v = p.minSpeedKmh; v <= p.maxSpeedKmh + 1e-9; v += kStep) {
+    if (planted(v)) {
+      if (!inRun) runLo = v, inRun = true;
+      if (v - runLo > bestHi - bestLo) bestLo = runLo, bestHi = v;
+    } else {
+      inRun = false;
+    }
+  }
+  if (bestHi < bestLo) throw UserError("the running model's stance foot slides at every speed: no valid range");
+  p.minSpeedKmh = bestLo, p.maxSpeedKmh = bestHi;
+}
+
 FitResults fitModels(const ClipManifest& manifest) {
   FitResults out;
   CaptureSettings settings;
@@ -74,6 +98,7 @@ FitResults fitModels(const ClipManifest& manifest) {
   if (out.jumps.size() < 2) throw UserError(SourceLocation{manifest.folder, 0, 0, {}}, "need at least two jumping clips");
 
   out.sine = regressRunning(out.runs, RunningForm::kSine, 1);
+  limitToPlantedFeet(out.sine);
   out.sineLeaveOneOut = reportRunning(out.runs, runFiles, RunningForm::kSine, 1, out.sine, out.sineProvenance);
   double best = 1e30;
   for (int k : kFourierCandidates) {
@@ -83,6 +108,7 @@ FitResults fitModels(const ClipManifest& manifest) {
     out.fourierLeaveOneOut.push_back({k, loo});
     if (loo < best) best = loo, out.fourier = p, out.fourierProvenance = prov;
   }
+  limitToPlantedFeet(out.fourier);
 
   out.jumping = fitJumping(out.jumps, jumpSources);
   const JumpingModel validated(out.jumping);  // refuses an inconsistent fit before anything is written

@@ -17,6 +17,15 @@ namespace hashire::motion {
 // leave-one-out RMSE is kept.
 constexpr int kFourierCandidates[] = {2, 3, 4};
 
+// A running model is only valid where its feet behave: the stance foot, planted by the foot lock,
+// slides less than this per stance (body height 1.70 m), and no foot scuffs the ground in its swing
+// (which shows as extra stances). The fit shrinks the speed range to the longest contiguous span
+// where that holds.
+constexpr double kMaxStanceSlidingMetres = 0.02;
+
+// Narrows p's valid speed range as above (in 0.25 km/h steps); UserError if no speed qualifies.
+void limitToPlantedFeet(RunningModelParameters& p);
+
 struct FitResults {
   RunningModelParameters sine, fourier;
   ModelProvenance sineProvenance, fourierProvenance;
