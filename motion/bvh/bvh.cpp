@@ -55,6 +55,13 @@ class Tokens {
     return v;
   }
 
+  // A number and the line it is on.
+  std::pair<double, int> numberWithLine(const char* what) {
+    skipSpace();
+    const int line = line_;
+    return {number(what), line};
+  }
+
   int integer(const char* what) {
     const Token t = next(what);
     int v = 0;
@@ -167,7 +174,10 @@ int BvhClip::require(const std::string& name) const {
 }
 
 BvhClip parseBvh(const std::string& text, const std::string& file) {
-  Tokens tokens(text, file);
+  // A UTF-8 byte order mark (some Windows tools write one) is not part of the text.
+  const bool bom = text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0;
+  const std::string body = bom ? text.substr(3) : std::string();
+  Tokens tokens(bom ? body : text, file);
   BvhClip clip;
   clip.source = file;
   tokens.expect("HIERARCHY");
@@ -190,15 +200,22 @@ BvhClip parseBvh(const std::string& text, const std::string& file) {
   clip.frameTime = frameTime;
   // Trust the declared count only as far as the text could hold it (a value and a separator each).
   clip.values.reserve(std::min(static_cast<std::size_t>(frames) * clip.channelCount, text.size() / 2 + 1));
-  for (int f = 0; f < frames; ++f)
+  // One frame per line: a row with too few values must not borrow from the next.
+  for (int f = 0; f < frames; ++f) {
+    int frameLine = 0;
     for (int c = 0; c < clip.channelCount; ++c) {
       if (tokens.atEnd())
         tokens.fail(tokens.line(), tokens.column(), fmt::format("the file declares {} frames of {} channels but ends in frame {}", frames, clip.channelCount, f + 1));
-      clip.values.push_back(tokens.number("a channel value"));
+      const auto [value, line] = tokens.numberWithLine("a channel value");
+      if (c == 0) frameLine = line;
+      if (line != frameLine)
+        tokens.fail(frameLine, 1, fmt::format("frame {} has {} value{}; every frame needs {} on one line", f + 1, c, c == 1 ? "" : "s", clip.channelCount));
+      clip.values.push_back(value);
     }
+  }
   if (!tokens.atEnd()) {
     const auto extra = tokens.next("");
-    tokens.fail(extra, fmt::format("more values than the {} frames declared", frames));
+    tokens.fail(extra, fmt::format("more values than the {} frame{} declared", frames, frames == 1 ? "" : "s"));
   }
   return clip;
 }

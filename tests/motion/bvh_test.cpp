@@ -202,10 +202,11 @@ Frame Time: 1)";
 }
 
 TEST(BvhParse, TokensNeedNotBeOnSeparateLines) {
-  // Whitespace of any kind separates tokens; only joint names end at the end of their line.
+  // In the hierarchy, whitespace of any kind separates tokens; only joint names end at the end of
+  // their line. In the motion, each frame is one line (tabs and repeated blanks are fine).
   const std::string text =
       "  HIERARCHY ROOT  Pelvis \t \n { OFFSET 1 2 3 CHANNELS 2 Xrotation Zposition\n"
-      "End   Site { OFFSET 4 5 6 } }\n\n MOTION Frames: 2 Frame Time: 0.5 10 20\n30\n\t40\n\n";
+      "End   Site { OFFSET 4 5 6 } }\n\n MOTION Frames: 2 Frame Time: 0.5\n10 20\n30\t  40\n\n";
   const BvhClip clip = parseBvh(text, "x.bvh");
   ASSERT_EQ(clip.joints.size(), 2u);
   EXPECT_EQ(clip.joints[0].name, "Pelvis");  // trailing blanks trimmed
@@ -214,6 +215,26 @@ TEST(BvhParse, TokensNeedNotBeOnSeparateLines) {
   EXPECT_EQ(clip.joints[1].offset, glm::dvec3(4, 5, 6));
   EXPECT_EQ(clip.values, (std::vector<double>{10, 20, 30, 40}));
   EXPECT_EQ(clip.frameCount(), 2);
+}
+
+TEST(BvhParse, AFrameSplitOverTwoLinesIsRefused) {
+  const std::string text =
+      "HIERARCHY\nROOT Pelvis\n{\n OFFSET 0 0 0\n CHANNELS 2 Xrotation Zposition\n End Site\n {\n  OFFSET 0 1 0\n }\n}\n"
+      "MOTION\nFrames: 2\nFrame Time: 0.5\n10\n20 30\n40\n";
+  try {
+    parseBvh(text, "split.bvh");
+    FAIL() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_STREQ(e.what(), "split.bvh:14:1: frame 1 has 1 value; every frame needs 2 on one line");
+  }
+}
+
+TEST(BvhParse, AUtf8ByteOrderMarkIsIgnored) {
+  const std::string plain = "HIERARCHY\nROOT P\n{\n OFFSET 0 0 0\n CHANNELS 1 Xrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\n"
+                            "MOTION\nFrames: 1\nFrame Time: 0.5\n7\n";
+  const BvhClip clip = parseBvh("\xEF\xBB\xBF" + plain, "bom.bvh");
+  EXPECT_EQ(clip.joints[0].name, "P");
+  EXPECT_EQ(clip.values, std::vector<double>{7});
 }
 
 TEST(BvhParse, RequireNamesFileAndJoint) {
@@ -734,7 +755,7 @@ TEST(BvhErrors, MoreValuesThanDeclared) {
   EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7 8 9\n")), "t.bvh:20:9: more values than the 2 frames declared");
   EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7 8\n\n  x\n")),
             "t.bvh:22:3: more values than the 2 frames declared");
-  EXPECT_EQ(errorOf(replaced(kBase, "Frames: 2", "Frames: 1")), "t.bvh:20:1: more values than the 1 frames declared");
+  EXPECT_EQ(errorOf(replaced(kBase, "Frames: 2", "Frames: 1")), "t.bvh:20:1: more values than the 1 frame declared");
 }
 
 TEST(BvhErrors, BadFrameCount) {
