@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "base/text_file.h"
 #include "base/user_error.h"
 
 namespace hashire {
@@ -216,14 +217,7 @@ SceneDescription sceneFromJson(const std::string& text, const std::string& file)
   return scene;
 }
 
-SceneDescription loadScene(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError(SourceLocation{path, 0, 0, {}}, "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw UserError(SourceLocation{path, 0, 0, {}}, "cannot read file");
-  return sceneFromJson(text.str(), path);
-}
+SceneDescription loadScene(const std::string& path) { return sceneFromJson(readTextFile(path), path); }
 
 std::string sceneToJson(const SceneDescription& scene) {
   json doc;

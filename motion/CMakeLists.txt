@@ -24,6 +24,7 @@ add_library(hashire_motion_fit
   fit/fit_models.cpp
   fit/fit_running.cpp
   fit/gait_events.cpp
-  fit/harmonic_fit.cpp)
+  fit/harmonic_fit.cpp
+  fit/least_squares.cpp)
 target_include_directories(hashire_motion_fit PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_motion_fit PUBLIC hashire_motion PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json hashire_warnings)

@@ -12,7 +12,7 @@ namespace {
 template <typename Model, typename Read>
 Model build(const std::string& path, Read read) {
   try {
-    return Model(read(motion::readTextFile(path), path));
+    return Model(read(readTextFile(path), path));
   } catch (const std::invalid_argument& e) {
     throw UserError(SourceLocation{path, 0, 0, {}}, e.what());
   }

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "base/text_file.h"
 #include "base/user_error.h"
 
 namespace hashire::motion {
@@ -220,13 +221,7 @@ BvhClip parseBvh(const std::string& text, const std::string& file) {
   return clip;
 }
 
-BvhClip loadBvh(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError(SourceLocation{path, 0, 0, {}}, "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseBvh(text.str(), path);
-}
+BvhClip loadBvh(const std::string& path) { return parseBvh(readTextFile(path), path); }
 
 std::vector<glm::dmat4> worldFromJoints(const BvhClip& clip, int frame) {
   const double* v = clip.frame(frame);

@@ -7,18 +7,11 @@
 #include <fmt/format.h>
 
 #include "base/user_error.h"
+#include "motion/fit/least_squares.h"
 
 namespace hashire::motion {
 
 namespace {
-
-Linear fitLineIn(const std::vector<double>& x, const std::vector<double>& y) {
-  Eigen::MatrixXd design(static_cast<Eigen::Index>(x.size()), 2);
-  for (std::size_t i = 0; i < x.size(); ++i) design(static_cast<Eigen::Index>(i), 0) = x[i], design(static_cast<Eigen::Index>(i), 1) = 1.0;
-  const Eigen::VectorXd c =
-      design.colPivHouseholderQr().solve(Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size())));
-  return {c(0), c(1)};
-}
 
 // Linear interpolation of a per-frame quantity at clip time t.
 template <typename F>
@@ -124,7 +117,7 @@ JumpingModelParameters fitJumping(std::vector<JumpClipFit>& clips, const std::ve
       const auto keys = keyTimes(c.events, pre, post);
       seconds.push_back(keys[k + 1] - keys[k]);
     }
-    p.phaseSeconds[k] = fitLineIn(d, seconds);
+    p.phaseSeconds[k] = fitLine(d, seconds);
   }
 
   for (std::size_t c = 0; c < clips.size(); ++c) {
@@ -147,12 +140,12 @@ JumpingModelParameters fitJumping(std::vector<JumpClipFit>& clips, const std::ve
     std::vector<double> y(clips.size());
     for (int i = 0; i < kAngleCount; ++i) {
       for (std::size_t c = 0; c < clips.size(); ++c) y[c] = clips[c].angles[i][k];
-      p.angles[i].push_back(fitLineIn(d, y));
+      p.angles[i].push_back(fitLine(d, y));
     }
     for (std::size_t c = 0; c < clips.size(); ++c) y[c] = clips[c].rootForward[k];
-    p.rootForward.push_back(fitLineIn(d, y));
+    p.rootForward.push_back(fitLine(d, y));
     for (std::size_t c = 0; c < clips.size(); ++c) y[c] = clips[c].rootHeight[k];
-    p.rootHeight.push_back(fitLineIn(d, y));
+    p.rootHeight.push_back(fitLine(d, y));
   }
   // Valid distances: from half the shortest to 1.4× the longest capture, and only where every phase
   // lasts at least 0.1 s.

@@ -8,6 +8,7 @@
 
 #include "base/user_error.h"
 #include "motion/fit/gait_events.h"
+#include "motion/fit/least_squares.h"
 
 namespace hashire::motion {
 
@@ -15,15 +16,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
-
-// Least-squares line through (x, y); with one distinct x it degenerates to a constant.
-Linear fitLine(const std::vector<double>& x, const std::vector<double>& y) {
-  Eigen::MatrixXd design(static_cast<Eigen::Index>(x.size()), 2);
-  for (std::size_t i = 0; i < x.size(); ++i) design(static_cast<Eigen::Index>(i), 0) = x[i], design(static_cast<Eigen::Index>(i), 1) = 1.0;
-  const Eigen::VectorXd rhs = Eigen::Map<const Eigen::VectorXd>(y.data(), static_cast<Eigen::Index>(y.size()));
-  const Eigen::VectorXd c = design.colPivHouseholderQr().solve(rhs);
-  return {c(0), c(1)};
-}
 
 // Phases are angles: bring each onto the branch nearest the first, so that a line through them
 // does not jump by 2π between clips.

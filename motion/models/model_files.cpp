@@ -216,12 +216,4 @@ JumpingModelParameters jumpingModelFromJson(const std::string& text, const std::
   return p;
 }
 
-std::string readTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError(SourceLocation{path, 0, 0, {}}, "cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace hashire::motion

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "base/text_file.h"  // readTextFile: callers load the text, then parse it
 #include "motion/angles.h"
 #include "motion/models/jumping_model.h"
 #include "motion/models/running_model.h"
@@ -32,7 +33,5 @@ std::string jumpingModelToJson(const JumpingModelParameters& p, const ModelProve
 // Throw UserError naming the file and field on anything malformed.
 RunningModelParameters runningModelFromJson(const std::string& text, const std::string& file);
 JumpingModelParameters jumpingModelFromJson(const std::string& text, const std::string& file);
-
-std::string readTextFile(const std::string& path);
 
 }  // namespace hashire::motion
