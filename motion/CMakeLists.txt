@@ -1,6 +1,8 @@
 # motion/: bodies and words, no pixels. Rule enforced by tests/layering: nothing here includes an
 # Embree or OIIO header.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)
 
 # The runtime: BVH files, fitted models, the body. What the timeline and the renderer's caller use.
 add_library(hashire_motion
@@ -8,12 +10,17 @@ add_library(hashire_motion
   body/model_poses.cpp
   body/skeleton.cpp
   bvh/bvh.cpp
+  commands/command.cpp
+  commands/command_parser.cpp
+  commands/natural_language.cpp
+  commands/paper_commands.cpp
+  commands/text_input.cpp
   models/jumping_model.cpp
   models/model_files.cpp
   models/running_model.cpp)
 target_include_directories(hashire_motion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_motion PUBLIC hashire_base hashire_geometry glm::glm fmt::fmt
-                      PRIVATE nlohmann_json::nlohmann_json hashire_warnings)
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::UTF8PROC hashire_warnings)
 
 # Fitting: captures → model parameters. Depends on the runtime, never the reverse (as ozz's offline
 # library on its runtime).

@@ -1,0 +1,61 @@
+#include "motion/commands/command.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace hashire::motion {
+
+const char* kindName(CommandKind kind) {
+  switch (kind) {
+    case CommandKind::kRun: return "run";
+    case CommandKind::kStop: return "stop";
+    case CommandKind::kTurn: return "turn";
+    case CommandKind::kSpeed: return "speed";
+    case CommandKind::kSetSpeed: return "set_speed";
+    case CommandKind::kJump: return "jump";
+  }
+  return "?";
+}
+
+namespace {
+// Shortest decimal text of a value: 15, 0.5, 1.25.
+std::string number(double x) {
+  std::string s = fmt::format("{:.3f}", x);
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
+  return s;
+}
+}  // namespace
+
+std::string canonicalText(const Command& c) {
+  switch (c.kind) {
+    case CommandKind::kRun: return "走れ";
+    case CommandKind::kStop: return "停止";
+    case CommandKind::kTurn: {
+      const char* word = c.degrees >= 0 ? "左折" : "右折";
+      const double deg = std::abs(c.degrees);
+      if (deg == 90.0) return word;
+      return fmt::format("{:03d}{}", static_cast<int>(std::lround(deg)), word);
+    }
+    case CommandKind::kSpeed: {
+      const char* word = c.deltaKmh >= 0 ? "加速" : "減速";
+      const double d = std::abs(c.deltaKmh);
+      if (d == 1.0) return word;
+      if (d == 3.0) return std::string("大きく") + word;
+      if (d == 0.5) return std::string("小さく") + word;
+      return fmt::format("{}km/h{}", number(d), word);  // beyond the paper's table
+    }
+    case CommandKind::kSetSpeed: return fmt::format("時速{}キロ", number(c.speedKmh));
+    case CommandKind::kJump: return c.distanceM > 0 ? number(c.distanceM) + "跳躍" : std::string("跳躍");
+  }
+  return "?";
+}
+
+std::string canonicalText(const std::vector<Command>& commands) {
+  std::string s;
+  for (const auto& c : commands) s += (s.empty() ? "" : "、") + canonicalText(c);
+  return s;
+}
+
+}  // namespace hashire::motion
