@@ -15,6 +15,8 @@ add_library(hashire_motion
   commands/natural_language.cpp
   commands/paper_commands.cpp
   commands/text_input.cpp
+  script/script.cpp
+  timeline/timeline.cpp
   models/jumping_model.cpp
   models/model_files.cpp
   models/running_model.cpp)

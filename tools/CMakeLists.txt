@@ -4,6 +4,7 @@ add_executable(hashire
   cmd_render_geometry.cpp
   cmd_bench.cpp
   cmd_fit.cpp
+  cmd_plan.cpp
   cmd_sample.cpp
   model_loading.cpp
   render_options.cpp

@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   using hashire::tools::Runner;
   const std::vector<Runner> runners = {hashire::tools::addRenderGeometry(app), hashire::tools::addBench(app),
-                                       hashire::tools::addFit(app), hashire::tools::addSample(app)};
+                                       hashire::tools::addFit(app), hashire::tools::addSample(app),
+                                       hashire::tools::addPlan(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

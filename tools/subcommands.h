@@ -14,5 +14,6 @@ Runner addRenderGeometry(CLI::App& app);
 Runner addBench(CLI::App& app);
 Runner addFit(CLI::App& app);
 Runner addSample(CLI::App& app);
+Runner addPlan(CLI::App& app);
 
 }  // namespace hashire::tools

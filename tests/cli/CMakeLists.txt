@@ -85,3 +85,18 @@ set_tests_properties(cli.ok.sample_csv PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.ok.sample_clamps_with_warning COMMAND $<TARGET_FILE:hashire> sample --run 40 --seconds 0.1)
 set_tests_properties(cli.ok.sample_clamps_with_warning PROPERTIES PASS_REGULAR_EXPRESSION
   "hashire: warning: speed 40 km/h is outside the model's valid range \\[[0-9.]+, [0-9.]+\\]; using [0-9.]+")
+
+# plan
+cli_error(plan_bad_setting "hashire: error: bad/script_bad_setting.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_view_height, duration, fps, jump_distance, model, seed, speed)"
+          plan bad/script_bad_setting.txt --json)
+cli_error(plan_out_of_order "hashire: error: bad/script_out_of_order.txt:3:1: time 1 is not after the previous command's 2"
+          plan bad/script_out_of_order.txt --json)
+cli_error(plan_bad_command "hashire: error: --command: '045加速': an angle goes with 右折 or 左折, not 加速 (did you mean 045右折, 045左折 or 加速?)"
+          plan --command 045加速 --json)
+cli_error(plan_missing_script "hashire: error: nowhere.txt: cannot open file" plan nowhere.txt --json)
+add_test(NAME cli.ok.plan_command_json COMMAND $<TARGET_FILE:hashire> plan --command 045右折 --json)
+set_tests_properties(cli.ok.plan_command_json PROPERTIES PASS_REGULAR_EXPRESSION
+  "^{\"input\":\"045右折\",\"events\":\\[{\"line\":0,\"time_s\":0.0,\"input\":\"045右折\",\"command\":\"turn\",\"degrees\":-45.0,\"canonical\":\"045右折\"}\\]}\n$")
+add_test(NAME cli.ok.plan_script_json COMMAND $<TARGET_FILE:hashire> plan ${PROJECT_SOURCE_DIR}/scenes/commands/jump.txt --json)
+set_tests_properties(cli.ok.plan_script_json PROPERTIES PASS_REGULAR_EXPRESSION
+  "^{\"fps\":24.0,\"duration_s\":[0-9.]+,\"events\":\\[{\"line\":3,\"time_s\":0.0,\"input\":\"跳躍\",\"command\":\"jump\",\"canonical\":\"跳躍\"},.*\"warnings\":\\[.*\\],\"frames\":\\[{\"frame\":0,\"time_s\":0.0,\"state\":\"jumping\",\"speed_kmh\":0.0,\"heading_deg\":0.0,\"root\":\\[.*\\],\"angles_deg\":{\"head\":.*,\"foot\":[-0-9.e]+}}.*\\]}\n$")

@@ -1,0 +1,192 @@
+#include "motion/script/script.h"
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "base/text_file.h"
+#include "base/user_error.h"
+#include "motion/commands/command_parser.h"
+#include "motion/commands/text_input.h"
+
+namespace hashire::motion {
+
+namespace {
+
+constexpr double kMaxDuration = 3600.0;  // an hour of film; longer scripts are almost surely typos
+
+struct Line {
+  const std::string& file;
+  int number;
+  std::string_view text;
+  // Column (1-based, in code points) of a byte offset into the line.
+  int column(std::size_t byte) const {
+    int col = 1;
+    for (std::size_t i = 0; i < byte && i < text.size(); ++i)
+      if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++col;
+    return col;
+  }
+  [[noreturn]] void fail(std::size_t byte, const std::string& message) const {
+    throw UserError(SourceLocation{file, number, column(byte), {}}, message);
+  }
+};
+
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+std::optional<double> parseNumber(std::string_view s) {
+  double v = 0.0;
+  const char* end = s.data() + s.size();
+  auto [ptr, ec] = std::from_chars(s.data(), end, v);
+  if (ec != std::errc() || ptr != end || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+// name → how to read its value into the settings (throws a message on a bad value).
+using SettingReader = std::function<void(ScriptSettings&, std::string_view)>;
+
+SettingReader number(double ScriptSettings::*field, double lo, double hi, const char* unit) {
+  return [=](ScriptSettings& s, std::string_view v) {
+    const auto x = parseNumber(v);
+    if (!x || *x < lo || *x > hi) throw std::runtime_error(fmt::format("expected a number from {} to {}{}", lo, hi, unit));
+    s.*field = *x;
+  };
+}
+
+SettingReader choice(std::string ScriptSettings::*field, std::vector<std::string> options) {
+  return [=](ScriptSettings& s, std::string_view v) {
+    for (const auto& o : options)
+      if (v == o) {
+        s.*field = o;
+        return;
+      }
+    std::string list;
+    for (const auto& o : options) list += (list.empty() ? "" : " or ") + o;
+    throw std::runtime_error("expected " + list);
+  };
+}
+
+const std::map<std::string, SettingReader, std::less<>>& settingReaders() {
+  static const std::map<std::string, SettingReader, std::less<>> readers = {
+      {"fps", number(&ScriptSettings::fps, 1, 240, " frames per second")},
+      {"duration", [](ScriptSettings& s, std::string_view v) {
+         const auto x = parseNumber(v);
+         if (!x || *x <= 0 || *x > kMaxDuration) throw std::runtime_error(fmt::format("expected seconds, more than 0 and at most {}", kMaxDuration));
+         s.duration = *x;
+       }},
+      {"speed", number(&ScriptSettings::speedKmh, 1, 40, " km/h")},
+      {"body_height", number(&ScriptSettings::bodyHeight, 0.5, 2.5, " m")},
+      {"jump_distance", number(&ScriptSettings::jumpDistance, 0.05, 10, " m")},
+      {"model", choice(&ScriptSettings::model, {"sine", "fourier"})},
+      {"camera", choice(&ScriptSettings::camera, {"tracking", "fixed"})},
+      {"camera_azimuth", number(&ScriptSettings::cameraAzimuth, -360, 360, " degrees")},
+      {"camera_elevation", number(&ScriptSettings::cameraElevation, -89, 89, " degrees")},
+      {"camera_view_height", number(&ScriptSettings::cameraViewHeight, 0.1, 1000, " m")},
+      {"seed", [](ScriptSettings& s, std::string_view v) {
+         std::uint64_t x = 0;
+         auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+         if (ec != std::errc() || ptr != v.data() + v.size()) throw std::runtime_error("expected a whole number >= 0");
+         s.seed = x;
+       }},
+  };
+  return readers;
+}
+
+std::string knownSettings() {
+  std::string list;
+  for (const auto& [name, reader] : settingReaders()) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
+void readSetting(const Line& line, std::size_t eq, std::map<std::string, int>& seen, ScriptSettings& settings) {
+  std::size_t nameStart = 0;
+  while (nameStart < eq && isBlank(line.text[nameStart])) ++nameStart;
+  std::size_t nameEnd = eq;
+  while (nameEnd > nameStart && isBlank(line.text[nameEnd - 1])) --nameEnd;
+  const std::string name(line.text.substr(nameStart, nameEnd - nameStart));
+  std::size_t valueStart = eq + 1;
+  while (valueStart < line.text.size() && isBlank(line.text[valueStart])) ++valueStart;
+  std::size_t valueEnd = line.text.size();
+  while (valueEnd > valueStart && isBlank(line.text[valueEnd - 1])) --valueEnd;
+  const auto reader = settingReaders().find(name);
+  if (reader == settingReaders().end())
+    line.fail(nameStart, fmt::format("unknown setting '{}' (known: {})", name, knownSettings()));
+  if (auto it = seen.find(name); it != seen.end())
+    line.fail(nameStart, fmt::format("'{}' is already set on line {}", name, it->second));
+  seen[name] = line.number;
+  if (valueStart >= valueEnd) line.fail(eq, fmt::format("'{}' needs a value", name));
+  try {
+    reader->second(settings, line.text.substr(valueStart, valueEnd - valueStart));
+  } catch (const std::runtime_error& e) {
+    line.fail(valueStart, fmt::format("{}: {} (got '{}')", name, e.what(), line.text.substr(valueStart, valueEnd - valueStart)));
+  }
+}
+
+}  // namespace
+
+Script parseScript(const std::string& rawText, const std::string& file) {
+  Script script;
+  script.file = file;
+  std::string_view text = rawText;
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::map<std::string, int> seen;
+  double previous = -1.0;
+  int number = 0;
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    ++number;
+    const Line line{file, number, text.substr(start, end - start)};
+    start = end + 1;
+    std::string_view body = line.text;
+    if (const auto hash = body.find('#'); hash != std::string_view::npos) body = body.substr(0, hash);
+    std::size_t first = 0;
+    while (first < body.size() && isBlank(body[first])) ++first;
+    if (first == body.size()) {
+      if (end == text.size()) break;
+      continue;
+    }
+    normaliseInput(line.text, file, number);  // rejects invalid UTF-8 anywhere on the line, with its byte
+    if (const auto eq = body.find('='); eq != std::string_view::npos) {
+      readSetting(Line{file, number, body}, eq, seen, script.settings);
+      if (end == text.size()) break;
+      continue;
+    }
+    // A timed command: TIME COMMAND...
+    std::size_t timeEnd = first;
+    while (timeEnd < body.size() && !isBlank(body[timeEnd])) ++timeEnd;
+    const std::string_view timeText = body.substr(first, timeEnd - first);
+    const bool relative = timeText.front() == '+';
+    const auto t = parseNumber(relative ? timeText.substr(1) : timeText);
+    if (!t) line.fail(first, fmt::format("expected a time in seconds (2.5) or after the previous command (+1.5), or a setting 'name = value'; found '{}'", timeText));
+    if (relative && previous < 0) line.fail(first, "a relative time (+…) needs a command before it");
+    const double time = relative ? previous + *t : *t;
+    if (time < 0) line.fail(first, fmt::format("time {} is negative", time));
+    if (relative && *t <= 0) line.fail(first, fmt::format("a relative time must be more than 0 (got {})", timeText));
+    if (time <= previous) line.fail(first, fmt::format("time {} is not after the previous command's {}", time, previous));
+    if (time > kMaxDuration) line.fail(first, fmt::format("time {} is beyond the longest script ({} s)", time, kMaxDuration));
+    std::size_t commandStart = timeEnd;
+    while (commandStart < body.size() && isBlank(body[commandStart])) ++commandStart;
+    std::size_t commandEnd = body.size();
+    while (commandEnd > commandStart && isBlank(body[commandEnd - 1])) --commandEnd;
+    if (commandStart == commandEnd) line.fail(timeEnd, "a time needs a command after it");
+    ScriptEvent event;
+    event.line = number;
+    event.time = time;
+    event.input = std::string(body.substr(commandStart, commandEnd - commandStart));
+    event.commands = parseCommandText(event.input, SourceLocation{file, number, line.column(commandStart), {}});
+    script.events.push_back(std::move(event));
+    previous = time;
+    if (end == text.size()) break;
+  }
+  if (script.settings.duration && !script.events.empty() && script.events.back().time > *script.settings.duration)
+    throw UserError(SourceLocation{file, script.events.back().line, 1, {}},
+                    fmt::format("command at {} s is after the end of the script (duration = {})", script.events.back().time,
+                                *script.settings.duration));
+  return script;
+}
+
+Script loadScript(const std::string& path) { return parseScript(readTextFile(path), path); }
+
+}  // namespace hashire::motion

@@ -1,0 +1,2 @@
+#include <gtest/gtest.h>
+TEST(NaturalLanguage, Pending) { GTEST_SKIP() << "being written"; }

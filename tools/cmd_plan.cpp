@@ -1,0 +1,127 @@
+// hashire plan SCRIPT [--json] | hashire plan --command TEXT [--json]: parses and simulates without
+// rendering. --json prints exactly one JSON object (docs/commands.md); errors go to stderr only.
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "base/user_error.h"
+#include "motion/commands/command_parser.h"
+#include "motion/timeline/timeline.h"
+#include "tools/model_loading.h"
+#include "tools/subcommands.h"
+
+namespace hashire::tools {
+
+namespace {
+
+using namespace hashire::motion;
+using nlohmann::ordered_json;
+
+struct Args {
+  std::string script;
+  std::string command;
+  bool json = false;
+  std::string models = kDefaultModelDir;
+};
+
+ordered_json eventJson(int line, double time, const std::string& input, const Command& c) {
+  ordered_json e = {{"line", line}, {"time_s", time}, {"input", input}, {"command", kindName(c.kind)}};
+  switch (c.kind) {
+    case CommandKind::kTurn: e["degrees"] = c.degrees; break;
+    case CommandKind::kSpeed: e["delta_kmh"] = c.deltaKmh; break;
+    case CommandKind::kSetSpeed: e["speed_kmh"] = c.speedKmh; break;
+    case CommandKind::kJump:
+      if (c.distanceM > 0) e["distance_m"] = c.distanceM;
+      break;
+    default: break;
+  }
+  e["canonical"] = canonicalText(c);
+  return e;
+}
+
+// To `digits` decimals, as the nearest double (so that JSON prints 10.181, not 10.181000000000001).
+double rounded(double x, int digits) {
+  const double scale = std::pow(10.0, digits);
+  return std::round(x * scale) / scale;
+}
+
+int planCommand(const Args& a) {
+  const auto commands = parseCommandText(a.command, SourceLocation{"--command", 0, 0, {}});
+  if (a.json) {
+    ordered_json out = {{"input", a.command}, {"events", ordered_json::array()}};
+    for (const auto& c : commands) out["events"].push_back(eventJson(0, 0.0, a.command, c));
+    fmt::print("{}\n", out.dump());
+  } else {
+    fmt::print("{} → {}\n", a.command, canonicalText(commands));
+  }
+  return 0;
+}
+
+int planScript(const Args& a) {
+  const Script script = loadScript(a.script);
+  const RunningModel running = loadRunningModel(a.models, script.settings.model);
+  const JumpingModel jumping = loadJumpingModel(a.models);
+  const Timeline timeline(script, running, jumping);
+  const double fps = script.settings.fps;
+  const int frames = static_cast<int>(std::floor(timeline.duration() * fps + 1e-9)) + 1;
+
+  if (a.json) {
+    ordered_json out;
+    out["fps"] = fps;
+    out["duration_s"] = timeline.duration();
+    out["events"] = ordered_json::array();
+    for (const auto& e : script.events)
+      for (const auto& c : e.commands) out["events"].push_back(eventJson(e.line, e.time, e.input, c));
+    out["warnings"] = ordered_json::array();
+    for (const auto& w : timeline.warnings()) out["warnings"].push_back({{"line", w.line}, {"message", w.message}});
+    out["frames"] = ordered_json::array();
+    for (int f = 0; f < frames; ++f) {
+      const double t = f / fps;
+      const MotionState s = timeline.stateAt(t);
+      const BodyPose pose = timeline.poseAt(t);
+      ordered_json angles = ordered_json::object();
+      for (int i = 0; i < kAngleCount; ++i) angles[std::string(kAngleNames[i])] = rounded(pose.right[i], 3);
+      out["frames"].push_back({{"frame", f},
+                               {"time_s", t},
+                               {"state", s.state},
+                               {"speed_kmh", rounded(s.speedKmh * s.runWeight, 3)},
+                               {"heading_deg", rounded(s.heading * 180.0 / M_PI, 3)},
+                               {"root", {rounded(pose.root.x, 4), rounded(pose.root.y, 4), rounded(pose.root.z, 4)}},
+                               {"angles_deg", angles}});
+    }
+    fmt::print("{}\n", out.dump());
+    return 0;
+  }
+  fmt::print("{}: {} events, {:.2f} s at {} fps ({} frames), model {}\n", a.script, script.events.size(), timeline.duration(), fps,
+             frames, script.settings.model);
+  for (const auto& e : script.events) fmt::print("  line {:>3}  {:7.2f} s  {}  →  {}\n", e.line, e.time, e.input, canonicalText(e.commands));
+  for (const auto& w : timeline.warnings()) fmt::print("  warning (line {}): {}\n", w.line, w.message);
+  fmt::print("  {:>7} {:>9} {:>8} {:>8} {:>8} {:>8}\n", "time", "state", "km/h", "heading", "x", "z");
+  for (double t = 0.0; t <= timeline.duration() + 1e-9; t += 0.5) {
+    const MotionState s = timeline.stateAt(t);
+    fmt::print("  {:7.2f} {:>9} {:8.2f} {:8.1f} {:8.2f} {:8.2f}\n", t, s.state, s.speedKmh * s.runWeight, s.heading * 180.0 / M_PI,
+               s.position.x, s.position.z);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Runner addPlan(CLI::App& app) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("plan", "parse and simulate a command script without rendering");
+  auto* script = cmd->add_option("script", args->script, "command script");
+  cmd->add_option("--command", args->command, "parse one input instead of a script")->excludes(script);
+  cmd->add_flag("--json", args->json, "print exactly one JSON object");
+  cmd->add_option("--models", args->models, "folder of fitted model files")->capture_default_str();
+  return [cmd, args] {
+    if (!cmd->parsed()) return -1;
+    if (cmd->count("--command") > 0) return planCommand(*args);
+    if (args->script.empty()) throw UserError("give a SCRIPT or --command TEXT");
+    return planScript(*args);
+  };
+}
+
+}  // namespace hashire::tools
