@@ -9,6 +9,7 @@
 // Times are absolute seconds (2.5) or relative to the previous command (+1.5); they must increase.
 // Every mistake is a UserError at file:line:column.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
