@@ -33,7 +33,8 @@ std::string canonicalText(const Command& c) {
     case CommandKind::kRun: return "走れ";
     case CommandKind::kStop: return "停止";
     case CommandKind::kTurn: {
-      const char* word = c.degrees >= 0 ? "左折" : "右折";
+      const char* word = std::signbit(c.degrees) ? "右折" : "左折";  // a right turn of 0° is −0
+      // (000右折 stays 000右折)
       const double deg = std::abs(c.degrees);
       if (deg == 90.0) return word;
       return fmt::format("{:03d}{}", static_cast<int>(std::lround(deg)), word);
@@ -47,7 +48,15 @@ std::string canonicalText(const Command& c) {
       return fmt::format("{}km/h{}", number(d), word);  // beyond the paper's table
     }
     case CommandKind::kSetSpeed: return fmt::format("時速{}キロ", number(c.speedKmh));
-    case CommandKind::kJump: return c.distanceM > 0 ? number(c.distanceM) + "跳躍" : std::string("跳躍");
+    case CommandKind::kJump: {
+      if (c.distanceM <= 0) return "跳躍";
+      // The paper form takes exactly three characters: 2.0, 1.5, .75; other distances in metres.
+      if (const std::string one = fmt::format("{:.1f}", c.distanceM); one.size() == 3 && std::stod(one) == c.distanceM)
+        return one + "跳躍";
+      if (const std::string two = fmt::format("{:.2f}", c.distanceM); c.distanceM < 1 && std::stod(two) == c.distanceM)
+        return two.substr(1) + "跳躍";
+      return number(c.distanceM) + "m跳躍";
+    }
   }
   return "?";
 }

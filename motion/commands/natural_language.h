@@ -1,6 +1,6 @@
 #pragma once
 // The paper's stated future work: natural Japanese and English, mapped by deterministic rules to the
-// same canonical commands (docs/commands.md lists the grammar). 走って、右に曲がって、跳べ is three
+// same canonical commands (docs/natural-language.md lists the grammar). 走って、右に曲がって、跳べ is three
 // commands; 時速15キロで走れ / run at 15 km/h is an absolute speed then run. Anything the rules cannot
 // read is not guessed at: the caller reports it with suggestions.
 
