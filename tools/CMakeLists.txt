@@ -5,6 +5,8 @@ add_executable(hashire
   cmd_bench.cpp
   cmd_fit.cpp
   cmd_plan.cpp
+  cmd_render.cpp
+  frame_pattern.cpp
   cmd_sample.cpp
   model_loading.cpp
   render_options.cpp

@@ -15,5 +15,6 @@ Runner addBench(CLI::App& app);
 Runner addFit(CLI::App& app);
 Runner addSample(CLI::App& app);
 Runner addPlan(CLI::App& app);
+Runner addRender(CLI::App& app);
 
 }  // namespace hashire::tools

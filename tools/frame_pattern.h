@@ -1,0 +1,12 @@
+#pragma once
+// Film-style frame file names: out/run.####.exr (one # per digit) or out/run.%04d.exr.
+
+#include <string>
+
+namespace hashire::tools {
+
+// Throws UserError when the pattern has no frame number field (or more than one).
+void checkFramePattern(const std::string& pattern);
+std::string expandFramePattern(const std::string& pattern, int frame);
+
+}  // namespace hashire::tools
