@@ -16,6 +16,7 @@ struct Ray {
   glm::vec3 direction;  // unit length
   float tnear = 0.0f;
   float tfar = 1e30f;
+  float time = 0.0f;  // within the shutter, [0, 1]: for motion-blurred geometry
 };
 
 class OrthographicCamera {

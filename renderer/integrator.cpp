@@ -26,7 +26,7 @@ PathSample Integrator::trace(const Ray& cameraRay, const PixelSampler& sampler, 
       const float cosTheta = glm::dot(wi, hit.normal);
       if (cosTheta > 0.0f) {
         ++counts.shadow;
-        if (!scene_.occluded(Ray{origin, wi}))
+        if (!scene_.occluded(Ray{origin, wi, 0.0f, 1e30f, cameraRay.time}))
           out.radiance += throughput * albedo * (cosTheta / kPi) * sun_.irradiance();
       }
     }
@@ -35,7 +35,7 @@ PathSample Integrator::trace(const Ray& cameraRay, const PixelSampler& sampler, 
     const glm::vec3 wi = sampleCosineHemisphere(Frame(hit.normal), sampler.get2D(sampleIndex, dims::bounce(vertex)));
     throughput *= albedo;
     ++counts.bounce;
-    if (!scene_.intersect(Ray{origin, wi}, hit)) {
+    if (!scene_.intersect(Ray{origin, wi, 0.0f, 1e30f, cameraRay.time}, hit)) {
       out.radiance += throughput * sky_.radiance(wi);
       break;
     }

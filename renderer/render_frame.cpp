@@ -36,7 +36,7 @@ OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, 
 namespace {
 
 void renderPixel(const Integrator& integrator, const OrthographicCamera& camera, const RenderSettings& settings,
-                 int px, int py, float* out, RayCounts& counts) {
+                 bool motionBlur, int px, int py, float* out, RayCounts& counts) {
   const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed,
                              settings.spp, settings.bounces);
   glm::vec3 radiance(0.0f), normal(0.0f), albedo(0.0f);
@@ -48,7 +48,8 @@ void renderPixel(const Integrator& integrator, const OrthographicCamera& camera,
   for (int s = 0; s < settings.spp; ++s) {
     const auto index = static_cast<std::uint32_t>(s);
     const glm::vec2 offset = sampleFilterOffset(sampler.get2D(index, dims::kPixel));
-    const Ray ray = camera.generate(pixelCentre(px, py) + offset);
+    Ray ray = camera.generate(pixelCentre(px, py) + offset);
+    if (motionBlur) ray.time = sampler.get2D(index, dims::kTime).x;
     const PathSample sample = integrator.trace(ray, sampler, index, counts);
     radiance += sample.radiance;
     if (sample.object != kNoObject) {
@@ -81,6 +82,7 @@ FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& des
   FrameResult result{Film(settings.width, settings.height),
                      makeCamera(desc.camera, settings.width, settings.height, scene.bodyBounds()), {}, 0.0};
   const Integrator integrator(scene, desc, settings.bounces);
+  const bool motionBlur = scene.timeSteps() > 1;
   std::mutex countsMutex;
   constexpr int kTile = 16;
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
@@ -90,7 +92,7 @@ FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& des
                         RayCounts local;
                         for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
                           for (int x = tile.cols().begin(); x < tile.cols().end(); ++x)
-                            renderPixel(integrator, result.camera, settings, x, y, result.film.pixel(x, y), local);
+                            renderPixel(integrator, result.camera, settings, motionBlur, x, y, result.film.pixel(x, y), local);
                         std::lock_guard lock(countsMutex);
                         result.rays += local;
                       });

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 
@@ -25,7 +26,7 @@ RTCRayHit toEmbree(const Ray& ray) {
   rh.ray.dir_z = ray.direction.z;
   rh.ray.tnear = ray.tnear;
   rh.ray.tfar = ray.tfar;
-  rh.ray.time = 0.0f;
+  rh.ray.time = ray.time;
   rh.ray.mask = 0xffffffffu;
   rh.ray.id = 0;
   rh.ray.flags = 0;
@@ -56,16 +57,22 @@ bool Bounds::mayHit(const Ray& ray) const {
 }
 
 TraceableScene::TraceableScene(const EmbreeDevice& device, const SceneDescription& scene, TraceOptions options)
+    : TraceableScene(device, std::vector<SceneDescription>{scene}, options) {}
+
+TraceableScene::TraceableScene(const EmbreeDevice& device, const std::vector<SceneDescription>& instants, TraceOptions options)
     : device_(device), options_(options) {
   if (!options_.analyticGround) options_.cullByBounds = false;
-  build(scene);
+  build(instants);
 }
 
 TraceableScene::~TraceableScene() {
   if (scene_) rtcReleaseScene(scene_);
 }
 
-void TraceableScene::build(const SceneDescription& scene) {
+void TraceableScene::build(const std::vector<SceneDescription>& instants) {
+  if (instants.empty()) throw std::invalid_argument("TraceableScene: no instants");
+  const SceneDescription& scene = instants.front();
+  timeSteps_ = static_cast<unsigned>(instants.size());
   if (scene_) rtcReleaseScene(scene_);
   scene_ = rtcNewScene(device_.handle());
   capsuleCount_ = scene.capsules.size();
@@ -79,7 +86,9 @@ void TraceableScene::build(const SceneDescription& scene) {
     // An explicit sphere at each end closes both holes (an axis-parallel ray inside the radius meets
     // a cap before the cylinder anyway): tests/renderer/end_caps_test.cpp.
     capsules_ = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
-    rtcSetNewGeometryBuffer(capsules_, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 2 * capsuleCount_);
+    rtcSetGeometryTimeStepCount(capsules_, timeSteps_);
+    for (unsigned k = 0; k < timeSteps_; ++k)
+      rtcSetNewGeometryBuffer(capsules_, RTC_BUFFER_TYPE_VERTEX, k, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 2 * capsuleCount_);
     auto* index = static_cast<unsigned*>(
         rtcSetNewGeometryBuffer(capsules_, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), capsuleCount_));
     auto* flags = static_cast<unsigned char*>(
@@ -91,13 +100,17 @@ void TraceableScene::build(const SceneDescription& scene) {
     rtcAttachGeometryByID(scene_, capsules_, kCapsuleGeomId);
     rtcReleaseGeometry(capsules_);  // the scene holds the reference
     capsuleEnds_ = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
-    rtcSetNewGeometryBuffer(capsuleEnds_, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 2 * capsuleCount_);
+    rtcSetGeometryTimeStepCount(capsuleEnds_, timeSteps_);
+    for (unsigned k = 0; k < timeSteps_; ++k)
+      rtcSetNewGeometryBuffer(capsuleEnds_, RTC_BUFFER_TYPE_VERTEX, k, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 2 * capsuleCount_);
     rtcAttachGeometryByID(scene_, capsuleEnds_, kCapsuleEndGeomId);
     rtcReleaseGeometry(capsuleEnds_);
   }
   if (sphereCount_ > 0) {
     spheres_ = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
-    rtcSetNewGeometryBuffer(spheres_, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), sphereCount_);
+    rtcSetGeometryTimeStepCount(spheres_, timeSteps_);
+    for (unsigned k = 0; k < timeSteps_; ++k)
+      rtcSetNewGeometryBuffer(spheres_, RTC_BUFFER_TYPE_VERTEX, k, RTC_FORMAT_FLOAT4, 4 * sizeof(float), sphereCount_);
     rtcAttachGeometryByID(scene_, spheres_, kSphereGeomId);
     rtcReleaseGeometry(spheres_);
   }
@@ -115,45 +128,18 @@ void TraceableScene::build(const SceneDescription& scene) {
     rtcAttachGeometryByID(scene_, quad, kGroundGeomId);
     rtcReleaseGeometry(quad);
   }
-  writeBuffers(scene);
+  writeBuffers(instants);
 }
 
-void TraceableScene::writeBuffers(const SceneDescription& scene) {
+void TraceableScene::writeBuffers(const std::vector<SceneDescription>& instants) {
   bounds_ = Bounds{};
-  ground_ = scene.ground.enabled;
-  if (capsules_) {
-    auto* v = static_cast<float*>(rtcGetGeometryBufferData(capsules_, RTC_BUFFER_TYPE_VERTEX, 0));
-    for (std::size_t i = 0; i < capsuleCount_; ++i) {
-      const auto& c = scene.capsules[i];
-      const glm::vec3 a(c.a), b(c.b);
-      const auto r = static_cast<float>(c.radius);
-      float* q = v + 8 * i;
-      q[0] = a.x, q[1] = a.y, q[2] = a.z, q[3] = r;
-      q[4] = b.x, q[5] = b.y, q[6] = b.z, q[7] = r;
-      bounds_.extend(a, r);
-      bounds_.extend(b, r);
-    }
-    rtcUpdateGeometryBuffer(capsules_, RTC_BUFFER_TYPE_VERTEX, 0);
-    rtcCommitGeometry(capsules_);
-    // The same (x, y, z, r) records, read as points: each end's sphere.
-    auto* ends = static_cast<float*>(rtcGetGeometryBufferData(capsuleEnds_, RTC_BUFFER_TYPE_VERTEX, 0));
-    std::copy(v, v + 8 * capsuleCount_, ends);
-    rtcUpdateGeometryBuffer(capsuleEnds_, RTC_BUFFER_TYPE_VERTEX, 0);
-    rtcCommitGeometry(capsuleEnds_);
-  }
-  if (spheres_) {
-    auto* v = static_cast<float*>(rtcGetGeometryBufferData(spheres_, RTC_BUFFER_TYPE_VERTEX, 0));
-    for (std::size_t i = 0; i < sphereCount_; ++i) {
-      const auto& s = scene.spheres[i];
-      const glm::vec3 c(s.center);
-      const auto r = static_cast<float>(s.radius);
-      float* q = v + 4 * i;
-      q[0] = c.x, q[1] = c.y, q[2] = c.z, q[3] = r;
-      bounds_.extend(c, r);
-    }
-    rtcUpdateGeometryBuffer(spheres_, RTC_BUFFER_TYPE_VERTEX, 0);
-    rtcCommitGeometry(spheres_);
-  }
+  ground_ = instants.front().ground.enabled;
+  for (const auto& scene : instants)
+    if (scene.capsules.size() != capsuleCount_ || scene.spheres.size() != sphereCount_)
+      throw std::invalid_argument("TraceableScene: every instant of the shutter needs the same capsules and spheres");
+  for (unsigned step = 0; step < timeSteps_; ++step) writeStep(instants[step], step);
+  if (capsules_) rtcCommitGeometry(capsules_), rtcCommitGeometry(capsuleEnds_);
+  if (spheres_) rtcCommitGeometry(spheres_);
   if (!bounds_.empty()) {
     // Float rounding in Embree's own bounds must never fall outside ours.
     const float pad = 1e-4f * (1.0f + glm::length(bounds_.hi - bounds_.lo));
@@ -164,12 +150,48 @@ void TraceableScene::writeBuffers(const SceneDescription& scene) {
   device_.throwIfError();
 }
 
-void TraceableScene::update(const SceneDescription& scene) {
+void TraceableScene::writeStep(const SceneDescription& scene, unsigned step) {
+  if (capsules_) {
+    auto* v = static_cast<float*>(rtcGetGeometryBufferData(capsules_, RTC_BUFFER_TYPE_VERTEX, step));
+    for (std::size_t i = 0; i < capsuleCount_; ++i) {
+      const auto& c = scene.capsules[i];
+      const glm::vec3 a(c.a), b(c.b);
+      const auto r = static_cast<float>(c.radius);
+      float* q = v + 8 * i;
+      q[0] = a.x, q[1] = a.y, q[2] = a.z, q[3] = r;
+      q[4] = b.x, q[5] = b.y, q[6] = b.z, q[7] = r;
+      bounds_.extend(a, r);
+      bounds_.extend(b, r);
+    }
+    rtcUpdateGeometryBuffer(capsules_, RTC_BUFFER_TYPE_VERTEX, step);
+    // The same (x, y, z, r) records, read as points: each end's sphere.
+    auto* ends = static_cast<float*>(rtcGetGeometryBufferData(capsuleEnds_, RTC_BUFFER_TYPE_VERTEX, step));
+    std::copy(v, v + 8 * capsuleCount_, ends);
+    rtcUpdateGeometryBuffer(capsuleEnds_, RTC_BUFFER_TYPE_VERTEX, step);
+  }
+  if (spheres_) {
+    auto* v = static_cast<float*>(rtcGetGeometryBufferData(spheres_, RTC_BUFFER_TYPE_VERTEX, step));
+    for (std::size_t i = 0; i < sphereCount_; ++i) {
+      const auto& s = scene.spheres[i];
+      const glm::vec3 c(s.center);
+      const auto r = static_cast<float>(s.radius);
+      float* q = v + 4 * i;
+      q[0] = c.x, q[1] = c.y, q[2] = c.z, q[3] = r;
+      bounds_.extend(c, r);
+    }
+    rtcUpdateGeometryBuffer(spheres_, RTC_BUFFER_TYPE_VERTEX, step);
+  }
+}
+
+void TraceableScene::update(const SceneDescription& scene) { update(std::vector<SceneDescription>{scene}); }
+
+void TraceableScene::update(const std::vector<SceneDescription>& instants) {
+  const SceneDescription& scene = instants.front();
   const bool sameGround = options_.analyticGround || scene.ground.enabled == ground_;
-  if (scene.capsules.size() == capsuleCount_ && scene.spheres.size() == sphereCount_ && sameGround)
-    writeBuffers(scene);
+  if (instants.size() == timeSteps_ && scene.capsules.size() == capsuleCount_ && scene.spheres.size() == sphereCount_ && sameGround)
+    writeBuffers(instants);
   else
-    build(scene);
+    build(instants);
 }
 
 bool TraceableScene::intersectEmbree(const Ray& ray, SurfaceHit& hit) const {

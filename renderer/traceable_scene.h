@@ -47,9 +47,13 @@ struct TraceOptions {
   bool cullByBounds = true;    // skip Embree for rays that miss the body's bounding box
 };
 
+// Motion blur: a scene may be given at several instants spread evenly over the shutter (Embree's
+// multi-segment motion blur); rays carry a time in [0, 1]. Every instant must hold the same capsules
+// and spheres (names and materials come from the first).
 class TraceableScene {
  public:
   TraceableScene(const EmbreeDevice& device, const SceneDescription& scene, TraceOptions options = {});
+  TraceableScene(const EmbreeDevice& device, const std::vector<SceneDescription>& instants, TraceOptions options = {});
   ~TraceableScene();
   TraceableScene(const TraceableScene&) = delete;
   TraceableScene& operator=(const TraceableScene&) = delete;
@@ -57,6 +61,8 @@ class TraceableScene {
   // Replaces the geometry: buffers are updated in place and the scene re-committed when the number of
   // capsules and spheres is unchanged (every frame of an animation), otherwise geometry is rebuilt.
   void update(const SceneDescription& scene);
+  void update(const std::vector<SceneDescription>& instants);
+  unsigned timeSteps() const { return timeSteps_; }
 
   bool intersect(const Ray& ray, SurfaceHit& hit) const;
   bool occluded(const Ray& ray) const;
@@ -69,8 +75,9 @@ class TraceableScene {
   bool groundEnabled() const { return ground_; }
 
  private:
-  void build(const SceneDescription& scene);
-  void writeBuffers(const SceneDescription& scene);
+  void build(const std::vector<SceneDescription>& instants);
+  void writeBuffers(const std::vector<SceneDescription>& instants);
+  void writeStep(const SceneDescription& scene, unsigned step);
   bool intersectGround(const Ray& ray, float tfar, SurfaceHit& hit) const;
 
   const EmbreeDevice& device_;
@@ -79,6 +86,7 @@ class TraceableScene {
   RTCGeometry spheres_ = nullptr;
   RTCGeometry capsuleEnds_ = nullptr;  // a sphere at each capsule end (see build())
   TraceOptions options_;
+  unsigned timeSteps_ = 1;
   std::size_t capsuleCount_ = 0;
   std::size_t sphereCount_ = 0;
   Bounds bounds_;

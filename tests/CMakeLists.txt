@@ -14,6 +14,7 @@ add_executable(renderer_tests
   renderer/end_caps_test.cpp
   renderer/furnace_test.cpp
   renderer/image_output_test.cpp
+  renderer/motion_blur_test.cpp
   renderer/sampler_test.cpp
   renderer/settings_test.cpp
   renderer/silhouette_test.cpp

@@ -30,8 +30,13 @@ struct Args {
   bool png = false;
   bool quiet = false;
   std::string models = kDefaultModelDir;
+  double shutterDeg = 180.0;
   RenderOptions render;
 };
+
+// Motion blur samples the body at this many instants spread over the shutter (Embree's
+// multi-segment motion blur): enough for a limb's arc to stay round at 24 fps.
+constexpr int kShutterInstants = 3;
 
 // The geometry of one instant: the body's capsules and the camera. A tracking camera follows the
 // waist's ground point (which has no stride bounce or foot-lock wobble) at a fixed height.
@@ -51,8 +56,24 @@ std::string sequencePath(const std::string& pattern, const char* extension) {
   return std::filesystem::path(pattern).replace_extension(extension).string();
 }
 
+// The instants of frame time t's shutter, centred on t (one when the shutter is closed).
+std::vector<SceneDescription> shutterScenes(const Timeline& timeline, double t, double shutterSeconds) {
+  std::vector<SceneDescription> instants;
+  const int n = shutterSeconds > 0.0 ? kShutterInstants : 1;
+  for (int k = 0; k < n; ++k) {
+    const double at = n == 1 ? t : t + shutterSeconds * (static_cast<double>(k) / (n - 1) - 0.5);
+    instants.push_back(frameScene(timeline, at));
+  }
+  // One camera per frame, at the frame's own time.
+  const auto camera = frameScene(timeline, t).camera;
+  for (auto& s : instants) s.camera = camera;
+  return instants;
+}
+
 int run(const Args& a) {
   checkFramePattern(a.pattern);
+  if (!(a.shutterDeg >= 0.0 && a.shutterDeg <= 360.0))
+    throw UserError(SourceLocation{{}, 0, 0, "--shutter"}, fmt::format("must be from 0 to 360 degrees (got {})", a.shutterDeg));
   render::validate(a.render.settings);
   render::validate(a.render.output);
   std::vector<std::string> patterns = {a.pattern};
@@ -70,20 +91,23 @@ int run(const Args& a) {
   render::RenderSettings settings = a.render.settings;
   settings.seed = script.settings.seed;
 
+  const double shutterSeconds = a.shutterDeg / 360.0 / fps;
   const render::EmbreeDevice device;
-  SceneDescription scene = frameScene(timeline, 0.0);
-  render::TraceableScene traceable(device, scene);
+  std::vector<SceneDescription> instants = shutterScenes(timeline, 0.0, shutterSeconds);
+  render::TraceableScene traceable(device, instants);
   const bool terminal = !a.quiet && ::isatty(STDOUT_FILENO);
   const auto start = std::chrono::steady_clock::now();
   double tracing = 0.0;
   for (int f = 0; f < frames; ++f) {
     const double t = f / fps;
-    scene = frameScene(timeline, t);
-    traceable.update(scene);
+    instants = shutterScenes(timeline, t, shutterSeconds);
+    traceable.update(instants);
     settings.frame = static_cast<std::uint32_t>(f);
+    const SceneDescription& scene = instants[instants.size() / 2];
     const render::FrameResult result = render::renderFrame(traceable, scene, settings);
     tracing += result.seconds;
     render::ImageMetadata meta = describeRender(settings, scene, result.camera, a.script);
+    meta.floats.push_back({"hashire:shutter_deg", static_cast<float>(a.shutterDeg)});
     const MotionState s = timeline.stateAt(t);
     meta.ints.push_back({"hashire:frame_number", f});
     meta.floats.push_back({"hashire:time_s", static_cast<float>(t)});
@@ -115,6 +139,7 @@ Runner addRender(CLI::App& app) {
   cmd->add_option("script", args->script, "command script")->required();
   cmd->add_option("-o,--output", args->pattern, "frame pattern, e.g. out/run.####.exr or out/run.%04d.png")->required();
   cmd->add_flag("--png", args->png, "also write PNG frames beside EXR ones");
+  cmd->add_option("--shutter", args->shutterDeg, "shutter angle in degrees (motion blur); 0 for none")->capture_default_str();
   cmd->add_option("--models", args->models, "folder of fitted model files")->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but warnings and errors");
   addRenderOptions(*cmd, args->render);
