@@ -106,6 +106,8 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
   if (!linear) spec.attribute("oiio:ColorSpace", "sRGB");
   addMetadata(spec, metadata);
   if (linear) spec.attribute("worldToCamera", OIIO::TypeMatrix44, &metadata.worldToCamera);
+  // No wall-clock stamp: the same inputs must give bit-identical files (OIIO adds DateTime unless told).
+  spec.attribute("DateTime", "");
 
   bool ok = out->open(temporary.string(), spec);
   if (ok) {

@@ -46,3 +46,12 @@ gtest_discover_tests(motion_tests)
 add_test(NAME committed_models_are_reproducible
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/refit -P ${CMAKE_CURRENT_SOURCE_DIR}/refit_models.cmake)
+
+add_test(NAME render_frame_ranges_are_bit_identical
+         COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/commands/stop.txt
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/chunks -P ${CMAKE_CURRENT_SOURCE_DIR}/render_chunks.cmake)
+
+find_program(IDIFF idiff REQUIRED)
+add_test(NAME export_geometry_reproduces_the_frame
+         COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DIDIFF=${IDIFF} -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/demo.txt
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export -P ${CMAKE_CURRENT_SOURCE_DIR}/export_geometry.cmake)

@@ -3,6 +3,7 @@ add_executable(hashire
   main.cpp
   cmd_render_geometry.cpp
   cmd_bench.cpp
+  cmd_export.cpp
   cmd_fit.cpp
   cmd_plan.cpp
   cmd_render.cpp
@@ -10,6 +11,7 @@ add_executable(hashire
   cmd_sample.cpp
   model_loading.cpp
   render_options.cpp
+  script_scene.cpp
   report/line_plot.cpp
   text_output.cpp)
 target_link_libraries(hashire PRIVATE hashire_renderer hashire_geometry hashire_motion hashire_motion_fit OpenImageIO::OpenImageIO CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json hashire_warnings)

@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include <sstream>
+
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "base/user_error.h"
 #include "geometry/scene_json.h"
@@ -16,7 +19,9 @@
 #include "tools/frame_pattern.h"
 #include "tools/model_loading.h"
 #include "tools/render_options.h"
+#include "tools/script_scene.h"
 #include "tools/subcommands.h"
+#include "tools/text_output.h"
 
 namespace hashire::tools {
 
@@ -31,43 +36,59 @@ struct Args {
   bool quiet = false;
   std::string models = kDefaultModelDir;
   double shutterDeg = 180.0;
+  std::string frames;  // "A-B", inclusive; empty = all
   RenderOptions render;
 };
 
-// Motion blur samples the body at this many instants spread over the shutter (Embree's
-// multi-segment motion blur): enough for a limb's arc to stay round at 24 fps.
-constexpr int kShutterInstants = 3;
 
-// The geometry of one instant: the body's capsules and the camera. A tracking camera follows the
-// waist's ground point (which has no stride bounce or foot-lock wobble) at a fixed height.
-SceneDescription frameScene(const Timeline& timeline, double t) {
-  const auto& settings = timeline.script().settings;
-  SceneDescription scene;
-  appendBodyGeometry(markers(timeline.poseAt(t), timeline.body()), timeline.body(), scene.capsules, scene.spheres);
-  const MotionState s = timeline.stateAt(settings.camera == "tracking" ? t : 0.0);
-  scene.camera.target = {s.position.x, 0.55 * timeline.body().height, s.position.z};
-  scene.camera.azimuth_deg = settings.cameraAzimuth;
-  scene.camera.elevation_deg = settings.cameraElevation;
-  scene.camera.view_height = settings.cameraViewHeight;
-  return scene;
-}
 
 std::string sequencePath(const std::string& pattern, const char* extension) {
   return std::filesystem::path(pattern).replace_extension(extension).string();
 }
 
-// The instants of frame time t's shutter, centred on t (one when the shutter is closed).
-std::vector<SceneDescription> shutterScenes(const Timeline& timeline, double t, double shutterSeconds) {
-  std::vector<SceneDescription> instants;
-  const int n = shutterSeconds > 0.0 ? kShutterInstants : 1;
-  for (int k = 0; k < n; ++k) {
-    const double at = n == 1 ? t : t + shutterSeconds * (static_cast<double>(k) / (n - 1) - 0.5);
-    instants.push_back(frameScene(timeline, at));
-  }
-  // One camera per frame, at the frame's own time.
-  const auto camera = frameScene(timeline, t).camera;
-  for (auto& s : instants) s.camera = camera;
-  return instants;
+// "A-B" (inclusive) within [0, last]; UserError otherwise.
+std::pair<int, int> frameRange(const std::string& text, int last) {
+  int a = 0, b = last;
+  char dash = 0;
+  std::istringstream in(text);
+  if (!text.empty() && (!(in >> a >> dash >> b) || dash != '-' || !in.eof() || a < 0 || b < a))
+    throw UserError(SourceLocation{{}, 0, 0, "--frames"}, fmt::format("expected A-B with 0 <= A <= B (got '{}')", text));
+  if (b > last)
+    throw UserError(SourceLocation{{}, 0, 0, "--frames"}, fmt::format("the script has frames 0-{} (got '{}')", last, text));
+  return {a, b};
+}
+
+// Everything that decides the pixels, in one JSON object: written beside the sequence, and its hash
+// stamped on every frame, so that a frame can be traced back to exactly how it was made.
+std::string resolvedSettings(const Args& a, const Script& script, const render::RenderSettings& r) {
+  const auto& s = script.settings;
+  nlohmann::ordered_json j = {
+      {"script", a.script},
+      {"fps", s.fps},
+      {"speed_kmh", s.speedKmh},
+      {"body_height_m", s.bodyHeight},
+      {"jump_distance_m", s.jumpDistance},
+      {"model", s.model},
+      {"models", a.models},
+      {"camera", {{"mode", s.camera}, {"azimuth_deg", s.cameraAzimuth}, {"elevation_deg", s.cameraElevation},
+                  {"view_height_m", s.cameraViewHeight}}},
+      {"seed", s.seed},
+      {"width", r.width},
+      {"height", r.height},
+      {"spp", r.spp},
+      {"bounces", r.bounces},
+      {"shutter_deg", a.shutterDeg},
+      {"exposure_ev", a.render.output.exposureEv},
+      {"float_exr", a.render.output.floatExr},
+      {"software", "hashire " HASHIRE_VERSION},
+  };
+  return j.dump(1) + "\n";
+}
+
+std::string fnv1a(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+  return fmt::format("{:016x}", h);
 }
 
 int run(const Args& a) {
@@ -88,8 +109,12 @@ int run(const Args& a) {
 
   const double fps = script.settings.fps;
   const int frames = static_cast<int>(std::floor(timeline.duration() * fps + 1e-9)) + 1;
+  const auto [first, last] = frameRange(a.frames, frames - 1);
   render::RenderSettings settings = a.render.settings;
   settings.seed = script.settings.seed;
+  const std::string resolved = resolvedSettings(a, script, settings);
+  const std::string settingsHash = fnv1a(resolved);
+  writeTextAtomically(sequenceSidecar(patterns.front(), ".settings.json"), resolved);
 
   const double shutterSeconds = a.shutterDeg / 360.0 / fps;
   const render::EmbreeDevice device;
@@ -98,7 +123,7 @@ int run(const Args& a) {
   const bool terminal = !a.quiet && ::isatty(STDOUT_FILENO);
   const auto start = std::chrono::steady_clock::now();
   double tracing = 0.0;
-  for (int f = 0; f < frames; ++f) {
+  for (int f = first; f <= last; ++f) {
     const double t = f / fps;
     instants = shutterScenes(timeline, t, shutterSeconds);
     traceable.update(instants);
@@ -108,6 +133,7 @@ int run(const Args& a) {
     tracing += result.seconds;
     render::ImageMetadata meta = describeRender(settings, scene, result.camera, a.script);
     meta.floats.push_back({"hashire:shutter_deg", static_cast<float>(a.shutterDeg)});
+    meta.strings.push_back({"hashire:settings_hash", settingsHash});
     const MotionState s = timeline.stateAt(t);
     meta.ints.push_back({"hashire:frame_number", f});
     meta.floats.push_back({"hashire:time_s", static_cast<float>(t)});
@@ -117,8 +143,9 @@ int run(const Args& a) {
     meta.strings.push_back({"hashire:command", s.event >= 0 ? script.events[static_cast<std::size_t>(s.event)].input : ""});
     for (const auto& p : patterns) render::writeImage(result.film, expandFramePattern(p, f), a.render.output, meta);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double eta = elapsed / (f + 1) * (frames - f - 1);
-    const std::string line = fmt::format("frame {}/{}  {:.1f} s elapsed, ETA {:.0f} s, {:.1f} Mrays/s", f + 1, frames, elapsed, eta,
+    const int done = f - first + 1, count = last - first + 1;
+    const double eta = elapsed / done * (count - done);
+    const std::string line = fmt::format("frame {} ({}/{})  {:.1f} s elapsed, ETA {:.0f} s, {:.1f} Mrays/s", f, done, count, elapsed, eta,
                                          render::millions(result.rays.total()) / result.seconds);
     if (terminal) fmt::print("\r{}   ", line), std::fflush(stdout);
     else if (!a.quiet) fmt::print("{}\n", line);
@@ -126,8 +153,8 @@ int run(const Args& a) {
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (terminal) fmt::print("\n");
   if (!a.quiet)
-    fmt::print("rendered {} frames in {:.1f} s ({:.2f} s per frame, {:.0f} % tracing): {}\n", frames, total, total / frames,
-               100.0 * tracing / total, expandFramePattern(patterns.back(), 0));
+    fmt::print("rendered frames {}-{} in {:.1f} s ({:.2f} s per frame, {:.0f} % tracing): {}\n", first, last, total,
+               total / (last - first + 1), 100.0 * tracing / total, expandFramePattern(patterns.back(), first));
   return 0;
 }
 
@@ -139,6 +166,7 @@ Runner addRender(CLI::App& app) {
   cmd->add_option("script", args->script, "command script")->required();
   cmd->add_option("-o,--output", args->pattern, "frame pattern, e.g. out/run.####.exr or out/run.%04d.png")->required();
   cmd->add_flag("--png", args->png, "also write PNG frames beside EXR ones");
+  cmd->add_option("--frames", args->frames, "render only frames A-B (inclusive), e.g. 10-19");
   cmd->add_option("--shutter", args->shutterDeg, "shutter angle in degrees (motion blur); 0 for none")->capture_default_str();
   cmd->add_option("--models", args->models, "folder of fitted model files")->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but warnings and errors");

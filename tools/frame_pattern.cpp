@@ -36,4 +36,13 @@ std::string expandFramePattern(const std::string& pattern, int frame) {
   return pattern;
 }
 
+std::string sequenceSidecar(const std::string& pattern, const std::string& suffix) {
+  static const std::regex field("[._-]?(#+|%0?[0-9]*d)");
+  std::string stripped = std::regex_replace(pattern, field, "", std::regex_constants::format_first_only);
+  const auto slash = stripped.find_last_of('/');
+  const auto dot = stripped.find_last_of('.');
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) stripped.erase(dot);
+  return stripped + suffix;
+}
+
 }  // namespace hashire::tools

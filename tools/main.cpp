@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
   using hashire::tools::Runner;
   const std::vector<Runner> runners = {hashire::tools::addRenderGeometry(app), hashire::tools::addBench(app),
                                        hashire::tools::addFit(app), hashire::tools::addSample(app),
-                                       hashire::tools::addPlan(app), hashire::tools::addRender(app)};
+                                       hashire::tools::addPlan(app), hashire::tools::addRender(app),
+                                       hashire::tools::addExport(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -16,5 +16,6 @@ Runner addFit(CLI::App& app);
 Runner addSample(CLI::App& app);
 Runner addPlan(CLI::App& app);
 Runner addRender(CLI::App& app);
+Runner addExport(CLI::App& app);
 
 }  // namespace hashire::tools

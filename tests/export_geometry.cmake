@@ -1,0 +1,15 @@
+# `hashire export --geometry` at t = 1 s, rendered by render-geometry, gives the pixels of frame 24 of
+# `hashire render --shutter 0` (idiff compares pixels; the metadata differ by design).
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+set(size --width 96 --height 54 --spp 4)
+execute_process(COMMAND ${HASHIRE} export ${SCRIPT} --geometry ${WORK}/t1.json --time 1 RESULT_VARIABLE a)
+execute_process(COMMAND ${HASHIRE} render-geometry ${WORK}/t1.json -o ${WORK}/geometry.exr ${size} --frame 24 -q RESULT_VARIABLE b)
+execute_process(COMMAND ${HASHIRE} render ${SCRIPT} -o "${WORK}/seq.####.exr" ${size} --shutter 0 --frames 24-24 -q RESULT_VARIABLE c)
+if(NOT a EQUAL 0 OR NOT b EQUAL 0 OR NOT c EQUAL 0)
+  message(FATAL_ERROR "a command failed (${a}, ${b}, ${c})")
+endif()
+execute_process(COMMAND ${IDIFF} ${WORK}/geometry.exr ${WORK}/seq.0024.exr RESULT_VARIABLE differ OUTPUT_VARIABLE out)
+if(NOT differ EQUAL 0)
+  message(FATAL_ERROR "the exported geometry does not reproduce the frame:\n${out}")
+endif()

@@ -1,0 +1,32 @@
+#include "tools/script_scene.h"
+
+namespace hashire::tools {
+
+using namespace hashire::motion;
+
+SceneDescription frameScene(const Timeline& timeline, double t) {
+  const auto& settings = timeline.script().settings;
+  SceneDescription scene;
+  appendBodyGeometry(markers(timeline.poseAt(t), timeline.body()), timeline.body(), scene.capsules, scene.spheres);
+  const MotionState s = timeline.stateAt(settings.camera == "tracking" ? t : 0.0);
+  scene.camera.target = {s.position.x, 0.55 * timeline.body().height, s.position.z};
+  scene.camera.azimuth_deg = settings.cameraAzimuth;
+  scene.camera.elevation_deg = settings.cameraElevation;
+  scene.camera.view_height = settings.cameraViewHeight;
+  return scene;
+}
+
+std::vector<SceneDescription> shutterScenes(const Timeline& timeline, double t, double shutterSeconds) {
+  std::vector<SceneDescription> instants;
+  const int n = shutterSeconds > 0.0 ? kShutterInstants : 1;
+  for (int k = 0; k < n; ++k) {
+    const double at = n == 1 ? t : t + shutterSeconds * (static_cast<double>(k) / (n - 1) - 0.5);
+    instants.push_back(frameScene(timeline, at));
+  }
+  // One camera per frame, at the frame's own time.
+  const auto camera = frameScene(timeline, t).camera;
+  for (auto& s : instants) s.camera = camera;
+  return instants;
+}
+
+}  // namespace hashire::tools
