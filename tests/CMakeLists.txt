@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_program(IDIFF idiff REQUIRED)
 include(GoogleTest)
 
 # Unit and analytic tests, one binary per library as in pbrt-v4.
@@ -51,7 +52,7 @@ add_test(NAME render_frame_ranges_are_bit_identical
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/commands/stop.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/chunks -P ${CMAKE_CURRENT_SOURCE_DIR}/render_chunks.cmake)
 
-find_program(IDIFF idiff REQUIRED)
 add_test(NAME export_geometry_reproduces_the_frame
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DIDIFF=${IDIFF} -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/demo.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export -P ${CMAKE_CURRENT_SOURCE_DIR}/export_geometry.cmake)
+add_subdirectory(golden)
