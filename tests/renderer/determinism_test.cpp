@@ -7,19 +7,12 @@
 
 #include "geometry/scene_json.h"
 #include "renderer/render_frame.h"
+#include "test_scenes.h"
 
 namespace hashire::render {
 namespace {
 
-RenderSettings settings(int threads) {
-  RenderSettings s;
-  s.width = 200;
-  s.height = 120;
-  s.spp = 8;
-  s.bounces = 2;
-  s.threads = threads;
-  return s;
-}
+RenderSettings settings(int threads) { return testing::settings(200, 120, 8, 2, threads); }
 
 TEST(Determinism, BitIdenticalWithOneOrTwoThreadsAndRepeatedRuns) {
   const SceneDescription scene = loadScene(HASHIRE_SOURCE_DIR "/scenes/bench/pose.json");

@@ -11,14 +11,7 @@
 namespace hashire::render {
 namespace {
 
-RenderSettings small(int spp, int bounces) {
-  RenderSettings s;
-  s.width = 96;
-  s.height = 64;
-  s.spp = spp;
-  s.bounces = bounces;
-  return s;
-}
+RenderSettings small(int spp, int bounces) { return testing::settings(96, 64, spp, bounces); }
 
 // A convex object under a constant sky of radiance 1 never sees itself, so with albedo ρ every pixel
 // is exactly ρ (object) or 1 (sky): any energy lost to self-intersection or a wrong pdf shows here.

@@ -20,13 +20,7 @@ struct Areas {
 Areas render(const std::vector<SceneDescription>& instants, int threads = 0) {
   EmbreeDevice device;
   TraceableScene traceable(device, instants);
-  RenderSettings settings;
-  settings.width = 320;
-  settings.height = 240;
-  settings.spp = 64;
-  settings.bounces = 0;
-  settings.threads = threads;
-  const FrameResult frame = renderFrame(traceable, instants.front(), settings);
+  const FrameResult frame = renderFrame(traceable, instants.front(), testing::settings(320, 240, 64, 0, threads));
   Areas a;
   for (int y = 0; y < frame.film.height(); ++y)
     for (int x = 0; x < frame.film.width(); ++x) {
@@ -72,14 +66,8 @@ TEST(MotionBlur, BlurredFramesAreDeterministicAcrossThreadCounts) {
   const auto instants = movingSphere(0.2, 0.5, 3);
   EmbreeDevice device;
   TraceableScene traceable(device, instants);
-  RenderSettings s;
-  s.width = 120;
-  s.height = 80;
-  s.spp = 8;
-  s.threads = 1;
-  const Film one = renderFrame(traceable, instants.front(), s).film;
-  s.threads = 2;
-  const Film two = renderFrame(traceable, instants.front(), s).film;
+  const Film one = renderFrame(traceable, instants.front(), testing::settings(120, 80, 8, 1, 1)).film;
+  const Film two = renderFrame(traceable, instants.front(), testing::settings(120, 80, 8, 1, 2)).film;
   EXPECT_EQ(0, std::memcmp(one.data().data(), two.data().data(), one.data().size() * sizeof(float)));
 }
 

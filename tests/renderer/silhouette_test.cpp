@@ -21,12 +21,7 @@ double coveredArea(const FrameResult& frame) {
 FrameResult render(const SceneDescription& scene) {
   EmbreeDevice device;
   TraceableScene traceable(device, scene);
-  RenderSettings settings;
-  settings.width = 320;
-  settings.height = 240;
-  settings.spp = 16;
-  settings.bounces = 0;
-  return renderFrame(traceable, scene, settings);
+  return renderFrame(traceable, scene, testing::settings(320, 240, 16, 0));
 }
 
 struct Case {

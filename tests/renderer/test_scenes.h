@@ -2,6 +2,7 @@
 // Small scenes with known answers, shared by the renderer tests.
 
 #include "geometry/scene_description.h"
+#include "renderer/render_settings.h"
 
 namespace hashire::testing {
 
@@ -15,6 +16,16 @@ inline SceneDescription floatingObjects(const std::string& material = "white") {
   s.spheres.push_back({"head", {0.3, 1.5, 0.3}, 0.2, material});
   s.camera.target = {0.0, 1.1, 0.0};
   s.camera.view_height = 2.0;
+  return s;
+}
+
+inline render::RenderSettings settings(int width, int height, int spp, int bounces, int threads = 0) {
+  render::RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.spp = spp;
+  s.bounces = bounces;
+  s.threads = threads;
   return s;
 }
 
