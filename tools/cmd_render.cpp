@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <unistd.h>
 
 #include <sstream>
@@ -123,13 +124,14 @@ int run(const Args& a) {
   const bool terminal = !a.quiet && ::isatty(STDOUT_FILENO);
   const auto start = std::chrono::steady_clock::now();
   double tracing = 0.0;
+  std::future<void> writing;
   for (int f = first; f <= last; ++f) {
     const double t = f / fps;
     instants = shutterScenes(timeline, t, shutterSeconds);
     traceable.update(instants);
     settings.frame = static_cast<std::uint32_t>(f);
     const SceneDescription& scene = instants[instants.size() / 2];
-    const render::FrameResult result = render::renderFrame(traceable, scene, settings);
+    render::FrameResult result = render::renderFrame(traceable, scene, settings);
     tracing += result.seconds;
     render::ImageMetadata meta = describeRender(settings, scene, result.camera, a.script);
     meta.floats.push_back({"hashire:shutter_deg", static_cast<float>(a.shutterDeg)});
@@ -141,7 +143,12 @@ int run(const Args& a) {
     meta.floats.push_back({"hashire:heading_deg", static_cast<float>(s.heading * 180.0 / M_PI)});
     meta.strings.push_back({"hashire:state", s.state});
     meta.strings.push_back({"hashire:command", s.event >= 0 ? script.events[static_cast<std::size_t>(s.event)].input : ""});
-    for (const auto& p : patterns) render::writeImage(result.film, expandFramePattern(p, f), a.render.output, meta);
+    // Frame f is written while frame f+1 traces: writing is single-threaded and would leave a core
+    // idle. At most one write is in flight; its errors surface here, or after the loop.
+    if (writing.valid()) writing.get();
+    writing = std::async(std::launch::async, [&patterns, &a, f, film = std::move(result.film), meta = std::move(meta)] {
+      for (const auto& p : patterns) render::writeImage(film, expandFramePattern(p, f), a.render.output, meta);
+    });
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const int done = f - first + 1, count = last - first + 1;
     const double eta = elapsed / done * (count - done);
@@ -150,6 +157,7 @@ int run(const Args& a) {
     if (terminal) fmt::print("\r{}   ", line), std::fflush(stdout);
     else if (!a.quiet) fmt::print("{}\n", line);
   }
+  if (writing.valid()) writing.get();
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (terminal) fmt::print("\n");
   if (!a.quiet)
