@@ -13,7 +13,6 @@
 #include <nlohmann/json.hpp>
 
 #include "base/user_error.h"
-#include "geometry/scene_json.h"
 #include "motion/timeline/timeline.h"
 #include "renderer/embree_device.h"
 #include "renderer/traceable_scene.h"

@@ -4,15 +4,21 @@ namespace hashire::tools {
 
 using namespace hashire::motion;
 
-SceneDescription frameScene(const Timeline& timeline, double t) {
+ObliqueOrthographicCamera frameCamera(const Timeline& timeline, double t) {
   const auto& settings = timeline.script().settings;
+  const MotionState s = timeline.stateAt(settings.camera == "tracking" ? t : 0.0);
+  ObliqueOrthographicCamera camera;
+  camera.target = {s.position.x, 0.55 * timeline.body().height, s.position.z};
+  camera.azimuth_deg = settings.cameraAzimuth;
+  camera.elevation_deg = settings.cameraElevation;
+  camera.view_height = settings.cameraViewHeight;
+  return camera;
+}
+
+SceneDescription frameScene(const Timeline& timeline, double t) {
   SceneDescription scene;
   appendBodyGeometry(markers(timeline.poseAt(t), timeline.body()), timeline.body(), scene.capsules, scene.spheres);
-  const MotionState s = timeline.stateAt(settings.camera == "tracking" ? t : 0.0);
-  scene.camera.target = {s.position.x, 0.55 * timeline.body().height, s.position.z};
-  scene.camera.azimuth_deg = settings.cameraAzimuth;
-  scene.camera.elevation_deg = settings.cameraElevation;
-  scene.camera.view_height = settings.cameraViewHeight;
+  scene.camera = frameCamera(timeline, t);
   return scene;
 }
 
@@ -24,7 +30,7 @@ std::vector<SceneDescription> shutterScenes(const Timeline& timeline, double t, 
     instants.push_back(frameScene(timeline, at));
   }
   // One camera per frame, at the frame's own time.
-  const auto camera = frameScene(timeline, t).camera;
+  const auto camera = frameCamera(timeline, t);
   for (auto& s : instants) s.camera = camera;
   return instants;
 }

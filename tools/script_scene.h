@@ -16,6 +16,7 @@ constexpr int kShutterInstants = 3;
 // The body's capsules and the camera at time t. A tracking camera follows the waist's ground point
 // (which has no stride bounce or foot-lock wobble) at a fixed height; a fixed one stays at the start.
 SceneDescription frameScene(const motion::Timeline& timeline, double t);
+ObliqueOrthographicCamera frameCamera(const motion::Timeline& timeline, double t);
 
 // The instants of a shutter centred on t (one when shutterSeconds is 0), all with t's camera.
 std::vector<SceneDescription> shutterScenes(const motion::Timeline& timeline, double t, double shutterSeconds);

@@ -29,6 +29,7 @@ double approach(double value, double target, double maxStep) {
 
 Timeline::Timeline(const Script& script, const RunningModel& running, const JumpingModel& jumping)
     : script_(script), running_(running), jumping_(jumping), body_(BodyDimensions::fromHeight(script.settings.bodyHeight)) {
+  stand_ = jumpingPose(jumping_, body_, std::clamp(script.settings.jumpDistance, jumping_.minDistance(), jumping_.maxDistance()), 0.0);
   targetSpeed_ = script.settings.speedKmh;
   if (targetSpeed_ < running_.minSpeed() || targetSpeed_ > running_.maxSpeed()) {
     const double clamped = std::clamp(targetSpeed_, running_.minSpeed(), running_.maxSpeed());
@@ -173,8 +174,7 @@ MotionState Timeline::stateAt(double t) const {
 BodyPose Timeline::poseAt(double t) const { return poseOf(stateAt(t)); }
 
 BodyPose Timeline::poseOf(const MotionState& s) const {
-  // Standing is the jumping model's first instant (the capture's quiet stance before the crouch).
-  const BodyPose stand = jumpingPose(jumping_, body_, std::clamp(script_.settings.jumpDistance, jumping_.minDistance(), jumping_.maxDistance()), 0.0);
+  const BodyPose& stand = stand_;
   BodyPose pose;
   double forward = 0.0, height = stand.root.y;
   glm::dvec3 base = s.position;

@@ -76,6 +76,7 @@ class Timeline {
   const RunningModel& running_;
   const JumpingModel& jumping_;
   BodyDimensions body_;
+  BodyPose stand_;  // the jumping model's first instant (the capture's quiet stance)
   double duration_ = 0.0;
   std::vector<MotionState> steps_;
   std::vector<JumpInstance> jumps_;
