@@ -1,6 +1,8 @@
 # renderer/: light and pixels, no commands. Geometry description in, images out.
+find_package(Freetype REQUIRED)  # burn-in text (renderer/burn_in.*)
 add_library(hashire_renderer
   bare_trace.cpp
+  burn_in.cpp
   camera.cpp
   embree_device.cpp
   image_output.cpp
@@ -11,4 +13,4 @@ add_library(hashire_renderer
 target_include_directories(hashire_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_renderer
   PUBLIC hashire_geometry embree glm::glm TBB::tbb
-  PRIVATE OpenImageIO::OpenImageIO fmt::fmt hashire_warnings)
+  PRIVATE OpenImageIO::OpenImageIO Freetype::Freetype fmt::fmt hashire_warnings)

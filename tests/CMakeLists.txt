@@ -9,6 +9,7 @@ target_compile_definitions(geometry_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_
 gtest_discover_tests(geometry_tests)
 
 add_executable(renderer_tests
+  renderer/burn_in_test.cpp
   renderer/camera_test.cpp
   renderer/determinism_test.cpp
   renderer/embree_device_test.cpp
