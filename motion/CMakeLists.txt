@@ -7,9 +7,11 @@ pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)
 # The runtime: BVH files, fitted models, the body. What the timeline and the renderer's caller use.
 add_library(hashire_motion
   body/body_dimensions.cpp
+  body/bvh_skeleton.cpp
   body/model_poses.cpp
   body/skeleton.cpp
   bvh/bvh.cpp
+  bvh/bvh_writer.cpp
   commands/command.cpp
   commands/command_parser.cpp
   commands/natural_language.cpp
@@ -17,6 +19,7 @@ add_library(hashire_motion
   commands/text_input.cpp
   script/script.cpp
   timeline/timeline.cpp
+  timeline/timeline_bvh.cpp
   models/jumping_model.cpp
   models/model_files.cpp
   models/running_model.cpp)

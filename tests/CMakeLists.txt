@@ -31,7 +31,9 @@ add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DI
 add_subdirectory(cli)
 
 add_executable(motion_tests
+  motion/bvh_export_test.cpp
   motion/bvh_test.cpp
+  motion/bvh_writer_test.cpp
   motion/body_test.cpp
   motion/capture_test.cpp
   motion/fit_round_trip_test.cpp
@@ -56,4 +58,7 @@ add_test(NAME render_frame_ranges_are_bit_identical
 add_test(NAME export_geometry_reproduces_the_frame
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DIDIFF=${IDIFF} -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/demo.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export -P ${CMAKE_CURRENT_SOURCE_DIR}/export_geometry.cmake)
+add_test(NAME export_bvh_writes_the_motion
+         COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/demo.txt
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export_bvh -P ${CMAKE_CURRENT_SOURCE_DIR}/export_bvh.cmake)
 add_subdirectory(golden)

@@ -1,12 +1,18 @@
-// hashire export SCRIPT --geometry out.json --time T: the capsule scene of one instant in the
-// geometry schema (docs/geometry.md), so that `hashire render-geometry` reproduces that frame.
+// hashire export SCRIPT [--geometry out.json --time T] [--bvh out.bvh]:
+// --geometry: the capsule scene of one instant in the geometry schema (docs/geometry.md), so that
+//   `hashire render-geometry` reproduces that frame;
+// --bvh: the whole motion as a BVH file (docs/motion.md, "BVH export"), one frame per rendered frame,
+//   for Blender and other animation tools.
 
 #include <cmath>
+#include <filesystem>
 
 #include <fmt/format.h>
 
 #include "base/user_error.h"
 #include "geometry/scene_json.h"
+#include "motion/bvh/bvh_writer.h"
+#include "motion/timeline/timeline_bvh.h"
 #include "tools/model_loading.h"
 #include "tools/script_scene.h"
 #include "tools/subcommands.h"
@@ -17,21 +23,37 @@ namespace hashire::tools {
 namespace {
 
 struct Args {
-  std::string script, geometry;
+  std::string script, geometry, bvh;
   double time = 0.0;
+  bool timeGiven = false;
   std::string models = kDefaultModelDir;
 };
 
+// writeTextAtomically checks its own folder, but with two outputs the second could fail after the
+// first was written; checking both first keeps "an error writes nothing" (same message).
+void requireFolder(const std::string& path) {
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder))
+    throw UserError(SourceLocation{path, 0, 0, {}}, fmt::format("folder '{}' does not exist", folder.string()));
+}
+
 int run(const Args& a) {
-  if (a.geometry.empty()) throw UserError("give --geometry OUT.json (BVH export: issue 5, not yet)");
+  if (a.geometry.empty() && a.bvh.empty()) throw UserError("give --geometry OUT.json, --bvh OUT.bvh or both");
+  // A BVH holds every frame: a --time for it alone would silently do nothing.
+  if (a.timeGiven && a.geometry.empty()) throw UserError(SourceLocation{{}, 0, 0, "--time"}, "applies only to --geometry (a BVH holds every frame)");
   if (!std::isfinite(a.time) || a.time < 0) throw UserError(SourceLocation{{}, 0, 0, "--time"}, "must be a time in seconds >= 0");
   const motion::Script script = motion::loadScript(a.script);
   const motion::RunningModel running = loadRunningModel(a.models, script.settings.model);
   const motion::JumpingModel jumping = loadJumpingModel(a.models);
   const motion::Timeline timeline(script, running, jumping);
-  if (a.time > timeline.duration())
+  if (!a.geometry.empty() && a.time > timeline.duration())
     throw UserError(SourceLocation{{}, 0, 0, "--time"}, fmt::format("the script ends at {:.3f} s (got {})", timeline.duration(), a.time));
-  writeTextAtomically(a.geometry, sceneToJson(frameScene(timeline, a.time)));
+  const std::string geometry = a.geometry.empty() ? std::string() : sceneToJson(frameScene(timeline, a.time));
+  const std::string bvh = a.bvh.empty() ? std::string() : motion::writeBvh(motion::timelineToBvh(timeline));
+  for (const std::string* path : {&a.geometry, &a.bvh})
+    if (!path->empty()) requireFolder(*path);
+  if (!a.geometry.empty()) writeTextAtomically(a.geometry, geometry);
+  if (!a.bvh.empty()) writeTextAtomically(a.bvh, bvh);
   return 0;
 }
 
@@ -39,12 +61,17 @@ int run(const Args& a) {
 
 Runner addExport(CLI::App& app) {
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("export", "write one instant of a script as scene JSON (for render-geometry)");
+  auto* cmd = app.add_subcommand("export", "write a script's motion as BVH (--bvh), or one instant as scene JSON for render-geometry (--geometry)");
   cmd->add_option("script", args->script, "command script")->required();
-  cmd->add_option("--geometry", args->geometry, "output scene JSON");
-  cmd->add_option("--time", args->time, "seconds into the script")->capture_default_str();
+  cmd->add_option("--geometry", args->geometry, "output scene JSON of the instant --time");
+  cmd->add_option("--bvh", args->bvh, "output BVH of the whole motion (metres, Y up, one frame per rendered frame)");
+  auto* time = cmd->add_option("--time", args->time, "seconds into the script (for --geometry)")->capture_default_str();
   cmd->add_option("--models", args->models, "folder of fitted model files")->capture_default_str();
-  return [cmd, args] { return cmd->parsed() ? run(*args) : -1; };
+  return [cmd, time, args] {
+    if (!cmd->parsed()) return -1;
+    args->timeGiven = time->count() > 0;
+    return run(*args);
+  };
 }
 
 }  // namespace hashire::tools

@@ -94,6 +94,18 @@ cli_error(plan_out_of_order "hashire: error: bad/script_out_of_order.txt:3:1: ti
 cli_error(plan_bad_command "hashire: error: --command: '045加速': an angle goes with 右折 or 左折, not 加速 (did you mean 045右折, 045左折 or 加速?)"
           plan --command 045加速 --json)
 cli_error(plan_missing_script "hashire: error: nowhere.txt: cannot open file" plan nowhere.txt --json)
+
+# export
+set(demo ${PROJECT_SOURCE_DIR}/scenes/demo.txt)
+cli_error(export_no_output "hashire: error: give --geometry OUT.json, --bvh OUT.bvh or both" export ${demo})
+cli_error(export_bvh_missing_folder "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
+          export ${demo} --bvh no-such-folder/x.bvh)
+cli_error(export_bvh_missing_script "hashire: error: nowhere.txt: cannot open file" export nowhere.txt --bvh @OUT@)
+cli_error(export_bvh_with_time "hashire: error: --time: applies only to --geometry (a BVH holds every frame)"
+          export ${demo} --bvh @OUT@ --time 2)
+# Two outputs, the second unwritable: neither is written.
+cli_error(export_geometry_ok_bvh_not "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
+          export ${demo} --geometry @OUT@ --bvh no-such-folder/x.bvh)
 add_test(NAME cli.ok.plan_command_json COMMAND $<TARGET_FILE:hashire> plan --command 045右折 --json)
 set_tests_properties(cli.ok.plan_command_json PROPERTIES PASS_REGULAR_EXPRESSION
   "^{\"input\":\"045右折\",\"events\":\\[{\"line\":0,\"time_s\":0.0,\"input\":\"045右折\",\"command\":\"turn\",\"degrees\":-45.0,\"canonical\":\"045右折\"}\\]}\n$")

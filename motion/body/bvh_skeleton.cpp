@@ -1,0 +1,168 @@
+#include "motion/body/bvh_skeleton.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+namespace hashire::motion {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegrees = 180.0 / kPi;
+
+// Each segment's orientation in the body frame (X forward, Y up, Z right) as a rotation about +Z, in
+// degrees, from its rest direction. skeleton.cpp measures limbs from the downward vertical and
+// forward-positive: turning −Y towards +X is a positive rotation about +Z. The trunk, neck and head
+// are measured from the upward vertical: turning +Y towards +X is negative. The foot is measured
+// from the horizontal forward, toe up: turning +X towards +Y is positive.
+// kHips is the root's frame, the body frame itself.
+enum Segment { kHips, kTrunkSeg, kNeckSeg, kHeadSeg, kUpperArmSeg, kForearmSeg, kThighSeg, kShankSeg, kFootSeg, kSegmentCount };
+
+std::array<double, kSegmentCount> segmentAngles(const Angles& a) {
+  return {0.0, -a[kTrunk], -a[kNeck], -a[kHead], a[kUpperArm], a[kForearm], a[kThigh], a[kShank], a[kFoot]};
+}
+
+// One side's joints in the order they are written (depth first), with the segment whose frame each
+// one carries (the hand carries the forearm's: the model has no wrist angle) and its parent's.
+struct Part {
+  const char* name;  // after "Right"/"Left"; nullptr for an End Site
+  int parent;        // index within the side's list; −1 = Hips
+  Segment segment;
+};
+constexpr std::array<Part, 5> kLeg = {{{"UpLeg", -1, kThighSeg}, {"Leg", 0, kShankSeg}, {"Foot", 1, kFootSeg},
+                                       {nullptr, 2, kFootSeg} /* heel */, {nullptr, 2, kFootSeg} /* toe */}};
+constexpr std::array<Part, 8> kUpper = {{{"Spine", -1, kTrunkSeg}, {"Neck", 0, kNeckSeg}, {"Head", 1, kHeadSeg},
+                                         {nullptr, 2, kHeadSeg} /* top */, {"Arm", 0, kUpperArmSeg},
+                                         {"ForeArm", 4, kForearmSeg}, {"Hand", 5, kForearmSeg},
+                                         {nullptr, 6, kForearmSeg} /* fingertips */}};
+
+// Rest positions of one side's parts, from markers() of the all-zero pose at the origin.
+std::array<glm::dvec3, kLeg.size()> legRest(const SideMarkers& m) { return {m.hipJoint, m.p[kKnee], m.ankle, m.p[kHeel], m.p[kToe]}; }
+std::array<glm::dvec3, kUpper.size()> upperRest(const SideMarkers& m, const BodyDimensions& b) {
+  // The fingertips: the whole hand (Winter's wrist to fingertip) along the forearm, through the hand
+  // sphere's centre.
+  const glm::dvec3 fingertips = m.p[kWrist] + glm::normalize(m.hand - m.p[kWrist]) * b.hand;
+  return {glm::dvec3(0.0), m.shoulderCentre, m.headJoint, m.headTop, m.p[kShoulder], m.p[kElbow], m.p[kWrist], fingertips};
+}
+
+constexpr std::array<BvhChannel, 3> kRotations = {BvhChannel::Zrotation, BvhChannel::Xrotation, BvhChannel::Yrotation};
+
+// Appends one side's parts; returns the joint index of each.
+template <std::size_t N>
+std::array<int, N> addParts(BvhClip& clip, const std::array<Part, N>& parts, const std::array<glm::dvec3, N>& rest,
+                            const std::string& side) {
+  std::array<int, N> index{};
+  for (std::size_t i = 0; i < N; ++i) {
+    const Part& part = parts[i];
+    BvhJoint joint;
+    joint.parent = part.parent < 0 ? 0 : index[static_cast<std::size_t>(part.parent)];
+    const glm::dvec3 parentRest = part.parent < 0 ? glm::dvec3(0.0) : rest[static_cast<std::size_t>(part.parent)];
+    joint.offset = rest[i] - parentRest;
+    if (part.name) {
+      joint.name = side + part.name;
+      joint.channels.assign(kRotations.begin(), kRotations.end());
+      joint.firstChannel = clip.channelCount;
+      clip.channelCount += 3;
+    } else {
+      joint.name = clip.joints[static_cast<std::size_t>(joint.parent)].name + "_End";  // as parseBvh names End Sites
+      joint.endSite = true;
+    }
+    index[i] = static_cast<int>(clip.joints.size());
+    clip.joints.push_back(joint);
+  }
+  return index;
+}
+
+// The rotation Rz(z)·Rx(x)·Ry(y) as three angles (radians), the order the channels are listed in.
+// glm matrices are indexed column first: r[c][k] is row k of column c.
+glm::dvec3 eulerZXY(const glm::dmat3& r) {
+  const double sx = std::clamp(r[1][2], -1.0, 1.0);  // row 2, column 1 = sin x
+  const double x = std::asin(sx);
+  if (std::abs(sx) > 1.0 - 1e-12) return {std::atan2(r[0][1], r[0][0]), x, 0.0};  // gimbal lock: all of it in z
+  return {std::atan2(-r[1][0], r[1][1]), x, std::atan2(-r[0][2], r[2][2])};
+}
+
+glm::dmat3 rotationX(double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return glm::dmat3(1, 0, 0, 0, c, s, 0, -s, c);  // columns
+}
+glm::dmat3 rotationY(double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return glm::dmat3(c, 0, -s, 0, 1, 0, s, 0, c);
+}
+
+double nearest(double degrees, double previous) { return degrees + 360.0 * std::round((previous - degrees) / 360.0); }
+
+// Writes the Z rotation of each of one side's joints (its X and Y stay 0); returns the next joint's channels.
+template <std::size_t N>
+double* sideChannels(const std::array<Part, N>& parts, const std::array<double, kSegmentCount>& angles, double* v) {
+  for (const Part& part : parts) {
+    if (!part.name) continue;
+    const Segment parent = part.parent < 0 ? kHips : parts[static_cast<std::size_t>(part.parent)].segment;
+    *v = angles[part.segment] - angles[parent];
+    v += 3;
+  }
+  return v;
+}
+
+constexpr int kRootChannels = 6;
+constexpr int kChannels = kRootChannels + 2 * 3 * (3 + 6);  // per side: 3 leg joints and 6 upper-body joints
+
+}  // namespace
+
+BvhBody bvhBody(const BodyDimensions& body) {
+  BvhBody bvh;
+  bvh.clip.source = "hashire";
+  bvh.clip.joints.push_back(BvhJoint{"Hips", -1, glm::dvec3(0.0),
+                                     {BvhChannel::Xposition, BvhChannel::Yposition, BvhChannel::Zposition,
+                                      BvhChannel::Zrotation, BvhChannel::Xrotation, BvhChannel::Yrotation},
+                                     0, false});
+  bvh.clip.channelCount = kRootChannels;
+  // The rest pose at the origin, heading 0: the body frame is the world frame.
+  const BodyMarkers rest = markers(BodyPose{}, body);
+  // Legs first, then the upper halves, as in CMU's files.
+  for (int s = 0; s < 2; ++s) {
+    BvhSideJoints& j = s == 0 ? bvh.right : bvh.left;
+    const auto leg = addParts(bvh.clip, kLeg, legRest(s == 0 ? rest.right : rest.left), s == 0 ? "Right" : "Left");
+    j.hipJoint = leg[0], j.knee = leg[1], j.ankle = leg[2], j.heel = leg[3], j.toe = leg[4];
+  }
+  for (int s = 0; s < 2; ++s) {
+    BvhSideJoints& j = s == 0 ? bvh.right : bvh.left;
+    const auto upper = addParts(bvh.clip, kUpper, upperRest(s == 0 ? rest.right : rest.left, body), s == 0 ? "Right" : "Left");
+    j.spine = upper[0], j.shoulderCentre = upper[1], j.headJoint = upper[2], j.headTop = upper[3];
+    j.shoulder = upper[4], j.elbow = upper[5], j.wrist = upper[6], j.fingertips = upper[7];
+  }
+  if (bvh.clip.channelCount != kChannels) throw std::logic_error("bvhBody: channel layout changed without appendBvhFrame");
+  return bvh;
+}
+
+void appendBvhFrame(BvhBody& bvh, const BodyPose& pose) {
+  BvhClip& clip = bvh.clip;
+  if (clip.channelCount != kChannels) throw std::logic_error("appendBvhFrame: not a clip made by bvhBody");
+  const std::size_t at = clip.values.size();
+  clip.values.resize(at + kChannels, 0.0);  // X and Y rotations of every joint but the root stay 0
+  double* v = clip.values.data() + at;
+  // The root: heading turns the body frame about +Y; the lean then rolls the whole body about the
+  // forward axis through the ground point below the waist, by −lean (skeleton.cpp). Rolling about
+  // the world's forward axis after the heading is rolling about the body's +X before it.
+  const glm::dmat3 rotation = rotationY(pose.heading) * rotationX(-pose.lean);
+  const glm::dvec3 waist = glm::dvec3(pose.root.x, 0.0, pose.root.z) + rotation * glm::dvec3(0.0, pose.root.y, 0.0);
+  const glm::dvec3 euler = eulerZXY(rotation) * kDegrees;
+  for (int i = 0; i < 3; ++i) {
+    v[i] = waist[i];
+    v[3 + i] = at >= static_cast<std::size_t>(kChannels) ? nearest(euler[i], v[3 + i - kChannels]) : euler[i];
+  }
+  // Every other joint, in the order bvhBody added them: its segment's angle less its parent's,
+  // about the lateral axis (Z).
+  double* channel = v + kRootChannels;
+  for (int s = 0; s < 2; ++s) channel = sideChannels(kLeg, segmentAngles(s == 0 ? pose.right : pose.left), channel);
+  for (int s = 0; s < 2; ++s) channel = sideChannels(kUpper, segmentAngles(s == 0 ? pose.right : pose.left), channel);
+}
+
+}  // namespace hashire::motion

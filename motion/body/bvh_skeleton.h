@@ -1,0 +1,49 @@
+#pragma once
+// Our body as a BVH skeleton, so that Blender and other tools can take the generated motion. Bone
+// lengths are fixed (BodyDimensions), and every joint lands exactly where markers() puts its point.
+//
+// The body model is two sagittal halves (skeleton.h): each side has its own trunk, neck and head
+// angle, and while running the two differ by several degrees (the left side is half a stride later),
+// so no single rigid trunk or head carries both sides' shoulders and head markers. The skeleton
+// therefore keeps each half whole, both rooted at the waist:
+//
+//   Hips (root: the waist, 6 channels)
+//   ├─ RightUpLeg ─ RightLeg ─ RightFoot ─ End Site (heel), End Site (toe: the ball of the foot)
+//   ├─ LeftUpLeg  ─ LeftLeg  ─ LeftFoot  ─ End Site (heel), End Site (toe)
+//   ├─ RightSpine (at the waist) ─┬─ RightNeck (shoulder centre) ─ RightHead (chin level) ─ End Site (top)
+//   │                             └─ RightArm (shoulder) ─ RightForeArm ─ RightHand (wrist) ─ End Site (fingertips)
+//   └─ LeftSpine …                  (as the right)
+//
+// Standing and jumping, both sides take the same angles and the two spines, necks and heads
+// coincide. The rest pose (all offsets) is markers() of the pose with every angle 0 — upright, arms
+// and legs straight down, feet flat and forward — facing +X with the right side at +Z, in metres.
+// Root channels: Xposition Yposition Zposition Zrotation Xrotation Yrotation; every other joint:
+// Zrotation Xrotation Yrotation (ZXY, the rotation R = Rz·Rx·Ry). The sagittal angles are rotations
+// about the body's lateral axis, which is each joint's local Z, so only the root uses X and Y.
+
+#include "motion/body/body_dimensions.h"
+#include "motion/body/skeleton.h"
+#include "motion/bvh/bvh.h"
+
+namespace hashire::motion {
+
+// Where the points markers() places are in the skeleton: indices into BvhBody::clip.joints.
+struct BvhSideJoints {
+  int hipJoint = -1, knee = -1, ankle = -1, heel = -1, toe = -1;       // UpLeg, Leg, Foot, its End Sites
+  int spine = -1, shoulderCentre = -1, headJoint = -1, headTop = -1;  // Spine (at the waist), Neck, Head, its End Site
+  int shoulder = -1, elbow = -1, wrist = -1, fingertips = -1;         // Arm, ForeArm, Hand, its End Site
+};
+
+struct BvhBody {
+  BvhClip clip;  // the hierarchy; appendBvhFrame adds frames
+  int waist = 0;
+  BvhSideJoints right, left;
+};
+
+BvhBody bvhBody(const BodyDimensions& body);
+
+// Appends one frame of `pose` to bvh.clip. The root's Euler angles are unwrapped against the
+// previous frame, so that a turn past ±180° stays a smooth curve in an animation editor.
+void appendBvhFrame(BvhBody& bvh, const BodyPose& pose);
+
+}  // namespace hashire::motion
