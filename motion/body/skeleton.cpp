@@ -45,7 +45,8 @@ SideMarkers side(const Angles& a, const BodyFrame& f, const BodyDimensions& b, g
   const glm::dvec3 foot = f.fromForward(a[kFoot]);
   m.p[kToe] = m.ankle + foot * b.ankleToToe;
   // The heel: behind the ankle along the foot and down to the sole.
-  const glm::dvec3 sole = glm::normalize(glm::cross(f.right, foot));  // perpendicular to the foot, downwards when flat
+  // forward × right is down (right-handed, Y up: +X × +Z = −Y).
+  const glm::dvec3 sole = glm::normalize(glm::cross(foot, f.right));  // perpendicular to the foot, downwards when flat
   m.p[kHeel] = m.ankle - foot * b.heelBehindAnkle + sole * (b.ankleHeight - b.footRadius);
   return m;
 }

@@ -140,7 +140,10 @@ void Timeline::simulate() {
       }
       const double remaining = targetHeading_ - s.heading;
       const double maxRate = radians(kMaxYawDegPerS);
-      s.yawRate = std::clamp(kTurnResponsePerS * remaining, -maxRate, maxRate);
+      // The yaw rate itself changes at a bounded rate: the body cannot start a turn at full rate, and
+      // the lean into the turn (∝ speed × yaw rate) would otherwise jump 25° between two frames.
+      const double wanted = std::clamp(kTurnResponsePerS * remaining, -maxRate, maxRate);
+      s.yawRate = approach(s.yawRate, wanted, radians(kMaxYawAccelerationDegPerS2) * step);
       if (std::abs(remaining) < 1e-6) s.yawRate = 0.0, s.heading = targetHeading_;
       s.heading += s.yawRate * step;
       s.position += forwardOf(s.heading) * (s.speedKmh / 3.6 * s.runWeight * step);

@@ -26,6 +26,9 @@ constexpr double kBlendSeconds = 0.6;
 constexpr double kJumpBlendSeconds = 0.3;
 constexpr double kMaxYawDegPerS = 120.0;
 constexpr double kTurnResponsePerS = 3.0;  // yaw rate = this × remaining angle, up to the maximum
+// Above kTurnResponsePerS × kMaxYawDegPerS, so that the rate can always slow down as fast as the
+// remaining angle asks it to (no overshoot).
+constexpr double kMaxYawAccelerationDegPerS2 = 480.0;
 constexpr double kMaxLeanDeg = 25.0;
 
 struct TimelineWarning {
