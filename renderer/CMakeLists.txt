@@ -5,6 +5,7 @@ add_library(hashire_renderer
   burn_in.cpp
   camera.cpp
   embree_device.cpp
+  image_check.cpp
   image_output.cpp
   integrator.cpp
   render_frame.cpp

@@ -50,7 +50,9 @@ OIIO::ImageSpec linearSpec(const Film& film, const OutputOptions& options) {
   spec.alpha_channel = Film::kA;
   spec.z_channel = Film::kZ;
   spec.attribute("oiio:ColorSpace", "Linear");
-  spec.attribute("compression", "zip");
+  // zip at level 1: within 10 % of the default level's size at a tenth of its time (BENCHMARKS.md);
+  // readers do not care about the level.
+  spec.attribute("compression", "zip:1");
   return spec;
 }
 

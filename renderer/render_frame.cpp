@@ -76,7 +76,8 @@ void renderPixel(const Integrator& integrator, const OrthographicCamera& camera,
 
 }  // namespace
 
-FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& desc, const RenderSettings& settings) {
+FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& desc, const RenderSettings& settings,
+                        const std::atomic<bool>* cancel) {
   validate(settings);
   const auto start = std::chrono::steady_clock::now();
   FrameResult result{Film(settings.width, settings.height),
@@ -89,6 +90,7 @@ FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& des
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range2d<int>(0, settings.height, kTile, 0, settings.width, kTile),
                       [&](const tbb::blocked_range2d<int>& tile) {
+                        if (cancel && cancel->load(std::memory_order_relaxed)) return;
                         RayCounts local;
                         for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
                           for (int x = tile.cols().begin(); x < tile.cols().end(); ++x)
@@ -98,6 +100,7 @@ FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& des
                       });
   });
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.cancelled = cancel && cancel->load();
   return result;
 }
 

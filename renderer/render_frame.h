@@ -2,6 +2,8 @@
 // Renders one frame: tiles in parallel (oneTBB), every pixel from its own counter-based samples, so the
 // result is bit-identical for any thread count and tile order.
 
+#include <atomic>
+
 #include "geometry/scene_description.h"
 #include "renderer/camera.h"
 #include "renderer/film.h"
@@ -26,8 +28,12 @@ struct FrameResult {
   OrthographicCamera camera;
   RayCounts rays;
   double seconds = 0.0;
+  bool cancelled = false;  // `cancel` was raised: the film is incomplete and must not be written
 };
 
-FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& desc, const RenderSettings& settings);
+// `cancel`, when given, is polled once per tile, so that an interrupted sequence (SIGINT) stops
+// within a tile's time rather than a frame's.
+FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& desc, const RenderSettings& settings,
+                        const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace hashire::render

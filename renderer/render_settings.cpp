@@ -29,6 +29,11 @@ void validate(const RenderSettings& s) {
                     fmt::format("{}x{} needs about {:.1f} GB of image memory; the limit is {:.1f} GB", s.width,
                                 s.height, static_cast<double>(bytes) * 1e-9,
                                 static_cast<double>(RenderLimits::kMaxImageBytes) * 1e-9));
+  if (const double samples = static_cast<double>(s.width) * s.height * s.spp; samples > RenderLimits::kMaxFrameSamples)
+    throw UserError(SourceLocation{{}, 0, 0, "spp"},
+                    fmt::format("{}x{} at {} spp is {:.2g} samples per frame, about {:.0f} hours on 2 cores; the limit is {:.0e}",
+                                s.width, s.height, s.spp, samples, samples / RenderLimits::kNominalSamplesPerSecond / 3600.0,
+                                RenderLimits::kMaxFrameSamples));
 }
 
 }  // namespace hashire::render

@@ -23,6 +23,9 @@ struct RenderLimits {
   static constexpr int kMaxBounces = 64;
   static constexpr int kMaxThreads = 1024;
   static constexpr std::uint64_t kMaxImageBytes = 4'000'000'000ULL;
+  // Camera samples in one frame: 1e11 is 1080p at 48000 spp, about 4 hours on two cores.
+  static constexpr double kMaxFrameSamples = 1e11;
+  static constexpr double kNominalSamplesPerSecond = 7.0e6;  // the bench frame on 2 cores, for estimates (about 7.4 M)
 };
 
 // Film plus the largest output buffer (the same size again), in bytes.
