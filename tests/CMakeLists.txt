@@ -55,6 +55,14 @@ add_test(NAME render_frame_ranges_are_bit_identical
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/commands/stop.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/chunks -P ${CMAKE_CURRENT_SOURCE_DIR}/render_chunks.cmake)
 
+# Faults during a sequence (tests/sequence/*.sh): kill -9 and resume, SIGINT/SIGTERM, two workers
+# sharing a folder. Each compares with a clean render of its own, byte for byte.
+foreach(case kill_and_resume signals shared_folder_workers)
+  add_test(NAME sequence.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sequence/${case}.sh $<TARGET_FILE:hashire> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/sequence/${case})
+endforeach()
+
 add_test(NAME export_geometry_reproduces_the_frame
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DIDIFF=${IDIFF} -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/demo.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export -P ${CMAKE_CURRENT_SOURCE_DIR}/export_geometry.cmake)

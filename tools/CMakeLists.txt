@@ -1,19 +1,31 @@
 # tools/: the hashire executable. One file per subcommand; argument parsing and exit codes live here.
-add_executable(hashire
-  main.cpp
+# Everything but main() is a library, so that tests/tools can unit-test the pieces.
+find_package(Threads REQUIRED)
+add_library(hashire_cli STATIC
   cmd_render_geometry.cpp
   cmd_bench.cpp
   cmd_export.cpp
   cmd_fit.cpp
   cmd_plan.cpp
   cmd_render.cpp
+  frame_claim.cpp
   frame_pattern.cpp
+  frame_selection.cpp
   cmd_sample.cpp
+  interruption.cpp
   model_loading.cpp
+  movie.cpp
   render_options.cpp
+  resolved_settings.cpp
   script_scene.cpp
+  sequence_limits.cpp
+  sequence_render.cpp
   report/line_plot.cpp
   text_output.cpp)
-target_link_libraries(hashire PRIVATE hashire_renderer hashire_geometry hashire_motion hashire_motion_fit OpenImageIO::OpenImageIO CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json hashire_warnings)
-target_compile_definitions(hashire PRIVATE HASHIRE_VERSION="${PROJECT_VERSION}"
-                                           HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(hashire_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hashire_cli PUBLIC hashire_renderer hashire_geometry hashire_motion hashire_motion_fit OpenImageIO::OpenImageIO
+                      CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PRIVATE hashire_warnings)
+target_compile_definitions(hashire_cli PUBLIC HASHIRE_VERSION="${PROJECT_VERSION}" HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(hashire main.cpp)
+target_link_libraries(hashire PRIVATE hashire_cli hashire_warnings)

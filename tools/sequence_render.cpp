@@ -1,0 +1,127 @@
+#include "tools/sequence_render.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <future>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "renderer/render_frame.h"
+#include "renderer/traceable_scene.h"
+#include "tools/frame_pattern.h"
+#include "tools/render_options.h"
+#include "tools/script_scene.h"
+
+namespace hashire::tools {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+render::ImageMetadata frameMetadata(const SequenceJob& job, const render::RenderSettings& settings,
+                                    const SceneDescription& scene, const render::OrthographicCamera& camera, int f, double t) {
+  const motion::Timeline& timeline = *job.timeline;
+  render::ImageMetadata meta = describeRender(settings, scene, camera, job.scriptPath);
+  const motion::MotionState s = timeline.stateAt(t);
+  const auto& events = timeline.script().events;
+  meta.strings.push_back({kSettingsHashAttribute, job.settingsHash});
+  meta.strings.push_back({"hashire:state", s.state});
+  meta.strings.push_back({"hashire:command", s.event >= 0 ? events[static_cast<std::size_t>(s.event)].input : ""});
+  meta.ints.push_back({"hashire:frame_number", f});
+  meta.floats.push_back({"hashire:shutter_deg", static_cast<float>(job.shutterDeg)});
+  meta.floats.push_back({"hashire:time_s", static_cast<float>(t)});
+  meta.floats.push_back({"hashire:speed_kmh", static_cast<float>(s.speedKmh * s.runWeight)});
+  meta.floats.push_back({"hashire:heading_deg", static_cast<float>(s.heading * 180.0 / M_PI)});
+  return meta;
+}
+
+void printProgress(const SequenceJob& job, int f, int done, int count, double elapsed, double mrays) {
+  if (job.progress == Progress::kQuiet) return;
+  const double eta = done > 0 ? elapsed / done * (count - done) : 0.0;
+  const std::string prefix = job.label.empty() ? "" : job.label + ": ";
+  const std::string line = fmt::format("{}frame {} ({}/{})  {:.1f} s elapsed, ETA {:.0f} s, {:.1f} Mrays/s", prefix, f, done,
+                                       count, elapsed, eta, mrays);
+  if (job.progress == Progress::kTerminal) fmt::print("\r{}\x1b[K", line), std::fflush(stdout);
+  else fmt::print("{}\n", line), std::fflush(stdout);
+}
+
+}  // namespace
+
+std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t) {
+  static const std::map<std::string, std::string> kStates = {{"standing", "停止中"}, {"running", "走行中"}, {"turning", "旋回中"},
+                                                             {"stopping", "減速中"}, {"jumping", "跳躍中"}};
+  const motion::MotionState s = timeline.stateAt(t);
+  const auto& events = timeline.script().events;
+  const std::string command = s.event >= 0 ? events[static_cast<std::size_t>(s.event)].input : "";
+  const auto state = kStates.find(s.state);
+  double heading = std::fmod(s.heading * 180.0 / M_PI, 360.0);
+  if (heading < 0) heading += 360.0;
+  return {fmt::format("コマンド: {}", command),
+          fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", state != kStates.end() ? state->second : s.state, s.speedKmh * s.runWeight,
+                      heading)};
+}
+
+SequenceReport renderSequence(const render::EmbreeDevice& device, const SequenceJob& job, const std::atomic<bool>* cancel) {
+  const motion::Timeline& timeline = *job.timeline;
+  const double fps = timeline.script().settings.fps;
+  const double shutterSeconds = job.shutterDeg / 360.0 / fps;
+  SequenceReport report;
+  const auto start = Clock::now();
+  render::RenderSettings settings = job.settings;
+  std::vector<SceneDescription> instants = shutterScenes(timeline, job.frames.first / fps, shutterSeconds);
+  render::TraceableScene traceable(device, instants);
+  std::future<void> writing;
+  int done = 0;
+  for (int f = job.frames.first; f <= job.frames.last; ++f, ++done) {
+    if (cancel && cancel->load()) break;
+    std::vector<std::string> paths;
+    for (const auto& p : job.patterns) paths.push_back(expandFramePattern(p, f));
+    bool stale = false;
+    if (frameIsDone(paths, job.existing, job.settingsHash, stale)) {
+      ++report.skipped;
+      continue;
+    }
+    report.stale += stale ? 1 : 0;
+    Placeholder placeholder;
+    if (job.placeholders && !placeholder.claim(paths.front()) && job.existing == ExistingFrames::kKeep) {
+      ++report.skipped;  // another process claimed it between the check and now
+      continue;
+    }
+    const double t = f / fps;
+    instants = shutterScenes(timeline, t, shutterSeconds);
+    traceable.update(instants);
+    settings.frame = static_cast<std::uint32_t>(f);
+    const SceneDescription& scene = instants[instants.size() / 2];
+    render::FrameResult result = render::renderFrame(traceable, scene, settings, cancel);
+    if (result.cancelled) break;  // the placeholder goes with it
+    report.tracingSeconds += result.seconds;
+    report.rays += static_cast<double>(result.rays.total());
+    render::ImageMetadata meta = frameMetadata(job, settings, scene, result.camera, f, t);
+    std::vector<std::string> lines = job.burnIn ? burnInLines(timeline, t) : std::vector<std::string>{};
+    // Frame f is written while frame f+1 traces: writing is single-threaded and would leave a core
+    // idle. At most one write is in flight; its errors surface here, or after the loop.
+    if (writing.valid()) writing.get();
+    writing = std::async(std::launch::async, [&job, &report, f, paths = std::move(paths), film = std::move(result.film),
+                                              meta = std::move(meta), lines = std::move(lines),
+                                              claim = std::move(placeholder)]() mutable {
+      if (!lines.empty()) job.burnIn->draw(film, lines);
+      for (const auto& path : paths) render::writeImage(film, path, job.output, meta);
+      report.lastWritten = f;
+      ++report.rendered;
+    });
+    printProgress(job, f, done + 1, job.frames.count(), secondsSince(start), render::millions(result.rays.total()) / result.seconds);
+  }
+  if (writing.valid()) writing.get();
+  report.interrupted = cancel && cancel->load();
+  report.seconds = secondsSince(start);
+  if (job.progress == Progress::kTerminal) fmt::print("\n");
+  return report;
+}
+
+}  // namespace hashire::tools
