@@ -6,6 +6,7 @@ pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)
 
 # The runtime: BVH files, fitted models, the body. What the timeline and the renderer's caller use.
 add_library(hashire_motion
+  analysis/gait_metrics.cpp
   body/body_dimensions.cpp
   body/bvh_skeleton.cpp
   body/model_poses.cpp

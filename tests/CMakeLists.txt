@@ -37,6 +37,7 @@ add_executable(motion_tests
   motion/body_test.cpp
   motion/capture_test.cpp
   motion/fit_round_trip_test.cpp
+  motion/gait_metrics_test.cpp
   motion/model_files_test.cpp
   motion/natural_language_test.cpp
   motion/paper_commands_test.cpp
@@ -62,6 +63,21 @@ foreach(case kill_and_resume signals shared_folder_workers)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sequence/${case}.sh $<TARGET_FILE:hashire> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/sequence/${case})
 endforeach()
+
+add_test(NAME sweep_speeds_reports_and_matches_plain_renders
+         COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DIDIFF=${IDIFF} -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/commands/run.txt
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
+
+find_program(FFPROBE ffprobe REQUIRED)  # ffmpeg, from scripts/install-deps.sh
+add_test(NAME render_movie_encodes_every_frame
+         COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DFFPROBE=${FFPROBE} -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/commands/stop.txt
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/movie -P ${CMAKE_CURRENT_SOURCE_DIR}/movie.cmake)
+find_program(OIIOTOOL oiiotool REQUIRED)
+find_program(IINFO_TOOL iinfo REQUIRED)
+add_test(NAME render_burn_in_stays_in_its_band
+         COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DIDIFF=${IDIFF} -DOIIOTOOL=${OIIOTOOL} -DIINFO=${IINFO_TOOL}
+                 -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/commands/turn_right.txt
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/burn_in -P ${CMAKE_CURRENT_SOURCE_DIR}/burn_in_render.cmake)
 
 add_test(NAME export_geometry_reproduces_the_frame
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DIDIFF=${IDIFF} -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/demo.txt

@@ -8,6 +8,7 @@ add_library(hashire_cli STATIC
   cmd_fit.cpp
   cmd_plan.cpp
   cmd_render.cpp
+  cmd_sweep.cpp
   frame_claim.cpp
   frame_pattern.cpp
   frame_selection.cpp
@@ -20,7 +21,10 @@ add_library(hashire_cli STATIC
   script_scene.cpp
   sequence_limits.cpp
   sequence_render.cpp
+  sweep_values.cpp
+  report/contact_sheet.cpp
   report/line_plot.cpp
+  report/sweep_report.cpp
   text_output.cpp)
 target_include_directories(hashire_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_cli PUBLIC hashire_renderer hashire_geometry hashire_motion hashire_motion_fit OpenImageIO::OpenImageIO

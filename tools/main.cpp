@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   const std::vector<Runner> runners = {hashire::tools::addRenderGeometry(app), hashire::tools::addBench(app),
                                        hashire::tools::addFit(app), hashire::tools::addSample(app),
                                        hashire::tools::addPlan(app), hashire::tools::addRender(app),
-                                       hashire::tools::addExport(app)};
+                                       hashire::tools::addExport(app), hashire::tools::addSweep(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

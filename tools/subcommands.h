@@ -17,5 +17,6 @@ Runner addSample(CLI::App& app);
 Runner addPlan(CLI::App& app);
 Runner addRender(CLI::App& app);
 Runner addExport(CLI::App& app);
+Runner addSweep(CLI::App& app);
 
 }  // namespace hashire::tools

@@ -1,0 +1,25 @@
+# render --burn-in: the band at the top of the frame changes and the rest of the image does not
+# (compared with the same frame without burn-in), and the EXR carries the command in force.
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+set(args ${SCRIPT} --width 160 --height 90 --spp 2 --frames 110-110 --shutter 0 -q)
+execute_process(COMMAND ${HASHIRE} render ${args} -o "${WORK}/plain.####.exr" RESULT_VARIABLE a)
+execute_process(COMMAND ${HASHIRE} render ${args} -o "${WORK}/burnt.####.exr" --burn-in RESULT_VARIABLE b)
+if(NOT a EQUAL 0 OR NOT b EQUAL 0)
+  message(FATAL_ERROR "render failed (${a}, ${b})")
+endif()
+# Rows 20 and below are outside the band (2 lines: 2 × 1.3 em + 0.8 em padding at 0.055 × 90 px ≈ 17 px).
+execute_process(COMMAND ${OIIOTOOL} ${WORK}/plain.0110.exr --cut 160x70+0+20 -o ${WORK}/plain_low.exr
+                COMMAND ${OIIOTOOL} ${WORK}/burnt.0110.exr --cut 160x70+0+20 -o ${WORK}/burnt_low.exr)
+execute_process(COMMAND ${IDIFF} -fail 0 -warn 0 ${WORK}/plain_low.exr ${WORK}/burnt_low.exr RESULT_VARIABLE differ OUTPUT_VARIABLE out)
+if(NOT differ EQUAL 0)
+  message(FATAL_ERROR "burn-in changed pixels below its band:\n${out}")
+endif()
+execute_process(COMMAND ${IDIFF} -fail 0 -warn 0 ${WORK}/plain.0110.exr ${WORK}/burnt.0110.exr RESULT_VARIABLE differ)
+if(differ EQUAL 0)
+  message(FATAL_ERROR "burn-in changed nothing")
+endif()
+execute_process(COMMAND ${IINFO} -v ${WORK}/burnt.0110.exr OUTPUT_VARIABLE info)
+if(NOT info MATCHES "hashire:command: \"045右折\"")
+  message(FATAL_ERROR "the frame does not carry the command in force:\n${info}")
+endif()

@@ -1,0 +1,95 @@
+// Gait metrics from the committed models: internal consistency (a stride is two contacts plus two
+// flights), the direction of every trend a running coach knows, and plausible magnitudes.
+
+#include <gtest/gtest.h>
+
+#include "base/text_file.h"
+#include "motion/analysis/gait_metrics.h"
+#include "motion/models/model_files.h"
+
+namespace hashire::motion {
+namespace {
+
+RunningModel sineModel() {
+  const std::string path = HASHIRE_SOURCE_DIR "/motion/models/running_sine.json";
+  return RunningModel(runningModelFromJson(readTextFile(path), path));
+}
+JumpingModel jumpModel() {
+  const std::string path = HASHIRE_SOURCE_DIR "/motion/models/jumping.json";
+  return JumpingModel(jumpingModelFromJson(readTextFile(path), path));
+}
+
+TEST(GaitMetrics, CadenceAndStrideFollowFromTheStridePeriod) {
+  const RunningModel model = sineModel();
+  const BodyDimensions body = BodyDimensions::fromHeight(1.70);
+  for (double v : {10.0, 13.0, 16.0, 19.0}) {
+    const RunningMetrics m = runningMetrics(model, body, v);
+    EXPECT_NEAR(m.strideSeconds, model.strideSeconds(v), 1e-12);
+    EXPECT_NEAR(m.cadenceStepsPerMinute, 120.0 / m.strideSeconds, 1e-9) << v;
+    EXPECT_NEAR(m.strideLengthM, v / 3.6 * m.strideSeconds, 1e-9) << v;
+    EXPECT_NEAR(m.stepLengthM * 2.0, m.strideLengthM, 1e-12);
+  }
+}
+
+TEST(GaitMetrics, AStrideIsTwoContactsAndTwoFlights) {
+  const RunningModel model = sineModel();
+  const BodyDimensions body = BodyDimensions::fromHeight(1.70);
+  for (double v : {10.0, 13.0, 16.0, 19.0}) {
+    const RunningMetrics m = runningMetrics(model, body, v);
+    // Running has no double support, so the parts add up to the cycle (within the 1 ms sampling, and
+    // the few samples where both feet are near the ground at a changeover).
+    EXPECT_NEAR(2.0 * m.contactSecondsPerStep + m.flightSecondsPerStride, m.strideSeconds, 0.02) << v;
+    EXPECT_GT(m.flightSecondsPerStride, 0.0) << v << " km/h: running must have a flight phase";
+  }
+}
+
+TEST(GaitMetrics, FasterRunningMeansHigherCadenceLongerStridesShorterContacts) {
+  const RunningModel model = sineModel();
+  const BodyDimensions body = BodyDimensions::fromHeight(1.70);
+  RunningMetrics previous = runningMetrics(model, body, 10.0);
+  for (double v = 12.0; v <= 20.0; v += 2.0) {
+    const RunningMetrics m = runningMetrics(model, body, v);
+    EXPECT_GT(m.cadenceStepsPerMinute, previous.cadenceStepsPerMinute) << v;
+    EXPECT_GT(m.strideLengthM, previous.strideLengthM) << v;
+    EXPECT_LT(m.contactSecondsPerStep, previous.contactSecondsPerStep) << v;
+    // The thigh swings further.
+    const auto& t = m.ranges[kThigh];
+    const auto& p = previous.ranges[kThigh];
+    EXPECT_GT(t.max - t.min, p.max - p.min) << v;
+    previous = m;
+  }
+}
+
+TEST(GaitMetrics, MagnitudesAreThoseOfHumanRunners) {
+  // Recreational runners at 10-20 km/h: 150-200 steps/min, contact 0.15-0.35 s (e.g. Cavanagh &
+  // Kram 1989; Weyand et al. 2000).
+  const RunningModel model = sineModel();
+  const BodyDimensions body = BodyDimensions::fromHeight(1.70);
+  for (double v : {10.0, 15.0, 20.0}) {
+    const RunningMetrics m = runningMetrics(model, body, v);
+    EXPECT_GT(m.cadenceStepsPerMinute, 150.0) << v;
+    EXPECT_LT(m.cadenceStepsPerMinute, 200.0) << v;
+    EXPECT_GT(m.contactSecondsPerStep, 0.15) << v;
+    EXPECT_LT(m.contactSecondsPerStep, 0.35) << v;
+  }
+}
+
+TEST(GaitMetrics, LongerJumpsFlyLongerAndRiseHigher) {
+  const JumpingModel model = jumpModel();
+  const BodyDimensions body = BodyDimensions::fromHeight(1.70);
+  JumpMetrics previous = jumpMetrics(model, body, 0.5);
+  EXPECT_GT(previous.flightSeconds, 0.05);
+  for (double d = 1.0; d <= 2.0; d += 0.5) {
+    const JumpMetrics m = jumpMetrics(model, body, d);
+    EXPECT_GT(m.flightSeconds, previous.flightSeconds) << d;
+    EXPECT_GT(m.peakWaistRiseM, previous.peakWaistRiseM) << d;
+    EXPECT_LT(m.flightSeconds, m.durationSeconds);
+    // Ballistic bound: a flight of T seconds cannot rise the waist more than g T²/8 above take-off
+    // plus what the legs extend; a generous 0.5 m of extension.
+    EXPECT_LT(m.peakWaistRiseM, 9.81 * m.flightSeconds * m.flightSeconds / 8.0 + 0.5) << d;
+    previous = m;
+  }
+}
+
+}  // namespace
+}  // namespace hashire::motion

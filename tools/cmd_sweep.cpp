@@ -1,0 +1,190 @@
+// hashire sweep SCRIPT --speeds 8:20:2 | --distances 0.5:2.5:0.5 -o DIR: one variant of the script per
+// value (the script's running speed or jump distance replaced), rendered in one process on one
+// Embree device, then a contact sheet, metrics (CSV, JSON) and a plot. A variant that cannot be made
+// is reported with its reason while the others finish; the exit code is then 3.
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "base/text_file.h"
+#include "base/user_error.h"
+#include "motion/analysis/gait_metrics.h"
+#include "motion/timeline/timeline.h"
+#include "renderer/embree_device.h"
+#include "tools/frame_pattern.h"
+#include "tools/interruption.h"
+#include "tools/model_loading.h"
+#include "tools/render_options.h"
+#include "tools/report/contact_sheet.h"
+#include "tools/report/sweep_report.h"
+#include "tools/resolved_settings.h"
+#include "tools/sequence_limits.h"
+#include "tools/sequence_render.h"
+#include "tools/subcommands.h"
+#include "tools/sweep_values.h"
+#include "tools/text_output.h"
+
+namespace hashire::tools {
+
+namespace {
+
+using namespace hashire::motion;
+namespace fs = std::filesystem;
+
+constexpr int kSomeVariantsFailed = 3;
+
+struct Args {
+  std::string script, dir, speeds, distances;
+  bool png = false, exrOnly = false, quiet = false, resume = false;
+  std::string models = kDefaultModelDir;
+  double shutterDeg = 180.0;
+  std::string frames;
+  int sheetFrame = -1;
+  int sheetColumns = 4;
+  RenderOptions render;
+};
+
+bool scriptHas(const Script& script, CommandKind kind) {
+  for (const auto& e : script.events)
+    for (const auto& c : e.commands)
+      if (c.kind == kind) return true;
+  return false;
+}
+
+// Why `value` cannot be rendered with these models, or "".
+std::string outOfRange(SweepKind kind, double value, const RunningModel& running, const JumpingModel& jumping, const std::string& form) {
+  if (kind == SweepKind::kSpeed && (value < running.minSpeed() - 1e-9 || value > running.maxSpeed() + 1e-9))
+    return fmt::format("{} km/h is outside the {} running model's valid range {:.1f}-{:.1f} km/h", value, form, running.minSpeed(),
+                       running.maxSpeed());
+  if (kind == SweepKind::kDistance && (value < jumping.minDistance() - 1e-9 || value > jumping.maxDistance() + 1e-9))
+    return fmt::format("{} m is outside the jumping model's valid range {:.2f}-{:.2f} m", value, jumping.minDistance(), jumping.maxDistance());
+  return "";
+}
+
+int run(const Args& a) {
+  if (a.speeds.empty() == a.distances.empty()) throw UserError("sweep needs one of --speeds FIRST:LAST:STEP or --distances FIRST:LAST:STEP");
+  const SweepKind kind = a.speeds.empty() ? SweepKind::kDistance : SweepKind::kSpeed;
+  const std::vector<double> values = kind == SweepKind::kSpeed ? parseSweepValues(a.speeds, "--speeds") : parseSweepValues(a.distances, "--distances");
+  if (!(a.shutterDeg >= 0.0 && a.shutterDeg <= 360.0))
+    throw UserError(SourceLocation{{}, 0, 0, "--shutter"}, fmt::format("must be from 0 to 360 degrees (got {})", a.shutterDeg));
+  if (a.sheetColumns < 1 || a.sheetColumns > 64) throw UserError(SourceLocation{{}, 0, 0, "--sheet-columns"}, "must be from 1 to 64");
+  render::validate(a.render.settings);
+  render::validate(a.render.output);
+  const fs::path dir(a.dir);
+  std::error_code ec;
+  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+  if (!fs::is_directory(parent, ec)) throw UserError(SourceLocation{a.dir, 0, 0, {}}, fmt::format("folder '{}' does not exist", parent.string()));
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UserError(SourceLocation{a.dir, 0, 0, {}}, "is a file, not a folder");
+
+  const std::string scriptText = readTextFile(a.script);
+  const Script base = parseScript(scriptText, a.script);
+  if (kind == SweepKind::kSpeed && !scriptHas(base, CommandKind::kRun))
+    throw UserError(SourceLocation{a.script, 0, 0, {}}, "--speeds: the script never runs (no 走れ), so its speed changes nothing");
+  if (kind == SweepKind::kDistance && !scriptHas(base, CommandKind::kJump))
+    throw UserError(SourceLocation{a.script, 0, 0, {}}, "--distances: the script never jumps (no 跳躍), so its distance changes nothing");
+  const RunningModel running = loadRunningModel(a.models, base.settings.model);
+  const JumpingModel jumping = loadJumpingModel(a.models);
+  const BodyDimensions body = BodyDimensions::fromHeight(base.settings.bodyHeight);
+
+  fs::create_directories(dir, ec);
+  if (ec || ::access(dir.c_str(), W_OK) != 0) throw UserError(SourceLocation{a.dir, 0, 0, {}}, "cannot create or write to the folder");
+  const std::string stem = fs::path(a.script).stem().string();
+  const render::EmbreeDevice device;
+  const InterruptionGuard interruption;
+  std::vector<SweepVariant> variants;
+  std::vector<SheetTile> tiles;
+  int failed = 0;
+  for (const double value : values) {
+    SweepVariant v;
+    v.value = value;
+    v.label = kind == SweepKind::kSpeed ? fmt::format("{:.1f} km/h", value) : fmt::format("{:.2f} m", value);
+    v.folder = (dir / (kind == SweepKind::kSpeed ? fmt::format("speed_{:05.2f}kmh", value) : fmt::format("distance_{:04.2f}m", value))).string();
+    const std::string ext = a.exrOnly || a.png ? ".exr" : ".png";
+    v.pattern = (fs::path(v.folder) / (stem + ".####" + ext)).string();
+    SheetTile tile{v.label, std::nullopt, ""};
+    try {
+      if (const std::string why = outOfRange(kind, value, running, jumping, base.settings.model); !why.empty()) throw UserError(why);
+      Script script = base;
+      (kind == SweepKind::kSpeed ? script.settings.speedKmh : script.settings.jumpDistance) = value;
+      const Timeline timeline(script, running, jumping);
+      for (const auto& w : timeline.warnings()) v.warnings.push_back(fmt::format("{}:{}: {}", a.script, w.line, w.message));
+      const double fps = script.settings.fps;
+      const int frameCount = static_cast<int>(std::floor(timeline.duration() * fps + 1e-9)) + 1;
+      fs::create_directories(v.folder, ec);
+      SequenceJob job;
+      job.timeline = &timeline;
+      job.scriptPath = a.script;
+      job.patterns = {v.pattern};
+      if (a.png && !a.exrOnly) job.patterns.push_back(fs::path(v.pattern).replace_extension(".png").string());
+      job.frames = parseFrameRange(a.frames, frameCount - 1);
+      if (const std::string warning = checkSequenceLimits(a.render.settings, job.frames.count() * static_cast<int>(values.size()), job.patterns);
+          !warning.empty() && variants.empty())
+        fmt::print(stderr, "hashire: warning: {}\n", warning);
+      job.shutterDeg = a.shutterDeg;
+      job.settings = a.render.settings;
+      job.settings.seed = script.settings.seed;
+      job.output = a.render.output;
+      job.existing = a.resume ? ExistingFrames::kResume : ExistingFrames::kOverwrite;
+      job.label = v.label;
+      job.progress = a.quiet ? Progress::kQuiet : ::isatty(STDOUT_FILENO) ? Progress::kTerminal : Progress::kLines;
+      const SequenceLook look{a.script, a.models, scriptText, &script, job.settings, job.output, a.shutterDeg, false, ""};
+      const std::string resolved = resolvedSettingsJson(look);
+      job.settingsHash = settingsHash(resolved);
+      writeTextAtomically(sequenceSidecar(v.pattern, ".settings.json"), resolved);
+      const SequenceReport report = renderSequence(device, job, &interruption.flag());
+      if (report.interrupted) {
+        fmt::print(stderr, "hashire: interrupted by {} during {}: {} variants done; finish with --resume\n", interruption.signalName(),
+                   v.label, variants.size());
+        return interruption.exitCode();
+      }
+      v.ok = true;
+      v.framesRendered = report.rendered, v.framesSkipped = report.skipped, v.renderSeconds = report.seconds;
+      if (kind == SweepKind::kSpeed) v.running = runningMetrics(running, body, value);
+      else v.jump = jumpMetrics(jumping, body, value);
+      const int frame = a.sheetFrame >= 0 ? std::clamp(a.sheetFrame, job.frames.first, job.frames.last) : (job.frames.first + job.frames.last) / 2;
+      tile.image = expandFramePattern(job.patterns.back(), frame);
+    } catch (const UserError& e) {
+      v.ok = false;
+      v.failure = e.what();
+      tile.note = "failed";
+      ++failed;
+      fmt::print(stderr, "hashire: error: {}: {}\n", v.label, v.failure);
+    }
+    variants.push_back(std::move(v));
+    tiles.push_back(std::move(tile));
+  }
+  writeContactSheet((dir / "contact_sheet.png").string(), tiles, a.sheetColumns);
+  writeSweepReports(dir.string(), kind, variants);
+  if (!a.quiet)
+    fmt::print("swept {} variants ({} failed) into {}: contact_sheet.png, metrics.csv, metrics.json, plot.png\n", variants.size(), failed,
+               dir.string());
+  return failed > 0 ? kSomeVariantsFailed : 0;
+}
+
+}  // namespace
+
+Runner addSweep(CLI::App& app) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("sweep", "render one variant of a script per running speed or jump distance, with metrics (docs/sweep.md)");
+  cmd->add_option("script", args->script, "command script")->required();
+  cmd->add_option("-o,--output", args->dir, "folder for the variants, contact sheet, metrics and plot")->required();
+  auto* speeds = cmd->add_option("--speeds", args->speeds, "running speeds in km/h, FIRST:LAST:STEP (8:20:2) or a list (9,12.5)");
+  cmd->add_option("--distances", args->distances, "jump distances in metres, FIRST:LAST:STEP or a list")->excludes(speeds);
+  cmd->add_flag("--png", args->png, "write EXR frames with PNG beside them (default: PNG only)");
+  cmd->add_flag("--exr", args->exrOnly, "write EXR frames only");
+  cmd->add_option("--frames", args->frames, "render only frames A-B of each variant");
+  cmd->add_flag("--resume", args->resume, "skip frames whose files are complete images made with the same settings");
+  cmd->add_option("--shutter", args->shutterDeg, "shutter angle in degrees; 0 for none")->capture_default_str();
+  cmd->add_option("--sheet-frame", args->sheetFrame, "frame shown on the contact sheet (default: the middle one)");
+  cmd->add_option("--sheet-columns", args->sheetColumns, "tiles per row of the contact sheet")->capture_default_str();
+  cmd->add_option("--models", args->models, "folder of fitted model files")->capture_default_str();
+  cmd->add_flag("-q,--quiet", args->quiet, "print nothing but warnings and errors");
+  addRenderOptions(*cmd, args->render);
+  return [cmd, args] { return cmd->parsed() ? run(*args) : -1; };
+}
+
+}  // namespace hashire::tools

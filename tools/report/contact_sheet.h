@@ -1,0 +1,22 @@
+#pragma once
+// A contact sheet: one labelled tile per sweep variant, the same frame of each, in a grid, as PNG.
+// Tiles are read back from the frames on disk (EXR as linear, PNG decoded from sRGB), scaled, and
+// labelled with the burn-in's text box; a variant without a frame gets a dark tile saying why.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hashire::tools {
+
+struct SheetTile {
+  std::string label;                // e.g. "12.0 km/h"
+  std::optional<std::string> image; // the frame file; none for a failed variant
+  std::string note;                 // shown under the label when there is no image
+};
+
+// Throws UserError naming a tile's file when it cannot be read, or the sheet's path when it cannot
+// be written. `tileWidth` 0 = the first image's width, at most 480.
+void writeContactSheet(const std::string& path, const std::vector<SheetTile>& tiles, int columns, int tileWidth = 0);
+
+}  // namespace hashire::tools
