@@ -57,11 +57,12 @@ add_test(NAME render_frame_ranges_are_bit_identical
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/chunks -P ${CMAKE_CURRENT_SOURCE_DIR}/render_chunks.cmake)
 
 # Faults during a sequence (tests/sequence/*.sh): kill -9 and resume, SIGINT/SIGTERM, two workers
-# sharing a folder. Each compares with a clean render of its own, byte for byte.
-foreach(case kill_and_resume signals shared_folder_workers)
+# sharing a folder, a disk filling up. Each compares with a clean render of its own, byte for byte.
+foreach(case kill_and_resume signals shared_folder_workers disk_full)
   add_test(NAME sequence.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sequence/${case}.sh $<TARGET_FILE:hashire> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/sequence/${case})
+  set_tests_properties(sequence.${case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 
 add_test(NAME sweep_speeds_reports_and_matches_plain_renders

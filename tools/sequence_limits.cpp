@@ -19,7 +19,8 @@ constexpr double kPngBytesPerPixel = 1.0;
 std::string humanBytes(double bytes) {
   if (bytes >= 1e12) return fmt::format("{:.1f} TB", bytes * 1e-12);
   if (bytes >= 1e9) return fmt::format("{:.1f} GB", bytes * 1e-9);
-  return fmt::format("{:.0f} MB", bytes * 1e-6);
+  if (bytes >= 1e6) return fmt::format("{:.0f} MB", bytes * 1e-6);
+  return fmt::format("{:.0f} kB", bytes * 1e-3);
 }
 
 }  // namespace
