@@ -87,3 +87,15 @@ add_test(NAME export_bvh_writes_the_motion
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/demo.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export_bvh -P ${CMAKE_CURRENT_SOURCE_DIR}/export_bvh.cmake)
 add_subdirectory(golden)
+
+# A real single-node Slurm cluster on localhost (munged, slurmctld, slurmd in a temporary folder,
+# ports 16817-16818) renders a sequence as a job array through tools/slurm/render-array.sbatch,
+# bit-identical to one process; 20-45 s. Skipped (77) without root, munge or slurm-wlm; off with
+# -DHASHIRE_SLURM_TEST=OFF. `ctest -L slurm` runs it alone.
+option(HASHIRE_SLURM_TEST "run the single-node Slurm cluster test (tests/slurm)" ON)
+if(HASHIRE_SLURM_TEST)
+  add_test(NAME slurm.cluster_array_render
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_cluster_test.sh $<TARGET_FILE:hashire> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm.cluster_array_render PROPERTIES
+                       LABELS slurm SKIP_RETURN_CODE 77 RESOURCE_LOCK hashire_slurm_cluster TIMEOUT 300)
+endif()
