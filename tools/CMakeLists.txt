@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 add_library(hashire_cli STATIC
   cmd_render_geometry.cpp
+  bench_sequence.cpp
   cmd_bench.cpp
   cmd_export.cpp
   cmd_fit.cpp

@@ -13,6 +13,7 @@
 #include "renderer/embree_device.h"
 #include "renderer/render_frame.h"
 #include "renderer/traceable_scene.h"
+#include "tools/bench_sequence.h"
 #include "tools/subcommands.h"
 
 namespace hashire::tools {
@@ -24,6 +25,7 @@ struct Args {
   bool json = false;
   int repeat = 3;
   int threads = 0;
+  SequenceBenchArgs sequence;
 };
 
 struct Measurement {
@@ -34,6 +36,11 @@ struct Measurement {
 };
 
 int run(const Args& args) {
+  if (!args.sequence.script.empty()) {
+    SequenceBenchArgs s = args.sequence;
+    s.repeat = args.repeat, s.threads = args.threads, s.json = args.json;
+    return benchSequence(s);
+  }
   const SceneDescription scene = loadScene(args.scene);
   render::RenderSettings settings;  // the bench settings: 1280x720, 16 spp, 1 bounce
   settings.threads = args.threads;
@@ -97,6 +104,10 @@ Runner addBench(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
   cmd->add_option("--threads", args->threads, "worker threads, 0 = all cores")->capture_default_str()->check(CLI::Range(0, 1024));
+  cmd->add_option("--sequence", args->sequence.script, "instead: the per-frame overhead of rendering this script (tools/bench_sequence.h)");
+  cmd->add_option("--frames", args->sequence.frames, "with --sequence: the frames, A-B")->capture_default_str();
+  cmd->add_option("--shutter", args->sequence.shutterDeg, "with --sequence: shutter angle in degrees")->capture_default_str();
+  cmd->add_flag("--png", args->sequence.png, "with --sequence: write PNG beside EXR");
   return [cmd, args] { return cmd->parsed() ? run(*args) : -1; };
 }
 

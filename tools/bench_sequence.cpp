@@ -1,0 +1,78 @@
+#include "tools/bench_sequence.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "motion/timeline/timeline.h"
+#include "renderer/embree_device.h"
+#include "tools/model_loading.h"
+#include "tools/sequence_render.h"
+
+namespace hashire::tools {
+
+int benchSequence(const SequenceBenchArgs& a) {
+  namespace fs = std::filesystem;
+  const motion::Script script = motion::loadScript(a.script);
+  const motion::RunningModel running = loadRunningModel(kDefaultModelDir, script.settings.model);
+  const motion::JumpingModel jumping = loadJumpingModel(kDefaultModelDir);
+  const motion::Timeline timeline(script, running, jumping);
+  const int frameCount = static_cast<int>(std::floor(timeline.duration() * script.settings.fps + 1e-9)) + 1;
+  const fs::path folder = fs::temp_directory_path() / fmt::format("hashire-bench-{}", ::getpid());
+  fs::create_directories(folder);
+
+  SequenceJob job;
+  job.timeline = &timeline;
+  job.scriptPath = a.script;
+  job.frames = parseFrameRange(a.frames, frameCount - 1);
+  job.shutterDeg = a.shutterDeg;
+  job.settings.threads = a.threads;  // the bench settings: 1280x720, 16 spp, 1 bounce
+  job.settings.seed = script.settings.seed;
+  job.settingsHash = "bench";
+  job.progress = Progress::kQuiet;
+  const std::vector<std::string> files = a.png ? std::vector<std::string>{(folder / "f.####.exr").string(), (folder / "f.####.png").string()}
+                                               : std::vector<std::string>{(folder / "f.####.exr").string()};
+  const render::EmbreeDevice device;
+  SequenceReport traceOnly, full;
+  traceOnly.tracingSeconds = traceOnly.seconds = full.seconds = 1e30;
+  for (int r = 0; r < a.repeat; ++r) {
+    job.patterns.clear();
+    const SequenceReport t = renderSequence(device, job, nullptr);
+    if (t.tracingSeconds < traceOnly.tracingSeconds) traceOnly.tracingSeconds = t.tracingSeconds;
+    if (t.seconds < traceOnly.seconds) traceOnly.seconds = t.seconds;
+    job.patterns = files;
+    const SequenceReport f = renderSequence(device, job, nullptr);
+    if (f.seconds < full.seconds) full = f;
+  }
+  fs::remove_all(folder);
+
+  const int n = job.frames.count();
+  const double tracing = traceOnly.tracingSeconds / n, updating = traceOnly.seconds / n, written = full.seconds / n;
+  const unsigned threads = a.threads > 0 ? static_cast<unsigned>(a.threads) : std::thread::hardware_concurrency();
+  const double overheadNoFiles = updating / tracing - 1.0, overhead = written / tracing - 1.0;
+  if (a.json) {
+    const nlohmann::ordered_json out = {{"script", a.script},           {"frames", a.frames},
+                                        {"shutter_deg", a.shutterDeg},  {"png", a.png},
+                                        {"threads", threads},           {"repeat", a.repeat},
+                                        {"tracing_s_per_frame", tracing}, {"trace_only_wall_s_per_frame", updating},
+                                        {"full_wall_s_per_frame", written}, {"overhead_without_files", overheadNoFiles},
+                                        {"overhead", overhead}};
+    fmt::print("{}\n", out.dump(1));
+    return 0;
+  }
+  fmt::print("bench --sequence: {} frames {}, 1280x720, 16 spp, 1 bounce, shutter {}°, {} threads, best of {}\n", a.script, a.frames,
+             a.shutterDeg, threads, a.repeat);
+  fmt::print("  tracing (renderFrame) only          {:7.3f} s per frame\n", tracing);
+  fmt::print("  + timeline, capsules, Embree update {:7.3f} s per frame  ({:+.1f} %)\n", updating, 100.0 * overheadNoFiles);
+  fmt::print("  + writing {:<25} {:7.3f} s per frame  ({:+.1f} %)\n", a.png ? "EXR and PNG" : "EXR", written, 100.0 * overhead);
+  fmt::print("  overhead outside tracing: {:.1f} % of the tracing time\n", 100.0 * overhead);
+  return 0;
+}
+
+}  // namespace hashire::tools
