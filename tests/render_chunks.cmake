@@ -1,4 +1,5 @@
-# Rendering frames 10-19 alone gives files bit-identical to the same frames of a full render
+# Rendering frames 10-19 alone, or the sequence in three --chunk parts, gives files bit-identical to
+# the same frames of a full render
 # (EXR and PNG), and the resolved settings are written beside the sequence.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}/full" "${WORK}/part")
@@ -22,3 +23,23 @@ endforeach()
 if(NOT EXISTS ${WORK}/part/f.settings.json)
   message(SEND_ERROR "no f.settings.json beside the sequence")
 endif()
+
+# --chunk I/N: three farm tasks together make exactly the frames of the full render, each once.
+file(MAKE_DIRECTORY "${WORK}/chunks")
+foreach(i 0 1 2)
+  execute_process(COMMAND ${HASHIRE} render ${common} -o "${WORK}/chunks/f.####.exr" --chunk ${i}/3 RESULT_VARIABLE c)
+  if(NOT c EQUAL 0)
+    message(FATAL_ERROR "render --chunk ${i}/3 failed (${c})")
+  endif()
+endforeach()
+file(GLOB full RELATIVE ${WORK}/full ${WORK}/full/f.*.exr ${WORK}/full/f.*.png)
+file(GLOB chunked RELATIVE ${WORK}/chunks ${WORK}/chunks/f.*.exr ${WORK}/chunks/f.*.png)
+if(NOT full STREQUAL chunked)
+  message(FATAL_ERROR "the chunks made other frames than the full render")
+endif()
+foreach(f IN LISTS full)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/full/${f} ${WORK}/chunks/${f} RESULT_VARIABLE differ)
+  if(differ)
+    message(SEND_ERROR "${f} differs between the full and the chunked render")
+  endif()
+endforeach()
