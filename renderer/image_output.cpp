@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
+#include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
@@ -54,6 +56,31 @@ OIIO::ImageSpec linearSpec(const Film& film, const OutputOptions& options) {
   // readers do not care about the level.
   spec.attribute("compression", "zip:1");
   return spec;
+}
+
+// The film in the file's own per-channel layout (half colour, 32-bit Z and id), packed per pixel.
+// OIIO converts a float buffer to mixed channel formats one value at a time through a generic path
+// that costs more than the zip compression itself (0.26 s of a 0.49 s write at 1280x720); this loop
+// takes about 0.02 s.
+std::vector<unsigned char> nativeLinearPixels(const Film& film, const OIIO::ImageSpec& spec) {
+  const std::size_t pixelBytes = spec.pixel_bytes(true);
+  std::vector<unsigned char> out(pixelBytes * static_cast<std::size_t>(film.width()) * film.height());
+  unsigned char* q = out.data();
+  const float* p = film.data().data();
+  const std::size_t values = static_cast<std::size_t>(film.width()) * film.height() * Film::kChannels;
+  for (std::size_t i = 0; i < values; i += Film::kChannels) {
+    for (int c = 0; c < Film::kChannels; ++c) {
+      if (spec.channelformats[static_cast<std::size_t>(c)] == OIIO::TypeDesc::HALF) {
+        const half h(p[i + static_cast<std::size_t>(c)]);
+        std::memcpy(q, &h, sizeof h);
+        q += sizeof h;
+      } else {
+        std::memcpy(q, &p[i + static_cast<std::size_t>(c)], sizeof(float));
+        q += sizeof(float);
+      }
+    }
+  }
+  return out;
 }
 
 std::vector<unsigned char> displayPixels(const Film& film, float exposureEv) {
@@ -105,7 +132,11 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
   const bool linear = isLinearFormat(path);
   OIIO::ImageSpec spec = linear ? linearSpec(film, options)
                                 : OIIO::ImageSpec(film.width(), film.height(), 3, OIIO::TypeDesc::UINT8);
-  if (!linear) spec.attribute("oiio:ColorSpace", "sRGB");
+  if (!linear) {
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    // zlib level 3 instead of 6: 14 % larger files in 40 % of the time (BENCHMARKS.md).
+    spec.attribute("png:compressionLevel", 3);
+  }
   addMetadata(spec, metadata);
   if (linear) spec.attribute("worldToCamera", OIIO::TypeMatrix44, &metadata.worldToCamera);
   // No wall-clock stamp: the same inputs must give bit-identical files (OIIO adds DateTime unless told).
@@ -113,8 +144,11 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
 
   bool ok = out->open(temporary.string(), spec);
   if (ok) {
-    if (linear) {
+    if (linear && options.floatExr) {
       ok = out->write_image(OIIO::TypeDesc::FLOAT, film.data().data());
+    } else if (linear) {
+      const auto pixels = nativeLinearPixels(film, spec);
+      ok = out->write_image(OIIO::TypeDesc::UNKNOWN, pixels.data());  // UNKNOWN: already in the file's formats
     } else {
       const auto pixels = displayPixels(film, options.exposureEv);
       ok = out->write_image(OIIO::TypeDesc::UINT8, pixels.data());
