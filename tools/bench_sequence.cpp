@@ -46,9 +46,12 @@ int benchSequence(const SequenceBenchArgs& a) {
     const SequenceReport t = renderSequence(device, job, nullptr);
     if (t.tracingSeconds < traceOnly.tracingSeconds) traceOnly.tracingSeconds = t.tracingSeconds;
     if (t.seconds < traceOnly.seconds) traceOnly.seconds = t.seconds;
+    if (r == 0 || t.tracingCpuSeconds < traceOnly.tracingCpuSeconds) traceOnly.tracingCpuSeconds = t.tracingCpuSeconds;
+    if (r == 0 || t.updateSeconds < traceOnly.updateSeconds) traceOnly.updateSeconds = t.updateSeconds;
     job.patterns = files;
     const SequenceReport f = renderSequence(device, job, nullptr);
-    if (f.seconds < full.seconds) full = f;
+    if (f.seconds < full.seconds) full.seconds = f.seconds;
+    if (r == 0 || f.writeCpuSeconds < full.writeCpuSeconds) full.writeCpuSeconds = f.writeCpuSeconds;
   }
   fs::remove_all(folder);
 
@@ -56,13 +59,19 @@ int benchSequence(const SequenceBenchArgs& a) {
   const double tracing = traceOnly.tracingSeconds / n, updating = traceOnly.seconds / n, written = full.seconds / n;
   const unsigned threads = a.threads > 0 ? static_cast<unsigned>(a.threads) : std::thread::hardware_concurrency();
   const double overheadNoFiles = updating / tracing - 1.0, overhead = written / tracing - 1.0;
+  // The same in CPU time, which load from other processes barely moves: the work done outside
+  // tracing over the work of tracing.
+  const double tracingCpu = traceOnly.tracingCpuSeconds / n, updateWall = traceOnly.updateSeconds / n, writeCpu = full.writeCpuSeconds / n;
+  const double cpuOverhead = (updateWall + writeCpu) / tracingCpu;
   if (a.json) {
     const nlohmann::ordered_json out = {{"script", a.script},           {"frames", a.frames},
                                         {"shutter_deg", a.shutterDeg},  {"png", a.png},
                                         {"threads", threads},           {"repeat", a.repeat},
                                         {"tracing_s_per_frame", tracing}, {"trace_only_wall_s_per_frame", updating},
                                         {"full_wall_s_per_frame", written}, {"overhead_without_files", overheadNoFiles},
-                                        {"overhead", overhead}};
+                                        {"overhead", overhead},
+                                        {"tracing_cpu_s_per_frame", tracingCpu}, {"update_s_per_frame", updateWall},
+                                        {"write_cpu_s_per_frame", writeCpu}, {"cpu_overhead", cpuOverhead}};
     fmt::print("{}\n", out.dump(1));
     return 0;
   }
@@ -72,6 +81,8 @@ int benchSequence(const SequenceBenchArgs& a) {
   fmt::print("  + timeline, capsules, Embree update {:7.3f} s per frame  ({:+.1f} %)\n", updating, 100.0 * overheadNoFiles);
   fmt::print("  + writing {:<25} {:7.3f} s per frame  ({:+.1f} %)\n", a.png ? "EXR and PNG" : "EXR", written, 100.0 * overhead);
   fmt::print("  overhead outside tracing: {:.1f} % of the tracing time\n", 100.0 * overhead);
+  fmt::print("  in CPU time: tracing {:.3f} s, update {:.4f} s, writing {:.3f} s per frame: {:.1f} % of the tracing work\n", tracingCpu,
+             updateWall, writeCpu, 100.0 * cpuOverhead);
   return 0;
 }
 

@@ -1,5 +1,6 @@
 #include "tools/sequence_render.h"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -23,6 +24,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+double cpuSeconds(clockid_t clock) {
+  timespec t{};
+  ::clock_gettime(clock, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 render::ImageMetadata frameMetadata(const SequenceJob& job, const render::RenderSettings& settings,
                                     const SceneDescription& scene, const render::OrthographicCamera& camera, int f, double t) {
@@ -94,11 +101,15 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
       continue;
     }
     const double t = f / fps;
+    const auto updateStart = Clock::now();
     instants = shutterScenes(timeline, t, shutterSeconds);
     traceable.update(instants);
+    report.updateSeconds += secondsSince(updateStart);
     settings.frame = static_cast<std::uint32_t>(f);
     const SceneDescription& scene = instants[instants.size() / 2];
+    const double cpuBefore = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
     render::FrameResult result = render::renderFrame(traceable, scene, settings, cancel);
+    report.tracingCpuSeconds += cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - cpuBefore;
     if (result.cancelled) break;  // the placeholder goes with it
     report.tracingSeconds += result.seconds;
     report.rays += static_cast<double>(result.rays.total());
@@ -110,8 +121,10 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
     writing = std::async(std::launch::async, [&job, &report, f, paths = std::move(paths), film = std::move(result.film),
                                               meta = std::move(meta), lines = std::move(lines),
                                               claim = std::move(placeholder)]() mutable {
+      const double writeCpuBefore = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
       if (!lines.empty()) job.burnIn->draw(film, lines);
       for (const auto& path : paths) render::writeImage(film, path, job.output, meta);
+      report.writeCpuSeconds += cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - writeCpuBefore;
       report.lastWritten = f;
       ++report.rendered;
     });

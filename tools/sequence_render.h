@@ -42,6 +42,9 @@ struct SequenceReport {
   int lastWritten = -1;                      // the highest frame written, -1 if none
   bool interrupted = false;
   double seconds = 0.0, tracingSeconds = 0.0;
+  // For `bench --sequence`: CPU time of the whole process while tracing (all threads), of the writer
+  // thread (burn-in and files), and the wall time of the timeline, capsules and Embree update.
+  double tracingCpuSeconds = 0.0, writeCpuSeconds = 0.0, updateSeconds = 0.0;
   double rays = 0.0;
 };
 
