@@ -29,6 +29,7 @@ gtest_discover_tests(renderer_tests)
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
 
 add_subdirectory(cli)
+add_subdirectory(tools)
 
 add_executable(motion_tests
   motion/bvh_export_test.cpp

@@ -1,15 +1,24 @@
-# CLI tests on exact messages (ozz style): each bad input must print one exact line, exit 2 and leave
-# no output. The commands run from this folder so that paths in messages are short and stable.
+# The bad-input corpus (docs/bad-input.md): every bad input, through the real executable, must print
+# exactly one line `hashire: error: …` naming the file:line:column (or the file and field, or the
+# option), exit with code 2, print nothing on stdout and write nothing. The commands run from this
+# folder so that paths in messages are short and stable (bad/…). One defect per file in bad/, named
+# for the defect; cases are grouped by subcommand and input kind, and named cli.error.GROUP.CASE.
 find_program(IINFO iinfo REQUIRED)
+find_program(FFMPEG ffmpeg)
 set(cli_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(out_root ${CMAKE_CURRENT_BINARY_DIR}/out)
 
+# cli_error(NAME EXPECT ARGS...): in ARGS (and EXPECT), @DIR@ is an empty folder of the case's own
+# and @OUT@ a file in it (image.exr); after the run the folder must still be empty (hidden files too).
 function(cli_error name expect)
-  set(out ${out_root}/${name}/image.exr)
-  string(REPLACE "@OUT@" "${out}" args "${ARGN}")
+  set_property(GLOBAL APPEND PROPERTY hashire_cli_error_cases ${name})
+  set(dir ${out_root}/${name})
+  string(REPLACE "@OUT@" "${dir}/image.exr" args "${ARGN}")
+  string(REPLACE "@DIR@" "${dir}" args "${args}")
+  string(REPLACE "@DIR@" "${dir}" expect "${expect}")
   add_test(NAME cli.error.${name}
            COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> "-DARGS=${args}" "-DEXPECT=${expect}"
-                   -DOUTPUT=${out} -DWORKDIR=${cli_dir} -P ${cli_dir}/expect_error.cmake)
+                   -DOUTPUT=${dir}/image.exr -DWORKDIR=${cli_dir} -P ${cli_dir}/expect_error.cmake)
 endfunction()
 
 function(cli_success name files)
@@ -18,65 +27,331 @@ function(cli_success name files)
                    -DIINFO=${IINFO} -DWORKDIR=${cli_dir} -P ${cli_dir}/expect_success.cmake)
 endfunction()
 
+# A command script is read the same way by render, plan and export: each bad script is one case per
+# subcommand, with the same message.
+function(script_error name expect)
+  cli_error(plan.${name} "${expect}" plan ${ARGN} --json)
+  cli_error(render.${name} "${expect}" render ${ARGN} -o "@DIR@/frame.####.exr")
+  cli_error(export.${name} "${expect}" export ${ARGN} --bvh @DIR@/motion.bvh)
+endfunction()
+
 set(pose ${PROJECT_SOURCE_DIR}/scenes/bench/pose.json)
+set(stop ${PROJECT_SOURCE_DIR}/scenes/commands/stop.txt)  # 6 s at 24 fps: frames 0-144
+set(demo ${PROJECT_SOURCE_DIR}/scenes/demo.txt)
+set(cmu ${PROJECT_SOURCE_DIR}/motion/mocap/cmu)
 set(small --width 64 --height 36 --spp 2)
+set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${scratch})
 
-cli_error(missing_file "hashire: error: no/such.json: cannot open file" render-geometry no/such.json -o @OUT@)
-cli_error(empty_file "hashire: error: bad/empty.json:1:1: invalid JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"
-          render-geometry bad/empty.json -o @OUT@)
-cli_error(syntax "hashire: error: bad/syntax.json:3:23: invalid JSON: syntax error while parsing object - unexpected string literal; expected '}'"
-          render-geometry bad/syntax.json -o @OUT@)
-cli_error(nan_radius "hashire: error: bad/nan_radius.json:3:48: invalid JSON: syntax error while parsing value - invalid literal"
-          render-geometry bad/nan_radius.json -o @OUT@)
-cli_error(huge_coordinate "hashire: error: bad/huge_coordinate.json:2:30: invalid JSON: number 1e400 is out of range"
-          render-geometry bad/huge_coordinate.json -o @OUT@)
-cli_error(negative_radius "hashire: error: bad/negative_radius.json: capsules[1].radius: must be a finite number > 0 (got -0.05)"
-          render-geometry bad/negative_radius.json -o @OUT@)
-cli_error(unknown_field "hashire: error: bad/unknown_field.json: spheres[0].colour: unknown field (expected one of: name, center, radius, material)"
-          render-geometry bad/unknown_field.json -o @OUT@)
-cli_error(unknown_material "hashire: error: bad/unknown_material.json: spheres[0].material: unknown material 'chrome' (known: body, hair, shirt, shoe, shorts, skin, white)"
-          render-geometry bad/unknown_material.json -o @OUT@)
-cli_error(zero_width "hashire: error: width: must be in [1, 16384] (got 0)" render-geometry ${pose} -o @OUT@ --width 0)
-cli_error(absurd_resolution "hashire: error: resolution: 16000x16000 needs about 24.6 GB of image memory; the limit is 4.0 GB"
-          render-geometry ${pose} -o @OUT@ --width 16000 --height 16000)
-cli_error(zero_spp "hashire: error: spp: must be in [1, 65536] (got 0)" render-geometry ${pose} -o @OUT@ --spp 0)
-cli_error(negative_bounces "hashire: error: bounces: must be in [0, 64] (got -1)" render-geometry ${pose} -o @OUT@ --bounces -1)
-cli_error(width_not_a_number "hashire: error: Could not convert: --width = abc" render-geometry ${pose} -o @OUT@ --width abc)
-cli_error(exposure_nan "hashire: error: exposure: must be a finite number of stops in [-20, 20] (got nan)" render-geometry ${pose} -o @OUT@ --exposure nan)
-cli_error(missing_folder "hashire: error: no-such-folder/x.exr: output folder 'no-such-folder' does not exist"
+# ---- command scripts: render, plan, export ----------------------------------------------------------
+script_error(script_missing_file "hashire: error: no/such.txt: cannot open file" no/such.txt)
+script_error(script_unknown_command "hashire: error: bad/script_unknown_command.txt:2:3: unknown command '泳げ' (did you mean 走れ, 停止 or 右折?)"
+             bad/script_unknown_command.txt)
+script_error(script_malformed_time "hashire: error: bad/script_malformed_time.txt:2:1: expected a time in seconds (2.5) or after the previous command (+1.5), or a setting 'name = value'; found '1,5'"
+             bad/script_malformed_time.txt)
+# Times must increase strictly (docs/commands.md): going back and standing still are both refused.
+script_error(script_time_backwards "hashire: error: bad/script_time_backwards.txt:3:1: time 1 is not after the previous command's 2"
+             bad/script_time_backwards.txt)
+script_error(script_same_time "hashire: error: bad/script_same_time.txt:3:1: time 2 is not after the previous command's 2"
+             bad/script_same_time.txt)
+script_error(script_relative_zero "hashire: error: bad/script_relative_zero.txt:2:1: a relative time must be more than 0 (got +0)"
+             bad/script_relative_zero.txt)
+script_error(script_relative_first "hashire: error: bad/script_relative_first.txt:1:1: a relative time (+…) needs a command before it"
+             bad/script_relative_first.txt)
+script_error(script_negative_time "hashire: error: bad/script_negative_time.txt:1:1: time -1 is negative" bad/script_negative_time.txt)
+script_error(script_time_beyond_hour "hashire: error: bad/script_time_beyond_hour.txt:2:1: time 3601 is beyond the longest script (3600 s)"
+             bad/script_time_beyond_hour.txt)
+script_error(script_time_without_command "hashire: error: bad/script_time_without_command.txt:2:2: a time needs a command after it"
+             bad/script_time_without_command.txt)
+script_error(script_after_duration "hashire: error: bad/script_after_duration.txt:3:1: command at 3 s is after the end of the script (duration = 2)"
+             bad/script_after_duration.txt)
+script_error(script_angle_four_digits "hashire: error: bad/script_angle_four_digits.txt:2:3: '1000右折': the angle before 右折 must be three digits, 000 to 999 (did you mean 100右折, 000右折 or 100左折?)"
+             bad/script_angle_four_digits.txt)
+script_error(script_angle_two_digits "hashire: error: bad/script_angle_two_digits.txt:2:3: '45右折': the angle before 右折 must be three digits, 000 to 999 (did you mean 045右折, 045左折 or 右折?)"
+             bad/script_angle_two_digits.txt)
+script_error(script_angle_not_digits "hashire: error: bad/script_angle_not_digits.txt:2:3: unknown command '04a右折' (did you mean 045右折, 004右折 or 045左折?)"
+             bad/script_angle_not_digits.txt)
+script_error(script_unknown_setting "hashire: error: bad/script_unknown_setting.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_view_height, duration, fps, jump_distance, model, seed, speed)"
+             bad/script_unknown_setting.txt)
+script_error(script_setting_twice "hashire: error: bad/script_setting_twice.txt:3:1: 'fps' is already set on line 1" bad/script_setting_twice.txt)
+script_error(script_setting_no_value "hashire: error: bad/script_setting_no_value.txt:1:7: 'speed' needs a value" bad/script_setting_no_value.txt)
+script_error(script_fps_zero "hashire: error: bad/script_fps_zero.txt:1:7: fps: expected a number from 1 to 240 frames per second (got '0')"
+             bad/script_fps_zero.txt)
+script_error(script_fps_1000 "hashire: error: bad/script_fps_1000.txt:1:7: fps: expected a number from 1 to 240 frames per second (got '1000')"
+             bad/script_fps_1000.txt)
+script_error(script_fps_not_a_number "hashire: error: bad/script_fps_not_a_number.txt:1:7: fps: expected a number from 1 to 240 frames per second (got 'fast')"
+             bad/script_fps_not_a_number.txt)
+script_error(script_speed_nan "hashire: error: bad/script_speed_nan.txt:1:9: speed: expected a number from 1 to 40 km/h (got 'NaN')"
+             bad/script_speed_nan.txt)
+script_error(script_body_height_negative "hashire: error: bad/script_body_height_negative.txt:1:15: body_height: expected a number from 0.5 to 2.5 m (got '-1.7')"
+             bad/script_body_height_negative.txt)
+script_error(script_duration_zero "hashire: error: bad/script_duration_zero.txt:1:12: duration: expected seconds, more than 0 and at most 3600 (got '0')"
+             bad/script_duration_zero.txt)
+script_error(script_camera_elevation_90 "hashire: error: bad/script_camera_elevation_90.txt:1:20: camera_elevation: expected a number from -89 to 89 degrees (got '90')"
+             bad/script_camera_elevation_90.txt)
+script_error(script_unknown_camera "hashire: error: bad/script_unknown_camera.txt:1:10: camera: expected tracking or fixed (got 'orbit')"
+             bad/script_unknown_camera.txt)
+script_error(script_unknown_model "hashire: error: bad/script_unknown_model.txt:1:9: model: expected sine or fourier (got 'cubic')"
+             bad/script_unknown_model.txt)
+script_error(script_seed_negative "hashire: error: bad/script_seed_negative.txt:1:8: seed: expected a whole number >= 0 (got '-1')"
+             bad/script_seed_negative.txt)
+# Open (docs/bad-input.md): invalid UTF-8 and binary files name a byte but no column; an empty script,
+# one of comments only and a folder given as the script are accepted. Their files are in bad/.
+
+# ---- render: options ----------------------------------------------------------------------------------
+set(seq render ${stop} -o "@DIR@/frame.####.exr")
+cli_error(render.no_output "hashire: error: --output is required" render ${stop})
+cli_error(render.no_script "hashire: error: script is required" render -o "@DIR@/frame.####.exr")
+cli_error(render.unknown_option "hashire: error: The following argument was not expected: --fast" ${seq} --fast)
+cli_error(render.chunk_index_too_big "hashire: error: --chunk: expected I/N with 0 <= I < N <= 100000 (got '4/4')" ${seq} --chunk 4/4)
+cli_error(render.chunk_of_zero "hashire: error: --chunk: expected I/N with 0 <= I < N <= 100000 (got '1/0')" ${seq} --chunk 1/0)
+cli_error(render.chunk_not_a_fraction "hashire: error: --chunk: expected I/N with 0 <= I < N <= 100000 (got 'x')" ${seq} --chunk x)
+cli_error(render.chunk_too_many "hashire: error: --chunk: expected I/N with 0 <= I < N <= 100000 (got '0/100001')" ${seq} --chunk 0/100001)
+cli_error(render.frames_backwards "hashire: error: --frames: expected A-B with 0 <= A <= B (got '5-2')" ${seq} --frames 5-2)
+cli_error(render.frames_not_a_range "hashire: error: --frames: expected A-B with 0 <= A <= B (got 'x')" ${seq} --frames x)
+cli_error(render.frames_beyond_script "hashire: error: --frames: the script has frames 0-144 (got '0-9999')" ${seq} --frames 0-9999)
+cli_error(render.shutter_400 "hashire: error: --shutter: must be from 0 to 360 degrees (got 400)" ${seq} --shutter 400)
+cli_error(render.shutter_nan "hashire: error: --shutter: must be from 0 to 360 degrees (got nan)" ${seq} --shutter nan)
+cli_error(render.shutter_negative "hashire: error: --shutter: must be from 0 to 360 degrees (got -1)" ${seq} --shutter -1)
+cli_error(render.spp_70000 "hashire: error: spp: must be in [1, 65536] (got 70000)" ${seq} --spp 70000)
+cli_error(render.width_100000 "hashire: error: width: must be in [1, 16384] (got 100000)" ${seq} --width 100000)
+cli_error(render.threads_5000 "hashire: error: threads: must be in [0, 1024] (got 5000)" ${seq} --threads 5000)
+cli_error(render.bounces_65 "hashire: error: bounces: must be in [0, 64] (got 65)" ${seq} --bounces 65)
+cli_error(render.exposure_inf "hashire: error: exposure: must be a finite number of stops in [-20, 20] (got inf)" ${seq} --exposure inf)
+cli_error(render.image_memory "hashire: error: resolution: 16000x16000 needs about 24.6 GB of image memory; the limit is 4.0 GB"
+          ${seq} --width 16000 --height 16000)
+cli_error(render.frame_samples "hashire: error: spp: 3840x2160 at 16384 spp is 1.4e+11 samples per frame, about 5 hours on 2 cores; the limit is 1e+11"
+          ${seq} --width 3840 --height 2160 --spp 16384)
+cli_error(render.sequence_samples "hashire: error: sequence: 864001 frames at 1280x720 and 1024 spp is 8.2e+14 samples, about 1348 days on 2 cores and 6.4 TB of files; the limit is 1e+14 samples: lower --spp or the size, or render a --frames range"
+          render bad/script_hour_at_240fps.txt -o "@DIR@/frame.####.exr" --spp 1024)
+cli_error(render.resume_and_no_overwrite "hashire: error: --resume excludes --no-overwrite" ${seq} --resume --no-overwrite)
+cli_error(render.movie_from_exr_only "hashire: error: --movie: encodes PNG frames: give a .png pattern, or --png beside the EXR one"
+          ${seq} --movie @DIR@/run.mp4)
+cli_error(render.movie_with_chunk "hashire: error: --movie: needs the whole sequence in one process, not a --chunk"
+          render ${stop} -o "@DIR@/frame.####.png" --movie @DIR@/run.mp4 --chunk 0/2)
+if(FFMPEG)  # the movie's path is checked after ffmpeg is found
+  cli_error(render.movie_avi "hashire: error: --movie: 'no-such-folder/run.avi' is not a .mp4, .mov or .mkv file"
+            render ${stop} -o "@DIR@/frame.####.png" --movie no-such-folder/run.avi)
+  cli_error(render.movie_missing_folder "hashire: error: --movie: folder 'no-such-folder' does not exist"
+            render ${stop} -o "@DIR@/frame.####.png" --movie no-such-folder/run.mp4)
+  cli_error(render.movie_unwritable_folder "hashire: error: --movie: folder '/proc/sys' is not writable"
+            render ${stop} -o "@DIR@/frame.####.png" --movie /proc/sys/run.mp4)
+endif()
+cli_error(render.burn_in_font_missing "hashire: error: no/such.ttf: burn-in font not found" ${seq} --burn-in --burn-in-font no/such.ttf)
+cli_error(render.models_missing "hashire: error: nowhere/running_sine.json: cannot open file" ${seq} --models nowhere)
+# Output patterns and folders.
+cli_error(render.pattern_without_frame "hashire: error: @DIR@/no-frame.exr: the output pattern needs exactly one frame number field, like run.####.exr or run.%04d.exr"
+          render ${stop} -o @DIR@/no-frame.exr)
+cli_error(render.pattern_two_frames "hashire: error: @DIR@/a.####.%04d.exr: the output pattern needs exactly one frame number field, like run.####.exr or run.%04d.exr"
+          render ${stop} -o "@DIR@/a.####.%04d.exr")
+cli_error(render.pattern_unknown_extension "hashire: error: @DIR@/frame.0000.xyz: no image format writes '.xyz' files"
+          render ${stop} -o "@DIR@/frame.####.xyz")
+cli_error(render.output_folder_missing "hashire: error: no-such-folder/frame.0000.exr: output folder 'no-such-folder' does not exist"
+          render ${stop} -o "no-such-folder/frame.####.exr")
+cli_error(render.output_folder_unwritable "hashire: error: /proc/sys/frame.0000.exr: output folder '/proc/sys' is not writable"
+          render ${stop} -o "/proc/sys/frame.####.exr")
+
+# ---- plan: options -------------------------------------------------------------------------------------
+cli_error(plan.neither "hashire: error: give a SCRIPT or --command TEXT" plan --json)
+cli_error(plan.both "hashire: error: script excludes --command" plan ${stop} --command 走れ)
+cli_error(plan.command_unknown "hashire: error: --command: unknown command '泳げ' (did you mean 走れ, 停止 or 右折?)" plan --command 泳げ --json)
+cli_error(plan.command_blank "hashire: error: --command: empty command" plan --command "   " --json)  # CMake drops empty arguments
+cli_error(plan.command_angle_on_speed "hashire: error: --command: '045加速': an angle goes with 右折 or 左折, not 加速 (did you mean 045右折, 045左折 or 加速?)"
+          plan --command 045加速 --json)
+cli_error(plan.command_four_digit_angle "hashire: error: --command: '1000右折': the angle before 右折 must be three digits, 000 to 999 (did you mean 100右折, 000右折 or 100左折?)"
+          plan --command 1000右折 --json)
+cli_error(plan.command_big_turn "hashire: error: --command: '大きく右折': 大きく goes with 加速 or 減速 (did you mean 大きく加速, 大きく減速 or 右折?)"
+          plan --command 大きく右折 --json)
+cli_error(plan.models_missing "hashire: error: nowhere/running_sine.json: cannot open file" plan ${stop} --models nowhere --json)
+
+# ---- export: options -----------------------------------------------------------------------------------
+cli_error(export.no_output "hashire: error: give --geometry OUT.json, --bvh OUT.bvh or both" export ${demo})
+cli_error(export.bvh_missing_folder "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
+          export ${demo} --bvh no-such-folder/x.bvh)
+cli_error(export.bvh_unwritable_folder "hashire: error: /proc/sys/x.bvh: cannot write file" export ${demo} --bvh /proc/sys/x.bvh)
+cli_error(export.bvh_with_time "hashire: error: --time: applies only to --geometry (a BVH holds every frame)"
+          export ${demo} --bvh @DIR@/motion.bvh --time 2)
+cli_error(export.time_negative "hashire: error: --time: must be a time in seconds >= 0" export ${stop} --geometry @DIR@/pose.json --time -1)
+cli_error(export.time_nan "hashire: error: --time: must be a time in seconds >= 0" export ${stop} --geometry @DIR@/pose.json --time nan)
+cli_error(export.time_beyond_script "hashire: error: --time: the script ends at 6.000 s (got 99)" export ${stop} --geometry @DIR@/pose.json --time 99)
+# Two outputs, the second unwritable: neither is written.
+cli_error(export.geometry_ok_bvh_not "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
+          export ${demo} --geometry @DIR@/pose.json --bvh no-such-folder/x.bvh)
+cli_error(export.models_missing "hashire: error: nowhere/running_sine.json: cannot open file" export ${stop} --bvh @DIR@/motion.bvh --models nowhere)
+
+# ---- render-geometry: scene JSON (docs/geometry.md) ---------------------------------------------------
+function(geometry_error name expect file)
+  cli_error(render_geometry.${name} "hashire: error: ${file}${expect}" render-geometry ${file} -o @OUT@ ${small})
+endfunction()
+geometry_error(missing_file ": cannot open file" no/such.json)
+geometry_error(empty_file ":1:1: invalid JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal" bad/empty.json)
+geometry_error(binary_file ":1:1: invalid JSON: syntax error while parsing value - invalid literal" bad/binary.png)
+geometry_error(syntax ":3:23: invalid JSON: syntax error while parsing object - unexpected string literal; expected '}'" bad/syntax.json)
+geometry_error(two_documents ":4:1: invalid JSON: syntax error while parsing value - unexpected '{'; expected end of input" bad/two_documents.json)
+geometry_error(invalid_utf8 ":2:26: invalid JSON: syntax error while parsing value - invalid string: ill-formed UTF-8 byte" bad/invalid_utf8.json)
+geometry_error(nan_radius ":3:48: invalid JSON: syntax error while parsing value - invalid literal" bad/nan_radius.json)
+geometry_error(huge_coordinate ":2:30: invalid JSON: number 1e400 is out of range" bad/huge_coordinate.json)
+geometry_error(top_level_array ": (top level): expected an object" bad/top_level_array.json)
+geometry_error(unknown_field ": spheres[0].colour: unknown field (expected one of: name, center, radius, material)" bad/unknown_field.json)
+geometry_error(capsules_not_array ": capsules: expected an array" bad/capsules_not_array.json)
+geometry_error(capsule_not_object ": capsules[0]: expected an object" bad/capsule_not_object.json)
+geometry_error(missing_radius ": capsules[0].radius: missing required field" bad/missing_radius.json)
+geometry_error(missing_center ": spheres[0].center: missing required field" bad/missing_center.json)
+geometry_error(radius_is_string ": capsules[0].radius: expected a number" bad/radius_is_string.json)
+geometry_error(coordinate_is_string ": capsules[0].a[1]: expected a number" bad/coordinate_is_string.json)
+geometry_error(point_of_two ": capsules[0].a: expected an array of 3 numbers" bad/point_of_two.json)
+geometry_error(enabled_is_number ": ground.enabled: expected true or false" bad/enabled_is_number.json)
+geometry_error(negative_radius ": capsules[1].radius: must be a finite number > 0 (got -0.05)" bad/negative_radius.json)
+geometry_error(unknown_material ": spheres[0].material: unknown material 'chrome' (known: body, hair, shirt, shoe, shorts, skin, white)"
+               bad/unknown_material.json)
+geometry_error(material_albedo_two ": materials.skin.albedo: expected an array of 3 numbers" bad/material_albedo_two.json)
+geometry_error(albedo_above_one ": ground.albedo: each channel must be a finite number in [0, 1]" bad/albedo_above_one.json)
+geometry_error(units_feet ": units: only \"m\" (metres) is supported" bad/units_feet.json)
+geometry_error(camera_perspective ": camera.projection: unsupported projection 'perspective' (supported: oblique_orthographic)"
+               bad/camera_perspective.json)
+geometry_error(camera_elevation_90 ": camera.elevation_deg: must be a finite number strictly between -90 and 90" bad/camera_elevation_90.json)
+geometry_error(camera_elevation_below ": camera.elevation_deg: must be a finite number strictly between -90 and 90" bad/camera_elevation_below.json)
+geometry_error(camera_view_height_zero ": camera.view_height: must be a finite number > 0 (got 0)" bad/camera_view_height_zero.json)
+geometry_error(sun_zero_direction ": sun.direction: must not be the zero vector" bad/sun_zero_direction.json)
+geometry_error(sun_angle_120 ": sun.angular_diameter_deg: must be a finite number in [0, 90]" bad/sun_angle_120.json)
+geometry_error(sky_both ": sky: give either radiance (constant sky) or zenith and horizon (gradient), not both" bad/sky_both.json)
+
+# ---- render-geometry: options ---------------------------------------------------------------------------
+set(rg render-geometry ${pose} -o @OUT@)
+cli_error(render_geometry.zero_width "hashire: error: width: must be in [1, 16384] (got 0)" ${rg} --width 0)
+cli_error(render_geometry.zero_height "hashire: error: height: must be in [1, 16384] (got 0)" ${rg} --height 0)
+cli_error(render_geometry.absurd_resolution "hashire: error: resolution: 16000x16000 needs about 24.6 GB of image memory; the limit is 4.0 GB"
+          ${rg} --width 16000 --height 16000)
+cli_error(render_geometry.zero_spp "hashire: error: spp: must be in [1, 65536] (got 0)" ${rg} --spp 0)
+cli_error(render_geometry.spp_70000 "hashire: error: spp: must be in [1, 65536] (got 70000)" ${rg} --spp 70000)
+cli_error(render_geometry.frame_samples "hashire: error: spp: 3840x2160 at 16384 spp is 1.4e+11 samples per frame, about 5 hours on 2 cores; the limit is 1e+11"
+          ${rg} --width 3840 --height 2160 --spp 16384)
+cli_error(render_geometry.negative_bounces "hashire: error: bounces: must be in [0, 64] (got -1)" ${rg} --bounces -1)
+cli_error(render_geometry.threads_2000 "hashire: error: threads: must be in [0, 1024] (got 2000)" ${rg} --threads 2000)
+cli_error(render_geometry.width_not_a_number "hashire: error: Could not convert: --width = abc" ${rg} --width abc)
+cli_error(render_geometry.frame_negative "hashire: error: Could not convert: --frame = -1" ${rg} --frame -1)
+cli_error(render_geometry.exposure_nan "hashire: error: exposure: must be a finite number of stops in [-20, 20] (got nan)" ${rg} --exposure nan)
+cli_error(render_geometry.missing_folder "hashire: error: no-such-folder/x.exr: output folder 'no-such-folder' does not exist"
           render-geometry ${pose} -o no-such-folder/x.exr)
-cli_error(unknown_extension "hashire: error: image.xyz: no image format writes '.xyz' files" render-geometry ${pose} -o image.xyz)
-cli_error(no_extension "hashire: error: image: output needs a file name with an image extension (.exr, .png, .jpg, .tif)"
-          render-geometry ${pose} -o image)
-cli_error(output_is_folder "hashire: error: bad.exr: output path is a folder" render-geometry ${pose} -o bad.exr)
-cli_error(no_output "hashire: error: --output is required" render-geometry ${pose})
-cli_error(unknown_option "hashire: error: The following argument was not expected: --fast" render-geometry ${pose} -o @OUT@ --fast)
-cli_error(no_subcommand "hashire: error: A subcommand is required")
-cli_error(bench_missing_scene "hashire: error: nothing.json: cannot open file" bench --scene nothing.json)
+cli_error(render_geometry.second_output_missing_folder "hashire: error: no-such-folder/x.png: output folder 'no-such-folder' does not exist"
+          ${rg} -o no-such-folder/x.png)
+cli_error(render_geometry.unwritable_folder "hashire: error: /proc/sys/x.exr: output folder '/proc/sys' is not writable"
+          render-geometry ${pose} -o /proc/sys/x.exr)
+cli_error(render_geometry.unknown_extension "hashire: error: @DIR@/image.xyz: no image format writes '.xyz' files"
+          render-geometry ${pose} -o @DIR@/image.xyz)
+cli_error(render_geometry.no_extension "hashire: error: @DIR@/image: output needs a file name with an image extension (.exr, .png, .jpg, .tif)"
+          render-geometry ${pose} -o @DIR@/image)
+cli_error(render_geometry.output_is_folder "hashire: error: bad.exr: output path is a folder" render-geometry ${pose} -o bad.exr)
+cli_error(render_geometry.no_output "hashire: error: --output is required" render-geometry ${pose})
+cli_error(render_geometry.unknown_option "hashire: error: The following argument was not expected: --fast" ${rg} --fast)
 
+# ---- fit: clips.json and BVH files -----------------------------------------------------------------------
+# Errors in clips.json come before anything is written: OUT must stay empty.
+function(manifest_error name expect)
+  cli_error(fit.${name} "hashire: error: bad/mocap_${name}/clips.json: ${expect}" fit bad/mocap_${name} -o @DIR@)
+endfunction()
+manifest_error(no_manifest "missing: the folder needs a clips.json listing its runs and jumps")
+manifest_error(manifest_array "expected an object")
+manifest_error(manifest_unknown_field "fps: unknown field (expected one of: metres_per_unit, skip_frames, clips)")
+manifest_error(manifest_no_scale "metres_per_unit: expected a number > 0")
+manifest_error(manifest_empty_clips "clips: expected a non-empty array")
+manifest_error(manifest_file_number "clips[0].file: expected a file name")
+manifest_error(bad_kind "clips[0].kind: expected \"run\" or \"jump\", found \"sprint\"")
+# Open (docs/bad-input.md): a clips.json that is not JSON (mocap_manifest_syntax, mocap_manifest_empty)
+# gives the JSON library's own text instead of FILE:LINE:COLUMN.
+#
+# Errors in a clip: the model files must not be written to OUT. The report goes to scratch, since
+# fit creates the report folder before it reads the clips (open, docs/bad-input.md).
+function(bvh_error name expect)
+  cli_error(fit.${name} "hashire: error: bad/mocap_${name}/${expect}" fit bad/mocap_${name} -o @DIR@ --report ${scratch}/fit-report)
+endfunction()
+bvh_error(missing_clip "absent.bvh: cannot open file")
+bvh_error(bad_bvh "run.bvh:5:63: unknown channel 'Wrotation' (expected X/Y/Z position or rotation)")
+bvh_error(channel_count "run.bvh:5:11: expected a channel count from 0 to 6, found '7'")
+bvh_error(no_motion "run.bvh:11:1: unexpected end of file, expected 'MOTION'")
+bvh_error(frames_negative "run.bvh:12:9: expected a frame count, found '-2'")
+bvh_error(frame_time_zero "run.bvh:13:13: expected a frame time > 0 seconds, found '0'")
+bvh_error(truncated_motion "run.bvh:16:1: the file declares 3 frames of 3 channels but ends in frame 3")
+bvh_error(short_frame "run.bvh:15:1: frame 2 has 2 values; every frame needs 3 on one line")
+bvh_error(extra_frame "run.bvh:16:1: more values than the 2 frames declared")
+bvh_error(non_numeric "run.bvh:15:3: expected a channel value, found 'abc'")
+# Open: mocap_long_frame (a frame with one value too many is blamed on the next frame) and
+# mocap_clip_is_folder (a folder read as an empty file).
+cli_error(fit.missing_folder "hashire: error: nowhere: not a folder" fit nowhere -o @DIR@)
+cli_error(fit.output_missing "hashire: error: nowhere: output folder does not exist" fit ${cmu} -o nowhere)
+cli_error(fit.no_output "hashire: error: --output is required" fit ${cmu})
+
+# ---- sample ----------------------------------------------------------------------------------------------
+cli_error(sample.both "hashire: error: --run excludes --jump" sample --run 13 --jump 1)
+cli_error(sample.neither "hashire: error: give exactly one of --run KMH or --jump METRES" sample)
+cli_error(sample.run_nan "hashire: error: --run: must be a finite number" sample --run NaN)
+cli_error(sample.run_inf "hashire: error: --run: must be a finite number" sample --run inf)
+cli_error(sample.jump_nan "hashire: error: --jump: must be a finite number" sample --jump nan)
+cli_error(sample.run_not_a_number "hashire: error: Could not convert: --run = abc" sample --run abc)
+cli_error(sample.zero_fps "hashire: error: --fps: must be in (0, 1000] (got 0)" sample --run 13 --fps 0)
+cli_error(sample.fps_2000 "hashire: error: --fps: must be in (0, 1000] (got 2000)" sample --run 13 --fps 2000)
+cli_error(sample.seconds_zero "hashire: error: --seconds: must be in (0, 3600] (got 0)" sample --run 13 --seconds 0)
+cli_error(sample.seconds_huge "hashire: error: --seconds: must be in (0, 3600] (got 1000000000)" sample --run 13 --seconds 1e9)
+cli_error(sample.unknown_form "hashire: error: --form: expected sine (the paper's model) or fourier, got 'cubic'" sample --run 13 --form cubic)
+cli_error(sample.form_capitalised "hashire: error: --form: expected sine (the paper's model) or fourier, got 'Fourier'" sample --run 13 --form Fourier)
+cli_error(sample.missing_models "hashire: error: nowhere/running_sine.json: cannot open file" sample --run 13 --models nowhere)
+cli_error(sample.body_height "hashire: error: body_height: must be between 0.5 and 2.5 m (got 3)" sample --jump 1 --body-height 3)
+cli_error(sample.body_height_nan "hashire: error: body_height: must be between 0.5 and 2.5 m (got nan)" sample --jump 1 --body-height nan)
+
+# ---- bench -----------------------------------------------------------------------------------------------
+cli_error(bench.missing_scene "hashire: error: nothing.json: cannot open file" bench --scene nothing.json)
+cli_error(bench.bad_scene "hashire: error: bad/syntax.json:3:23: invalid JSON: syntax error while parsing object - unexpected string literal; expected '}'"
+          bench --scene bad/syntax.json)
+cli_error(bench.repeat_zero "hashire: error: --repeat: Value 0 not in range 1 to 100" bench --repeat 0)
+cli_error(bench.threads_negative "hashire: error: --threads: Value -1 not in range 0 to 1024" bench --threads -1)
+cli_error(bench.sequence_missing "hashire: error: nowhere.txt: cannot open file" bench --sequence nowhere.txt)
+cli_error(bench.sequence_bad_script "hashire: error: bad/script_fps_zero.txt:1:7: fps: expected a number from 1 to 240 frames per second (got '0')"
+          bench --sequence bad/script_fps_zero.txt)
+cli_error(bench.sequence_frames_backwards "hashire: error: --frames: expected A-B with 0 <= A <= B (got '9-2')" bench --sequence ${stop} --frames 9-2)
+
+# ---- sweep -----------------------------------------------------------------------------------------------
+set(sw sweep ${stop} -o @DIR@/sweep)
+cli_error(sweep.neither "hashire: error: sweep needs one of --speeds FIRST:LAST:STEP or --distances FIRST:LAST:STEP" ${sw})
+cli_error(sweep.both "hashire: error: --speeds excludes --distances" ${sw} --speeds 8 --distances 1)
+cli_error(sweep.step_zero "hashire: error: --speeds: STEP must be more than 0 (got '8:20:0')" ${sw} --speeds 8:20:0)
+cli_error(sweep.last_before_first "hashire: error: --speeds: LAST must not be less than FIRST (got '20:8:2')" ${sw} --speeds 20:8:2)
+cli_error(sweep.too_many "hashire: error: --speeds: that is 1993 variants; the limit is 200 (got '8:2000:1')" ${sw} --speeds 8:2000:1)
+cli_error(sweep.list_not_numbers "hashire: error: --speeds: expected FIRST:LAST:STEP, e.g. 8:20:2, or a list 9,12.5,16 (got '8,x')" ${sw} --speeds 8,x)
+cli_error(sweep.nan_in_range "hashire: error: --speeds: expected FIRST:LAST:STEP, e.g. 8:20:2, or a list 9,12.5,16 (got '8:nan:1')" ${sw} --speeds 8:nan:1)
+cli_error(sweep.distances_without_jump "hashire: error: ${stop}: --distances: the script never jumps (no 跳躍), so its distance changes nothing"
+          ${sw} --distances 1)
+cli_error(sweep.shutter_400 "hashire: error: --shutter: must be from 0 to 360 degrees (got 400)" ${sw} --speeds 10 --shutter 400)
+cli_error(sweep.sheet_columns_zero "hashire: error: --sheet-columns: must be from 1 to 64" ${sw} --speeds 10 --sheet-columns 0)
+cli_error(sweep.spp_70000 "hashire: error: spp: must be in [1, 65536] (got 70000)" ${sw} --speeds 10 --spp 70000)
+cli_error(sweep.bad_script "hashire: error: bad/script_fps_zero.txt:1:7: fps: expected a number from 1 to 240 frames per second (got '0')"
+          sweep bad/script_fps_zero.txt -o @DIR@/sweep --speeds 10)
+cli_error(sweep.output_parent_missing "hashire: error: no-such-folder/sweep: folder 'no-such-folder' does not exist"
+          sweep ${stop} -o no-such-folder/sweep --speeds 10)
+cli_error(sweep.output_is_file "hashire: error: bad/empty.json: is a file, not a folder" sweep ${stop} -o bad/empty.json --speeds 10)
+cli_error(sweep.output_unwritable "hashire: error: /proc/sys/sweep: cannot create or write to the folder" sweep ${stop} -o /proc/sys/sweep --speeds 10)
+
+# ---- the command line itself -----------------------------------------------------------------------------
+cli_error(main.no_subcommand "hashire: error: A subcommand is required")
+
+# Every case is in docs/bad-input.md's tables.
+get_property(cases GLOBAL PROPERTY hashire_cli_error_cases)
+add_test(NAME cli.corpus_is_documented
+         COMMAND ${CMAKE_COMMAND} "-DCASES=${cases}" -DDOC=${PROJECT_SOURCE_DIR}/docs/bad-input.md -P ${cli_dir}/expect_documented.cmake)
+
+# ---- success cases ---------------------------------------------------------------------------------------
 set(ok_dir ${CMAKE_CURRENT_BINARY_DIR}/ok)
 file(MAKE_DIRECTORY ${ok_dir})
 cli_success(render_geometry_exr_png "${ok_dir}/pose.exr;${ok_dir}/pose.png"
             render-geometry ${pose} -o ${ok_dir}/pose.exr -o ${ok_dir}/pose.png ${small})
 cli_success(render_geometry_jpg_tif "${ok_dir}/pose.jpg;${ok_dir}/pose.tif"
             render-geometry ${pose} -o ${ok_dir}/pose.jpg -o ${ok_dir}/pose.tif ${small} --float)
-
-# fit and sample
-set(scratch ${CMAKE_CURRENT_BINARY_DIR})
-cli_error(fit_no_manifest "hashire: error: bad/mocap_no_manifest/clips.json: missing: the folder needs a clips.json listing its runs and jumps"
-          fit bad/mocap_no_manifest -o ${scratch})
-cli_error(fit_bad_kind "hashire: error: bad/mocap_bad_kind/clips.json: clips[0].kind: expected \"run\" or \"jump\", found \"sprint\""
-          fit bad/mocap_bad_kind -o ${scratch})
-cli_error(fit_malformed_bvh "hashire: error: bad/mocap_bad_bvh/run.bvh:5:63: unknown channel 'Wrotation' (expected X/Y/Z position or rotation)"
-          fit bad/mocap_bad_bvh -o ${scratch})
-cli_error(fit_missing_folder "hashire: error: nowhere: not a folder" fit nowhere -o ${scratch})
-cli_error(sample_both "hashire: error: --run excludes --jump" sample --run 13 --jump 1)
-cli_error(sample_neither "hashire: error: give exactly one of --run KMH or --jump METRES" sample)
-cli_error(sample_zero_fps "hashire: error: --fps: must be in (0, 1000] (got 0)" sample --run 13 --fps 0)
-cli_error(sample_nan_speed "hashire: error: --run: must be a finite number" sample --run nan)
-cli_error(sample_unknown_form "hashire: error: --form: expected sine (the paper's model) or fourier, got 'cubic'" sample --run 13 --form cubic)
-cli_error(sample_missing_models "hashire: error: nowhere/running_sine.json: cannot open file" sample --run 13 --models nowhere)
-cli_error(sample_body_height "hashire: error: body_height: must be between 0.5 and 2.5 m (got 3)" sample --jump 1 --body-height 3)
+# One frame of a script, EXR with PNG beside it, and the resolved settings beside the sequence.
+cli_success(render_one_frame "${ok_dir}/run.0072.exr;${ok_dir}/run.0072.png"
+            render ${stop} -o "${ok_dir}/run.####.exr" --png --frames 72-72 --width 32 --height 18 --spp 1 -q)
+# More chunks than frames: an empty chunk is not an error.
+add_test(NAME cli.ok.render_empty_chunk
+         COMMAND $<TARGET_FILE:hashire> render ${stop} -o "${ok_dir}/chunk.####.png" --frames 0-2 --chunk 0/4 --width 32 --height 18 --spp 1)
+set_tests_properties(cli.ok.render_empty_chunk PROPERTIES PASS_REGULAR_EXPRESSION "^chunk 0/4 has no frames\n$")
 
 # sample's CSV: a header, the requested frames, and clamping with a warning.
 add_test(NAME cli.ok.sample_csv COMMAND $<TARGET_FILE:hashire> sample --run 13 --seconds 1 --fps 10 --csv)
@@ -86,26 +361,6 @@ add_test(NAME cli.ok.sample_clamps_with_warning COMMAND $<TARGET_FILE:hashire> s
 set_tests_properties(cli.ok.sample_clamps_with_warning PROPERTIES PASS_REGULAR_EXPRESSION
   "hashire: warning: speed 40 km/h is outside the model's valid range \\[[0-9.]+, [0-9.]+\\]; using [0-9.]+")
 
-# plan
-cli_error(plan_bad_setting "hashire: error: bad/script_bad_setting.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_view_height, duration, fps, jump_distance, model, seed, speed)"
-          plan bad/script_bad_setting.txt --json)
-cli_error(plan_out_of_order "hashire: error: bad/script_out_of_order.txt:3:1: time 1 is not after the previous command's 2"
-          plan bad/script_out_of_order.txt --json)
-cli_error(plan_bad_command "hashire: error: --command: '045加速': an angle goes with 右折 or 左折, not 加速 (did you mean 045右折, 045左折 or 加速?)"
-          plan --command 045加速 --json)
-cli_error(plan_missing_script "hashire: error: nowhere.txt: cannot open file" plan nowhere.txt --json)
-
-# export
-set(demo ${PROJECT_SOURCE_DIR}/scenes/demo.txt)
-cli_error(export_no_output "hashire: error: give --geometry OUT.json, --bvh OUT.bvh or both" export ${demo})
-cli_error(export_bvh_missing_folder "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
-          export ${demo} --bvh no-such-folder/x.bvh)
-cli_error(export_bvh_missing_script "hashire: error: nowhere.txt: cannot open file" export nowhere.txt --bvh @OUT@)
-cli_error(export_bvh_with_time "hashire: error: --time: applies only to --geometry (a BVH holds every frame)"
-          export ${demo} --bvh @OUT@ --time 2)
-# Two outputs, the second unwritable: neither is written.
-cli_error(export_geometry_ok_bvh_not "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
-          export ${demo} --geometry @OUT@ --bvh no-such-folder/x.bvh)
 add_test(NAME cli.ok.plan_command_json COMMAND $<TARGET_FILE:hashire> plan --command 045右折 --json)
 set_tests_properties(cli.ok.plan_command_json PROPERTIES PASS_REGULAR_EXPRESSION
   "^{\"input\":\"045右折\",\"events\":\\[{\"line\":0,\"time_s\":0.0,\"input\":\"045右折\",\"command\":\"turn\",\"degrees\":-45.0,\"canonical\":\"045右折\"}\\]}\n$")

@@ -1,0 +1,22 @@
+# Checks that every bad-input case is listed in docs/bad-input.md: `GROUP.CASE` for most, and
+# `script_…` once for the script cases that run through plan, render and export alike.
+# -DCASES="plan.script_x;render.spp_70000;..." -DDOC=docs/bad-input.md
+file(READ "${DOC}" doc)
+set(missing "")
+foreach(name IN LISTS CASES)
+  string(REGEX REPLACE "^[a-z_]+\\." "" case "${name}")
+  if(name MATCHES "^(plan|render|export)\\.script_")
+    set(wanted "`${case}`")
+  else()
+    set(wanted "`${name}`")
+  endif()
+  string(FIND "${doc}" "${wanted}" at)
+  if(at EQUAL -1)
+    list(APPEND missing "${wanted}")
+  endif()
+endforeach()
+list(REMOVE_DUPLICATES missing)
+if(missing)
+  string(REPLACE ";" "\n  " missing "${missing}")
+  message(FATAL_ERROR "cases missing from ${DOC}:\n  ${missing}")
+endif()
