@@ -117,6 +117,7 @@ void checkOutputPath(const std::string& path) {
   if (!OIIO::ImageOutput::create(path)) fail(path, fmt::format("no image format writes '{}' files", target.extension().string()));
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   std::error_code ec;
+  if (fs::exists(folder, ec) && !fs::is_directory(folder, ec)) fail(path, fmt::format("'{}' is a file, not a folder", folder.string()));
   if (!fs::is_directory(folder, ec)) fail(path, fmt::format("output folder '{}' does not exist", folder.string()));
   if (::access(folder.c_str(), W_OK) != 0) fail(path, fmt::format("output folder '{}' is not writable", folder.string()));
   if (fs::is_directory(target, ec)) fail(path, "output path is a folder");
@@ -163,7 +164,8 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
   }
   fs::rename(temporary, target, ec);
   if (ec) {
-    fs::remove(temporary, ec);
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
     fail(path, "cannot move the finished image into place: " + ec.message());
   }
 }

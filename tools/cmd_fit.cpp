@@ -111,11 +111,14 @@ std::string rmseTable(const char* title, const char* measureName, const ModelPro
 int run(const Args& args) {
   namespace fs = std::filesystem;
   const ClipManifest manifest = loadManifest(args.mocap);
+  if (fs::exists(args.out) && !fs::is_directory(args.out)) throw UserError(SourceLocation{args.out, 0, 0, {}}, "is a file, not a folder");
   if (!fs::is_directory(args.out)) throw UserError(SourceLocation{args.out, 0, 0, {}}, "output folder does not exist");
   const std::string reportDir = args.report.empty() ? (fs::path(args.out) / "report").string() : args.report;
-  fs::create_directories(reportDir);
 
-  const FitResults r = fitModels(manifest);
+  const FitResults r = fitModels(manifest);  // first: a bad capture must leave nothing behind
+  std::error_code ec;
+  fs::create_directories(reportDir, ec);
+  if (ec) throw UserError(SourceLocation{reportDir, 0, 0, {}}, "cannot create the report folder: " + ec.message());
   auto provenance = [&](ModelProvenance p) {
     p.source = fmt::format("hashire fit {} (clips.json)", fs::path(args.mocap).filename().string());
     return p;

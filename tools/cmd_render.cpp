@@ -57,6 +57,9 @@ void checkShutter(double degrees) {
 int run(const Args& a) {
   // Everything the user gave is checked before the first frame: a typo costs nothing.
   checkFramePattern(a.pattern);
+  if (const std::string ext = std::filesystem::path(a.pattern).extension().string();
+      ext.find_first_of("#%") != std::string::npos || ext.empty())
+    throw UserError(SourceLocation{a.pattern, 0, 0, {}}, "the pattern needs an image extension after the frame number, like run.####.exr");
   checkShutter(a.shutterDeg);
   render::validate(a.render.settings);
   render::validate(a.render.output);
@@ -151,8 +154,8 @@ Runner addRender(CLI::App& app) {
   cmd->add_flag("--placeholders", args->placeholders,
                 "create each frame's empty file before tracing it, so other --no-overwrite processes skip it");
   cmd->add_option("--shutter", args->shutterDeg, "shutter angle in degrees (motion blur); 0 for none")->capture_default_str();
-  cmd->add_flag("--burn-in", args->burnIn, "draw the latest command (in Japanese) and the state in a box at the top of each frame");
-  cmd->add_option("--burn-in-font", args->burnInFont, "font for --burn-in")->capture_default_str();
+  auto* burnIn = cmd->add_flag("--burn-in", args->burnIn, "draw the latest command (in Japanese) and the state in a box at the top of each frame");
+  cmd->add_option("--burn-in-font", args->burnInFont, "font for --burn-in")->capture_default_str()->needs(burnIn);
   cmd->add_option("--movie", args->movie, "also encode the PNG frames into this H.264 movie with ffmpeg, e.g. out/run.mp4");
   cmd->add_option("--models", args->models, "folder of fitted model files")->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but warnings and errors");

@@ -19,7 +19,8 @@ using namespace hashire::motion;
 struct Args {
   double run = 0.0, jump = 0.0;
   bool running = false, jumping = false;  // which of --run / --jump was given
-  double seconds = NAN;  // default: two strides, or the whole jump
+  double seconds = 0.0;  // default (not given): two strides, or the whole jump
+  bool secondsGiven = false;
   double fps = 24.0;
   bool csv = false;
   std::string models = kDefaultModelDir;
@@ -38,7 +39,7 @@ double clampWithWarning(double value, double lo, double hi, const char* what, co
 int run(const Args& a) {
   if (a.running == a.jumping) throw UserError("give exactly one of --run KMH or --jump METRES");
   if (!(a.fps > 0 && a.fps <= 1000)) throw UserError(SourceLocation{{}, 0, 0, "--fps"}, fmt::format("must be in (0, 1000] (got {})", a.fps));
-  if (!std::isnan(a.seconds) && !(a.seconds > 0 && a.seconds <= 3600))
+  if (a.secondsGiven && !(a.seconds > 0 && a.seconds <= 3600))  // NaN fails too
     throw UserError(SourceLocation{{}, 0, 0, "--seconds"}, fmt::format("must be in (0, 3600] (got {})", a.seconds));
   if (!std::isfinite(a.running ? a.run : a.jump))
     throw UserError(SourceLocation{{}, 0, 0, a.running ? "--run" : "--jump"}, "must be a finite number");
@@ -48,7 +49,7 @@ int run(const Args& a) {
   if (a.running) {
     const RunningModel model = loadRunningModel(a.models, a.form);
     const double v = clampWithWarning(a.run, model.minSpeed(), model.maxSpeed(), "speed", "km/h");
-    const double seconds = std::isnan(a.seconds) ? 2.0 * model.strideSeconds(v) : a.seconds;
+    const double seconds = !a.secondsGiven ? 2.0 * model.strideSeconds(v) : a.seconds;
     const RunningStride stride(model, body, v);
     for (int f = 0; f <= static_cast<int>(std::floor(seconds * a.fps + 1e-9)); ++f) {
       const double t = f / a.fps;
@@ -59,7 +60,7 @@ int run(const Args& a) {
   } else {
     const JumpingModel model = loadJumpingModel(a.models);
     const double d = clampWithWarning(a.jump, model.minDistance(), model.maxDistance(), "distance", "m");
-    const double seconds = std::isnan(a.seconds) ? model.durationSeconds(d) : a.seconds;
+    const double seconds = !a.secondsGiven ? model.durationSeconds(d) : a.seconds;
     for (int f = 0; f <= static_cast<int>(std::floor(seconds * a.fps + 1e-9)); ++f) {
       const double t = f / a.fps;
       rows.push_back({t, jumpingPose(model, body, d, t)});
@@ -96,7 +97,8 @@ Runner addSample(CLI::App& app) {
   auto* cmd = app.add_subcommand("sample", "print the models' angles over time (right side; degrees, metres)");
   auto* runSpeed = cmd->add_option("--run", args->run, "running speed in km/h");
   cmd->add_option("--jump", args->jump, "jump distance in metres")->excludes(runSpeed);
-  cmd->add_option("--seconds", args->seconds, "how long (default: two strides, or the whole jump)");
+  cmd->add_option("--seconds", args->seconds, "how long (default: two strides, or the whole jump)")
+      ->each([args](const std::string&) { args->secondsGiven = true; });
   cmd->add_option("--fps", args->fps, "samples per second")->capture_default_str();
   cmd->add_flag("--csv", args->csv, "comma-separated with a header line");
   cmd->add_option("--models", args->models, "folder of fitted model files")->capture_default_str();

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -74,6 +75,7 @@ int run(const Args& a) {
   if (a.sheetColumns < 1 || a.sheetColumns > 64) throw UserError(SourceLocation{{}, 0, 0, "--sheet-columns"}, "must be from 1 to 64");
   render::validate(a.render.settings);
   render::validate(a.render.output);
+  parseFrameRange(a.frames, std::numeric_limits<int>::max());  // its form now; the range per variant
   const fs::path dir(a.dir);
   std::error_code ec;
   const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();

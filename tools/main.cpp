@@ -34,6 +34,19 @@ int main(int argc, char** argv) {
                                        hashire::tools::addFit(app), hashire::tools::addSample(app),
                                        hashire::tools::addPlan(app), hashire::tools::addRender(app),
                                        hashire::tools::addExport(app), hashire::tools::addSweep(app)};
+  // CLI11 answers a mistyped subcommand with "A subcommand is required", which hides the typo.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      found = found || sub->get_name() == argv[1];
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!found) {
+      fmt::print(stderr, "hashire: error: unknown subcommand '{}' (known: {})\n", argv[1], known);
+      return kUserError;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -106,7 +106,8 @@ void encodeMovie(const std::string& ffmpeg, const std::string& pattern, const Fr
   }
   fs::rename(temporary, target, ec);
   if (ec) {
-    fs::remove(temporary, ec);
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
     fail(fmt::format("cannot move the movie into place at {}: {}", output, ec.message()));
   }
 }

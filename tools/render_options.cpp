@@ -12,7 +12,9 @@ void addRenderOptions(CLI::App& command, RenderOptions& o) {
   command.add_option("--bounces", s.bounces, "diffuse bounces after the first hit")->capture_default_str();
   command.add_option("--threads", s.threads, "worker threads, 0 = all cores (the image does not depend on it)")
       ->capture_default_str();
-  command.add_option("--seed", s.seed, "sampling seed")->capture_default_str();
+  // CLI11 would wrap "-1" into 2^64 - 1 for an unsigned option.
+  command.add_option("--seed", s.seed, "sampling seed")->capture_default_str()->check(
+      [](const std::string& text) { return !text.empty() && text[0] == '-' ? std::string("must be a whole number >= 0") : std::string(); });
   command.add_option("--frame", s.frame, "frame number (decorrelates noise between frames)")->capture_default_str();
   command.add_flag("--float", o.output.floatExr, "write 32-bit float EXR channels instead of half");
   command.add_option("--exposure", o.output.exposureEv, "exposure in stops for PNG/JPEG output")->capture_default_str();

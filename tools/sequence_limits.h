@@ -14,7 +14,7 @@ namespace hashire::tools {
 
 // Only used to turn a sample count into hours in messages.
 constexpr double kNominalSamplesPerSecond = render::RenderLimits::kNominalSamplesPerSecond;
-// About 150 days of this machine: more than any farm queue should get from one command.
+// About 165 days of this machine: more than any farm queue should get from one command.
 constexpr double kMaxSequenceSamples = 1.0e14;
 
 struct SequenceEstimate {

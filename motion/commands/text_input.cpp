@@ -21,7 +21,9 @@ std::u32string normaliseInput(std::string_view text, const std::string& file, in
     utf8proc_int32_t cp = 0;
     const auto n = utf8proc_iterate(reinterpret_cast<const utf8proc_uint8_t*>(text.data() + i),
                                     static_cast<utf8proc_ssize_t>(text.size() - i), &cp);
-    if (n < 1) throw UserError(SourceLocation{file, line, 0, {}}, fmt::format("invalid UTF-8 at byte {}", i));
+    if (n < 1)  // the column counts bytes from 1, as compilers do
+      throw UserError(SourceLocation{file, line, static_cast<int>(i) + 1, {}},
+                      fmt::format("invalid UTF-8 (byte 0x{:02X})", static_cast<unsigned char>(text[i])));
     i += static_cast<std::size_t>(n);
   }
   utf8proc_uint8_t* out = nullptr;

@@ -9,8 +9,8 @@
 namespace hashire::motion {
 
 // Code points after NFKC normalisation, trimmed of white space at both ends, inner runs of white
-// space folded to one U+0020. Throws UserError "invalid UTF-8 at byte N" (0-based offset into
-// `text`) with `file`, `line` as the location.
+// space folded to one U+0020. Throws UserError "invalid UTF-8 (byte 0xNN)" at `file`, `line` and
+// the byte's 1-based column in `text`.
 std::u32string normaliseInput(std::string_view text, const std::string& file = {}, int line = 0);
 
 std::string toUtf8(std::u32string_view text);

@@ -20,6 +20,15 @@ ClipManifest loadManifest(const std::string& folder) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(readTextFile(path));
+  } catch (const nlohmann::json::parse_error& e) {
+    // nlohmann's byte offset → line and column, and its message without the "[json.exception…]" prefix.
+    const std::string text = readTextFile(path);
+    int line = 1, column = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) text[i] == '\n' ? (++line, column = 1) : ++column;
+    std::string what = e.what();
+    if (const auto at = what.find("column "); at != std::string::npos)
+      if (const auto colon = what.find(": ", at); colon != std::string::npos) what = what.substr(colon + 2);
+    throw UserError(SourceLocation{path, line, column, {}}, "invalid JSON: " + what);
   } catch (const nlohmann::json::exception& e) {
     fail("", std::string("invalid JSON: ") + e.what());
   }

@@ -168,7 +168,7 @@ cli_error(plan.models_missing "hashire: error: nowhere/running_sine.json: cannot
 cli_error(export.no_output "hashire: error: give --geometry OUT.json, --bvh OUT.bvh or both" export ${demo})
 cli_error(export.bvh_missing_folder "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
           export ${demo} --bvh no-such-folder/x.bvh)
-cli_error(export.bvh_unwritable_folder "hashire: error: /proc/sys/x.bvh: cannot write file" export ${demo} --bvh /proc/sys/x.bvh)
+cli_error(export.bvh_unwritable_folder "hashire: error: /proc/sys/x.bvh: cannot write file: No such file or directory" export ${demo} --bvh /proc/sys/x.bvh)
 cli_error(export.bvh_with_time "hashire: error: --time: applies only to --geometry (a BVH holds every frame)"
           export ${demo} --bvh @DIR@/motion.bvh --time 2)
 cli_error(export.time_negative "hashire: error: --time: must be a time in seconds >= 0" export ${stop} --geometry @DIR@/pose.json --time -1)
@@ -332,6 +332,28 @@ cli_error(sweep.output_unwritable "hashire: error: /proc/sys/sweep: cannot creat
 
 # ---- the command line itself -----------------------------------------------------------------------------
 cli_error(main.no_subcommand "hashire: error: A subcommand is required")
+cli_error(main.unknown_subcommand "hashire: error: unknown subcommand 'paint' (known: render-geometry, bench, fit, sample, plan, render, export, sweep)" paint)
+
+# Files and folders in the wrong place.
+script_error(script_is_folder "hashire: error: bad: is a folder, not a file" bad)
+script_error(script_invalid_utf8 "hashire: error: bad/script_invalid_utf8.txt:2:6: invalid UTF-8 (byte 0xFF)" bad/script_invalid_utf8.txt)
+cli_error(render_geometry.scene_is_folder "hashire: error: bad: is a folder, not a file" render-geometry bad -o @OUT@)
+cli_error(bench.scene_is_folder "hashire: error: bad: is a folder, not a file" bench --scene bad)
+cli_error(fit.clip_is_folder "hashire: error: bad/mocap_clip_is_folder/sub: is a folder, not a file" fit bad/mocap_clip_is_folder -o @DIR@)
+cli_error(fit.manifest_syntax "hashire: error: bad/mocap_manifest_syntax/clips.json:2:47: invalid JSON: syntax error while parsing value - unexpected ']'; expected '[', '{', or a literal"
+          fit bad/mocap_manifest_syntax -o @DIR@)
+cli_error(fit.manifest_empty "hashire: error: bad/mocap_manifest_empty/clips.json:1:1: invalid JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"
+          fit bad/mocap_manifest_empty -o @DIR@)
+cli_error(fit.output_is_file "hashire: error: bad/empty.json: is a file, not a folder" fit ${PROJECT_SOURCE_DIR}/motion/mocap/cmu -o bad/empty.json)
+cli_error(render.output_folder_is_file "hashire: error: bad/empty.json/f.0000.exr: 'bad/empty.json' is a file, not a folder"
+          render ${stop} -o "bad/empty.json/f.####.exr")
+cli_error(export.geometry_is_folder "hashire: error: bad: cannot move the finished file into place: Is a directory" export ${stop} --geometry bad)
+cli_error(render.pattern_without_extension "hashire: error: @DIR@/f.####: the pattern needs an image extension after the frame number, like run.####.exr"
+          render ${stop} -o "@DIR@/f.####")
+cli_error(render.burn_in_font_without_burn_in "hashire: error: --burn-in-font requires --burn-in" render ${stop} -o "@DIR@/f.####.exr" --burn-in-font no/such.ttf)
+cli_error(sweep.frames_backwards "hashire: error: --frames: expected A-B with 0 <= A <= B (got '5-2')" sweep ${stop} -o @DIR@/sweep --speeds 10 --frames 5-2)
+cli_error(sample.seconds_nan "hashire: error: --seconds: must be in (0, 3600] (got nan)" sample --run 13 --seconds nan)
+cli_error(render_geometry.seed_negative "hashire: error: --seed: must be a whole number >= 0" render-geometry ${pose} -o @OUT@ --seed -1)
 
 # Every case is in docs/bad-input.md's tables.
 get_property(cases GLOBAL PROPERTY hashire_cli_error_cases)

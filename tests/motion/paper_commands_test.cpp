@@ -67,7 +67,7 @@ TEST(PaperCommands, StrictWhereThePapersRuleWouldMisread) {
 }
 
 TEST(PaperCommands, InvalidUtf8NamesTheByte) {
-  EXPECT_EQ(errorOf("走\xff\xfeれ"), "s.txt:3: invalid UTF-8 at byte 3");
+  EXPECT_EQ(errorOf("走\xff\xfeれ"), "s.txt:3:4: invalid UTF-8 (byte 0xFF)");
   EXPECT_EQ(errorOf(""), "s.txt:3:7: empty command");
 }
 

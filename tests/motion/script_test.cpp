@@ -57,7 +57,7 @@ TEST(Script, MistakesAreNamedByLineAndColumn) {
   EXPECT_EQ(errorOf("0 走れ\n  2.5   1000右折\n"),
             "s.txt:2:9: '1000右折': the angle before 右折 must be three digits, 000 to 999 (did you mean 100右折, 000右折 or 100左折?)");
   EXPECT_EQ(errorOf("duration = 5\n0 走れ\n6 停止\n"), "s.txt:3:1: command at 6 s is after the end of the script (duration = 5)");
-  EXPECT_EQ(errorOf("0 走れ\n1 \xff停止\n"), "s.txt:2: invalid UTF-8 at byte 2");
+  EXPECT_EQ(errorOf("0 走れ\n1 \xff停止\n"), "s.txt:2:3: invalid UTF-8 (byte 0xFF)");
   EXPECT_EQ(errorOf("9999 走れ\n"), "s.txt:1:1: time 9999 is beyond the longest script (3600 s)");
 }
 
