@@ -1,5 +1,6 @@
 #include "tools/bench_sequence.h"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,6 +17,14 @@
 #include "tools/sequence_render.h"
 
 namespace hashire::tools {
+
+namespace {
+double processCpuSeconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+}  // namespace
 
 int benchSequence(const SequenceBenchArgs& a) {
   namespace fs = std::filesystem;
@@ -40,6 +49,7 @@ int benchSequence(const SequenceBenchArgs& a) {
                                                : std::vector<std::string>{(folder / "f.####.exr").string()};
   const render::EmbreeDevice device;
   SequenceReport traceOnly, full;
+  double fullCpu = 0.0;  // every thread of the process over the writing pass (OpenEXR compresses on its own pool)
   traceOnly.tracingSeconds = traceOnly.seconds = full.seconds = 1e30;
   for (int r = 0; r < a.repeat; ++r) {
     job.patterns.clear();
@@ -49,7 +59,10 @@ int benchSequence(const SequenceBenchArgs& a) {
     if (r == 0 || t.tracingCpuSeconds < traceOnly.tracingCpuSeconds) traceOnly.tracingCpuSeconds = t.tracingCpuSeconds;
     if (r == 0 || t.updateSeconds < traceOnly.updateSeconds) traceOnly.updateSeconds = t.updateSeconds;
     job.patterns = files;
+    const double cpuBefore = processCpuSeconds();
     const SequenceReport f = renderSequence(device, job, nullptr);
+    const double cpu = processCpuSeconds() - cpuBefore;
+    if (r == 0 || cpu < fullCpu) fullCpu = cpu;
     if (f.seconds < full.seconds) full.seconds = f.seconds;
     if (r == 0 || f.writeCpuSeconds < full.writeCpuSeconds) full.writeCpuSeconds = f.writeCpuSeconds;
   }
@@ -61,8 +74,9 @@ int benchSequence(const SequenceBenchArgs& a) {
   const double overheadNoFiles = updating / tracing - 1.0, overhead = written / tracing - 1.0;
   // The same in CPU time, which load from other processes barely moves: the work done outside
   // tracing over the work of tracing.
-  const double tracingCpu = traceOnly.tracingCpuSeconds / n, updateWall = traceOnly.updateSeconds / n, writeCpu = full.writeCpuSeconds / n;
-  const double cpuOverhead = (updateWall + writeCpu) / tracingCpu;
+  const double tracingCpu = traceOnly.tracingCpuSeconds / n, updateWall = traceOnly.updateSeconds / n;
+  const double writeCpu = fullCpu / n - tracingCpu;  // all the writing pass's CPU beyond tracing
+  const double cpuOverhead = writeCpu / tracingCpu;
   if (a.json) {
     const nlohmann::ordered_json out = {{"script", a.script},           {"frames", a.frames},
                                         {"shutter_deg", a.shutterDeg},  {"png", a.png},
@@ -81,8 +95,8 @@ int benchSequence(const SequenceBenchArgs& a) {
   fmt::print("  + timeline, capsules, Embree update {:7.3f} s per frame  ({:+.1f} %)\n", updating, 100.0 * overheadNoFiles);
   fmt::print("  + writing {:<25} {:7.3f} s per frame  ({:+.1f} %)\n", a.png ? "EXR and PNG" : "EXR", written, 100.0 * overhead);
   fmt::print("  overhead outside tracing: {:.1f} % of the tracing time\n", 100.0 * overhead);
-  fmt::print("  in CPU time: tracing {:.3f} s, update {:.4f} s, writing {:.3f} s per frame: {:.1f} % of the tracing work\n", tracingCpu,
-             updateWall, writeCpu, 100.0 * cpuOverhead);
+  fmt::print("  in CPU time (all threads): tracing {:.3f} s; the writing pass {:.3f} s more per frame: {:.1f} % of the tracing work\n",
+             tracingCpu, writeCpu, 100.0 * cpuOverhead);
   return 0;
 }
 

@@ -43,7 +43,8 @@ struct SequenceReport {
   bool interrupted = false;
   double seconds = 0.0, tracingSeconds = 0.0;
   // For `bench --sequence`: CPU time of the whole process while tracing (all threads), of the writer
-  // thread (burn-in and files), and the wall time of the timeline, capsules and Embree update.
+  // thread itself (burn-in and files; OpenEXR's compression runs on its own pool, not counted here),
+  // and the wall time of the timeline, capsules and Embree update.
   double tracingCpuSeconds = 0.0, writeCpuSeconds = 0.0, updateSeconds = 0.0;
   double rays = 0.0;
 };
