@@ -21,8 +21,18 @@ if(HASHIRE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer on everything built here: the
+# libraries, hashire and every test binary (Embree, TBB, OIIO stay uninstrumented system libraries).
+# Any UB report is fatal. HASHIRE_SANITIZE_OPT replaces the build type's -O level (later options
+# win); -g1 is line tables only, enough for the reports' stacks and 25 % quicker to build than -g.
+# tools/ and tests/ (template-heavy glue, never hot) get HASHIRE_SANITIZE_GLUE_OPT after it: -O0
+# builds them in about half the time. ctest's options are set at the end; scripts/test-sanitize.sh
+# builds all this in build-sanitize/.
+set(HASHIRE_SANITIZE_OPT "-O1 -g1" CACHE STRING "Optimisation and debug options of the HASHIRE_SANITIZE build")
+set(HASHIRE_SANITIZE_GLUE_OPT "-O0" CACHE STRING "Added for tools/ and tests/ in the HASHIRE_SANITIZE build")
 if(HASHIRE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  separate_arguments(sanitize_opt UNIX_COMMAND "${HASHIRE_SANITIZE_OPT}")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined ${sanitize_opt})
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -49,4 +59,51 @@ add_subdirectory(tools)     # the hashire executable wiring them
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+
+if(HASHIRE_SANITIZE)
+  function(hashire_targets_under dir out)
+    get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+    get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+    foreach(sub IN LISTS subdirs)
+      hashire_targets_under(${sub} more)
+      list(APPEND targets ${more})
+    endforeach()
+    set(${out} ${targets} PARENT_SCOPE)
+  endfunction()
+  hashire_targets_under(${PROJECT_SOURCE_DIR}/tools glue)
+  if(BUILD_TESTING)
+    hashire_targets_under(${PROJECT_SOURCE_DIR}/tests more)
+    list(APPEND glue ${more})
+  endif()
+  separate_arguments(glue_opt UNIX_COMMAND "${HASHIRE_SANITIZE_GLUE_OPT}")
+  foreach(target IN LISTS glue)
+    get_target_property(type ${target} TYPE)
+    if(type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|OBJECT_LIBRARY)$")
+      target_compile_options(${target} PRIVATE ${glue_opt})
+    endif()
+  endforeach()
+endif()
+
+if(HASHIRE_SANITIZE AND BUILD_TESTING)
+  # ctest reads this before any test, so every test (gtest cases, cmake -P and bash scripts, and every
+  # hashire they start) inherits the options; options already in the environment come last and win.
+  set(lsan_suppressions ${PROJECT_SOURCE_DIR}/scripts/sanitize/lsan.supp)
+  set(sanitize_env ${CMAKE_BINARY_DIR}/sanitize_env.cmake)
+  file(WRITE ${sanitize_env} [=[
+set(ENV{ASAN_OPTIONS} "detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_string_checks=1:$ENV{ASAN_OPTIONS}")
+set(ENV{UBSAN_OPTIONS} "print_stacktrace=1:halt_on_error=1:$ENV{UBSAN_OPTIONS}")
+]=] "set(ENV{LSAN_OPTIONS} \"suppressions=${lsan_suppressions}:print_suppressions=0:\$ENV{LSAN_OPTIONS}\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${sanitize_env})
+  # tools_tests reads truncated PNGs on purpose, where OpenImageIO leaks; its suppression (lsan.supp)
+  # needs the slow unwinder, which costs about 0.3 s a process, so only those tests get it.
+  if(TARGET tools_tests)
+    get_target_property(tools_tests_dir tools_tests BINARY_DIR)
+    file(WRITE ${CMAKE_BINARY_DIR}/sanitize_tools_tests.cmake [=[
+if(tools_tests_TESTS)
+  set_tests_properties(${tools_tests_TESTS} PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+endif()
+]=])
+    set_property(DIRECTORY ${tools_tests_dir} APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_BINARY_DIR}/sanitize_tools_tests.cmake)
+  endif()
 endif()

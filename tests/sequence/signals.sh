@@ -9,7 +9,15 @@ for sig in INT TERM; do
   set +e
   "$HASHIRE" render "$SCRIPT" -o "$dir/f.####.exr" --png "${COMMON[@]}" --placeholders 2>"$dir.err" &
   pid=$!
-  sleep 1.2
+  # Signal once the frame loop runs (its first placeholder exists): the handlers are installed by then.
+  # A fixed delay raced a slow start (loaded machine, sanitizers): SIGTERM met the default action, and
+  # SIGINT was lost, as a background job of a script inherits it ignored.
+  for _ in $(seq 600); do
+    [ -n "$(find "$dir" -maxdepth 1 -name 'f.[0-9]*')" ] && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.05
+  done
+  sleep 0.5
   kill -s "$sig" "$pid"
   wait "$pid"
   code=$?
