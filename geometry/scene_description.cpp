@@ -1,6 +1,8 @@
 #include "geometry/scene_description.h"
 
 #include <cmath>
+#include <map>
+
 #include <fmt/format.h>
 
 #include "base/user_error.h"
@@ -44,7 +46,20 @@ struct Checker {
   }
   void colour(const glm::dvec3& c, double max, const std::string& field) const {
     if (!finite(c) || c.x < 0 || c.y < 0 || c.z < 0 || c.x > max || c.y > max || c.z > max)
-      fail(field, fmt::format("each channel must be a finite number in [0, {}]", max));
+      fail(field, fmt::format("each channel must be a finite number in [0, {}] (got [{}, {}, {}])", max, c.x, c.y, c.z));
+  }
+  // The id AOV indexes the comma-separated `hashire:objects` list: a repeated name, or a comma in
+  // one, would make it ambiguous. Unnamed objects are allowed (they stay anonymous in the list).
+  void uniqueNames(const SceneDescription& scene) const {
+    std::map<std::string, std::string> seen;  // name -> where it first appeared
+    auto check = [&](const std::string& name, const std::string& at) {
+      if (name.empty()) return;
+      if (name.find(',') != std::string::npos) fail(at + ".name", fmt::format("'{}': a name cannot contain a comma", name));
+      const auto [it, inserted] = seen.emplace(name, at);
+      if (!inserted) fail(at + ".name", fmt::format("'{}' is already the name of {}", name, it->second));
+    };
+    for (std::size_t i = 0; i < scene.capsules.size(); ++i) check(scene.capsules[i].name, fmt::format("capsules[{}]", i));
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i) check(scene.spheres[i].name, fmt::format("spheres[{}]", i));
   }
   void material(const SceneDescription& scene, const std::string& name, const std::string& field) const {
     if (scene.materials.count(name)) return;
@@ -73,11 +88,14 @@ void validate(const SceneDescription& scene, const std::string& file) {
     check.positive(s.radius, at + ".radius");
     check.material(scene, s.material, at + ".material");
   }
+  check.uniqueNames(scene);
   const auto& cam = scene.camera;
   check.point(cam.target, "camera.target");
-  if (!std::isfinite(cam.azimuth_deg)) check.fail("camera.azimuth_deg", "must be a finite number");
+  // As a script's camera_azimuth: a whole turn either way is plenty, and 1e300 is a typo.
+  if (!(std::abs(cam.azimuth_deg) <= 360.0))
+    check.fail("camera.azimuth_deg", fmt::format("must be a finite number in [-360, 360] (got {})", cam.azimuth_deg));
   if (!std::isfinite(cam.elevation_deg) || cam.elevation_deg <= -90.0 || cam.elevation_deg >= 90.0)
-    check.fail("camera.elevation_deg", "must be a finite number strictly between -90 and 90");
+    check.fail("camera.elevation_deg", fmt::format("must be a finite number strictly between -90 and 90 (got {})", cam.elevation_deg));
   check.positive(cam.view_height, "camera.view_height");
 
   check.point(scene.sun.direction, "sun.direction");
@@ -85,7 +103,7 @@ void validate(const SceneDescription& scene, const std::string& file) {
     check.fail("sun.direction", "must not be the zero vector");
   if (!std::isfinite(scene.sun.angular_diameter_deg) || scene.sun.angular_diameter_deg < 0.0 ||
       scene.sun.angular_diameter_deg > 90.0)
-    check.fail("sun.angular_diameter_deg", "must be a finite number in [0, 90]");
+    check.fail("sun.angular_diameter_deg", fmt::format("must be a finite number in [0, 90] (got {})", scene.sun.angular_diameter_deg));
   constexpr double kMaxLight = 1e6;  // far above any sane exposure; catches typos and overflow
   check.colour(scene.sun.irradiance, kMaxLight, "sun.irradiance");
   check.colour(scene.sky.zenith, kMaxLight, "sky.zenith");

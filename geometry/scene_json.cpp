@@ -2,7 +2,9 @@
 
 #include <fstream>
 #include <initializer_list>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -173,6 +175,54 @@ std::string parseMessage(const std::string& what) {
   return "invalid JSON: " + msg;
 }
 
+// JSON allows a key twice in one object and nlohmann keeps the last silently, which hides a value
+// ({"radius": -1, "radius": 0.1}). This parser callback refuses it, naming the field; it follows the
+// path ("spheres[0].radius") through the parse events, as the callback gets no position.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(std::string file) : file_(std::move(file)) {}
+
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: stack_.push_back({true, {}, 0, {}}); break;
+      case json::parse_event_t::array_start: stack_.push_back({false, {}, 0, {}}); break;
+      case json::parse_event_t::key: {
+        Level& top = stack_.back();
+        top.key = parsed.get<std::string>();
+        if (!top.keys.insert(top.key).second)
+          throw UserError(SourceLocation{file_, 0, 0, path()}, "appears twice in the same object (JSON would keep the last silently)");
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        stack_.pop_back();
+        elementDone();
+        break;
+      case json::parse_event_t::value: elementDone(); break;
+    }
+    return true;
+  }
+
+ private:
+  struct Level {
+    bool object;
+    std::string key;    // the current key, in an object
+    std::size_t index;  // the current element, in an array
+    std::set<std::string> keys;
+  };
+  void elementDone() {
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+  }
+  std::string path() const {
+    std::string out;
+    for (const Level& level : stack_)
+      out += level.object ? (out.empty() ? "" : ".") + level.key : fmt::format("[{}]", level.index);
+    return out;
+  }
+  std::string file_;
+  std::vector<Level> stack_;
+};
+
 json write(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 
 }  // namespace
@@ -180,7 +230,7 @@ json write(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 SceneDescription sceneFromJson(const std::string& text, const std::string& file) {
   json doc;
   try {
-    doc = json::parse(text);
+    doc = json::parse(text, DuplicateKeyCheck(file));
   } catch (const json::parse_error& e) {
     throw UserError(locate(text, e.byte, file), parseMessage(e.what()));
   } catch (const json::out_of_range& e) {

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "base/user_error.h"
+#include "base/writable_folder.h"
 
 namespace hashire::render {
 
@@ -119,7 +120,8 @@ void checkOutputPath(const std::string& path) {
   std::error_code ec;
   if (fs::exists(folder, ec) && !fs::is_directory(folder, ec)) fail(path, fmt::format("'{}' is a file, not a folder", folder.string()));
   if (!fs::is_directory(folder, ec)) fail(path, fmt::format("output folder '{}' does not exist", folder.string()));
-  if (::access(folder.c_str(), W_OK) != 0) fail(path, fmt::format("output folder '{}' is not writable", folder.string()));
+  if (const std::string why = whyFolderIsNotWritable(folder); !why.empty())
+    fail(path, fmt::format("output folder '{}' is not writable: {}", folder.string(), why));
   if (fs::is_directory(target, ec)) fail(path, "output path is a folder");
 }
 
@@ -158,8 +160,12 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
   ok = out->close() && ok;
   std::error_code ec;
   if (!ok) {
-    const std::string why = out->geterror();
+    std::string why = out->geterror();
     fs::remove(temporary, ec);
+    // OIIO names the file it was writing, our temporary: name the frame instead, which the user knows
+    // and which does not change with the process id.
+    for (auto at = why.find(temporary.string()); at != std::string::npos; at = why.find(temporary.string(), at + path.size()))
+      why.replace(at, temporary.string().size(), path);
     fail(path, "cannot write image: " + (why.empty() ? std::string("unknown error") : why));
   }
   fs::rename(temporary, target, ec);

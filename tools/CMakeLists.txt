@@ -14,6 +14,7 @@ add_library(hashire_cli STATIC
   frame_pattern.cpp
   frame_selection.cpp
   cmd_sample.cpp
+  command_line.cpp
   interruption.cpp
   model_loading.cpp
   movie.cpp

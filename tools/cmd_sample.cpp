@@ -41,8 +41,13 @@ int run(const Args& a) {
   if (!(a.fps > 0 && a.fps <= 1000)) throw UserError(SourceLocation{{}, 0, 0, "--fps"}, fmt::format("must be in (0, 1000] (got {})", a.fps));
   if (a.secondsGiven && !(a.seconds > 0 && a.seconds <= 3600))  // NaN fails too
     throw UserError(SourceLocation{{}, 0, 0, "--seconds"}, fmt::format("must be in (0, 3600] (got {})", a.seconds));
-  if (!std::isfinite(a.running ? a.run : a.jump))
-    throw UserError(SourceLocation{{}, 0, 0, a.running ? "--run" : "--jump"}, "must be a finite number");
+  const double value = a.running ? a.run : a.jump;
+  if (!std::isfinite(value)) throw UserError(SourceLocation{{}, 0, 0, a.running ? "--run" : "--jump"}, "must be a finite number");
+  // Clamping (below) is for a speed or distance beyond what the model was fitted on; a negative one is
+  // neither, and running backwards is not what the user meant.
+  if (value < 0)
+    throw UserError(SourceLocation{{}, 0, 0, a.running ? "--run" : "--jump"},
+                    fmt::format("{} cannot be negative (got {})", a.running ? "a speed" : "a distance", value));
   const BodyDimensions body = BodyDimensions::fromHeight(a.bodyHeight);
 
   std::vector<std::pair<double, BodyPose>> rows;

@@ -13,6 +13,7 @@
 
 #include "base/text_file.h"
 #include "base/user_error.h"
+#include "base/writable_folder.h"
 #include "motion/analysis/gait_metrics.h"
 #include "motion/timeline/timeline.h"
 #include "renderer/embree_device.h"
@@ -93,7 +94,9 @@ int run(const Args& a) {
   const BodyDimensions body = BodyDimensions::fromHeight(base.settings.bodyHeight);
 
   fs::create_directories(dir, ec);
-  if (ec || ::access(dir.c_str(), W_OK) != 0) throw UserError(SourceLocation{a.dir, 0, 0, {}}, "cannot create or write to the folder");
+  if (ec) throw UserError(SourceLocation{a.dir, 0, 0, {}}, "cannot create the folder: " + ec.message());
+  if (const std::string why = whyFolderIsNotWritable(dir); !why.empty())
+    throw UserError(SourceLocation{a.dir, 0, 0, {}}, "cannot write to the folder: " + why);
   const std::string stem = fs::path(a.script).stem().string();
   const render::EmbreeDevice device;
   const InterruptionGuard interruption;

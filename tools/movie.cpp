@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "base/user_error.h"
+#include "base/writable_folder.h"
 #include "renderer/image_output.h"
 
 extern char** environ;
@@ -68,7 +69,8 @@ void checkMoviePath(const std::string& path) {
   const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) fail(fmt::format("folder '{}' does not exist", folder.string()));
-  if (::access(folder.c_str(), W_OK) != 0) fail(fmt::format("folder '{}' is not writable", folder.string()));
+  if (const std::string why = whyFolderIsNotWritable(folder); !why.empty())
+    fail(fmt::format("folder '{}' is not writable: {}", folder.string(), why));
 }
 
 void encodeMovie(const std::string& ffmpeg, const std::string& pattern, const FrameRange& range, double fps,

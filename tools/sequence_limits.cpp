@@ -43,12 +43,16 @@ std::string checkSequenceLimits(const render::RenderSettings& s, int frames, con
                                 frames, s.width, s.height, s.spp, e.samples, e.hours / 24.0, humanBytes(e.diskBytes),
                                 kMaxSequenceSamples));
   const std::filesystem::path folder = std::filesystem::path(patterns.front()).parent_path();
+  const std::string where = folder.empty() ? "." : folder.string();
   std::error_code ec;
-  const auto space = std::filesystem::space(folder.empty() ? "." : folder, ec);
-  if (!ec && static_cast<double>(space.available) < e.diskBytes)
-    return fmt::format("the {} frames need about {} and '{}' has {} free", frames, humanBytes(e.diskBytes),
-                       folder.empty() ? "." : folder.string(), humanBytes(static_cast<double>(space.available)));
-  return "";
+  const auto space = std::filesystem::space(where, ec);
+  return ec ? "" : freeSpaceWarning(frames, e.diskBytes, where, space);
+}
+
+std::string freeSpaceWarning(int frames, double bytes, const std::string& folder, const std::filesystem::space_info& space) {
+  if (space.capacity == 0 || static_cast<double>(space.available) >= bytes) return "";
+  return fmt::format("the {} frames need about {} and '{}' has {} free", frames, humanBytes(bytes), folder,
+                     humanBytes(static_cast<double>(space.available)));
 }
 
 }  // namespace hashire::tools

@@ -5,6 +5,7 @@
 // renderer's (renderer/render_settings.h).
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,9 @@ SequenceEstimate estimateSequence(const render::RenderSettings& settings, int fr
 // Returns a warning ("" if none) when the estimate does not fit the free space of the first
 // pattern's folder.
 std::string checkSequenceLimits(const render::RenderSettings& settings, int frames, const std::vector<std::string>& patterns);
+
+// The warning for `bytes` of frames in `folder` with `space` (std::filesystem::space of it), or "".
+// A pseudo file system (/proc, /sys) reports no capacity at all: its free space means nothing.
+std::string freeSpaceWarning(int frames, double bytes, const std::string& folder, const std::filesystem::space_info& space);
 
 }  // namespace hashire::tools

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "base/user_error.h"
+#include "base/writable_folder.h"
 
 namespace hashire::tools {
 
@@ -21,6 +22,8 @@ void writeTextAtomically(const std::string& path, const std::string& text) {
   if (fs::exists(folder, status) && !fs::is_directory(folder, status))
     throw UserError(SourceLocation{path, 0, 0, {}}, fmt::format("'{}' is a file, not a folder", folder.string()));
   if (!fs::is_directory(folder, status)) throw UserError(SourceLocation{path, 0, 0, {}}, fmt::format("folder '{}' does not exist", folder.string()));
+  if (const std::string why = whyFolderIsNotWritable(folder); !why.empty())
+    throw UserError(SourceLocation{path, 0, 0, {}}, fmt::format("folder '{}' is not writable: {}", folder.string(), why));
   const fs::path temporary = folder / fmt::format(".{}.partial-{}", target.filename().string(), static_cast<long>(::getpid()));
   {
     errno = 0;

@@ -213,6 +213,11 @@ BvhClip parseBvh(const std::string& text, const std::string& file) {
         tokens.fail(frameLine, 1, fmt::format("frame {} has {} value{}; every frame needs {} on one line", f + 1, c, c == 1 ? "" : "s", clip.channelCount));
       clip.values.push_back(value);
     }
+    // ...nor lend an extra value to the next: atEnd() moves to the next token, whose line we compare.
+    if (!tokens.atEnd() && tokens.line() == frameLine)
+      tokens.fail(frameLine, tokens.column(),
+                  fmt::format("frame {} has more than {} values; every frame needs {} on one line", f + 1, clip.channelCount,
+                              clip.channelCount));
   }
   if (!tokens.atEnd()) {
     const auto extra = tokens.next("");

@@ -180,7 +180,12 @@ Script parseScript(const std::string& rawText, const std::string& file) {
     previous = time;
     if (end == text.size()) break;
   }
-  if (script.settings.duration && !script.events.empty() && script.events.back().time > *script.settings.duration)
+  // An empty script would render a figure standing still for the default duration, which is never
+  // what an empty or all-comment file meant; a still figure is one command away (0 停止).
+  if (script.events.empty())
+    throw UserError(SourceLocation{file, number, 1, {}},
+                    "the script has no commands: give at least one, as a time and a command (0 走れ, or 0 停止 to stand)");
+  if (script.settings.duration && script.events.back().time > *script.settings.duration)
     throw UserError(SourceLocation{file, script.events.back().line, 1, {}},
                     fmt::format("command at {} s is after the end of the script (duration = {})", script.events.back().time,
                                 *script.settings.duration));

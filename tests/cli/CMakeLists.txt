@@ -1,8 +1,8 @@
-# The bad-input corpus (docs/bad-input.md): every bad input, through the real executable, must print
-# exactly one line `hashire: error: …` naming the file:line:column (or the file and field, or the
-# option), exit with code 2, print nothing on stdout and write nothing. The commands run from this
-# folder so that paths in messages are short and stable (bad/…). One defect per file in bad/, named
-# for the defect; cases are grouped by subcommand and input kind, and named cli.error.GROUP.CASE.
+# The bad-input corpus (docs/bad-input.md): every bad input, through hashire's command line, must
+# print exactly one line `hashire: error: …` naming the file:line:column (or the file and field, or
+# the option), exit with code 2, print nothing on stdout and write nothing. The commands run from
+# this folder so that paths in messages are short and stable (bad/…). One defect per file in bad/,
+# named for the defect; cases are grouped by subcommand and input kind, and named GROUP.CASE.
 find_program(IINFO iinfo REQUIRED)
 find_program(FFMPEG ffmpeg)
 set(cli_dir ${CMAKE_CURRENT_SOURCE_DIR})
@@ -10,15 +10,30 @@ set(out_root ${CMAKE_CURRENT_BINARY_DIR}/out)
 
 # cli_error(NAME EXPECT ARGS...): in ARGS (and EXPECT), @DIR@ is an empty folder of the case's own
 # and @OUT@ a file in it (image.exr); after the run the folder must still be empty (hidden files too).
+# Each case becomes a record of corpus.txt (read by corpus_runner.cpp, which runs a whole group in
+# one process: a hashire process costs 0.5 s of dynamic linking, 2 s under the sanitizers). The
+# first case of each group also runs through the real executable (cli.process.NAME).
+set(corpus_manifest ${CMAKE_CURRENT_BINARY_DIR}/corpus.txt)
+file(WRITE ${corpus_manifest} "")
 function(cli_error name expect)
   set_property(GLOBAL APPEND PROPERTY hashire_cli_error_cases ${name})
   set(dir ${out_root}/${name})
   string(REPLACE "@OUT@" "${dir}/image.exr" args "${ARGN}")
   string(REPLACE "@DIR@" "${dir}" args "${args}")
   string(REPLACE "@DIR@" "${dir}" expect "${expect}")
-  add_test(NAME cli.error.${name}
-           COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> "-DARGS=${args}" "-DEXPECT=${expect}"
-                   -DOUTPUT=${dir}/image.exr -DWORKDIR=${cli_dir} -P ${cli_dir}/expect_error.cmake)
+  set(record "case ${name}\nfolder ${dir}\nexpect ${expect}\n")
+  foreach(arg IN LISTS args)
+    string(APPEND record "arg ${arg}\n")
+  endforeach()
+  file(APPEND ${corpus_manifest} "${record}end\n")
+  string(REGEX REPLACE "\\..*" "" group "${name}")
+  get_property(groups GLOBAL PROPERTY hashire_cli_error_groups)
+  if(NOT group IN_LIST groups)
+    set_property(GLOBAL APPEND PROPERTY hashire_cli_error_groups ${group})
+    add_test(NAME cli.process.${name}
+             COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> "-DARGS=${args}" "-DEXPECT=${expect}"
+                     -DOUTPUT=${dir}/image.exr -DWORKDIR=${cli_dir} -P ${cli_dir}/expect_error.cmake)
+  endif()
 endfunction()
 
 function(cli_success name files)
@@ -45,6 +60,10 @@ file(MAKE_DIRECTORY ${scratch})
 
 # ---- command scripts: render, plan, export ----------------------------------------------------------
 script_error(script_missing_file "hashire: error: no/such.txt: cannot open file" no/such.txt)
+script_error(script_empty "hashire: error: bad/script_empty.txt:1:1: the script has no commands: give at least one, as a time and a command (0 走れ, or 0 停止 to stand)"
+             bad/script_empty.txt)
+script_error(script_only_comments "hashire: error: bad/script_only_comments.txt:3:1: the script has no commands: give at least one, as a time and a command (0 走れ, or 0 停止 to stand)"
+             bad/script_only_comments.txt)
 script_error(script_unknown_command "hashire: error: bad/script_unknown_command.txt:2:3: unknown command '泳げ' (did you mean 走れ, 停止 or 右折?)"
              bad/script_unknown_command.txt)
 script_error(script_malformed_time "hashire: error: bad/script_malformed_time.txt:2:1: expected a time in seconds (2.5) or after the previous command (+1.5), or a setting 'name = value'; found '1,5'"
@@ -134,7 +153,7 @@ if(FFMPEG)  # the movie's path is checked after ffmpeg is found
             render ${stop} -o "@DIR@/frame.####.png" --movie no-such-folder/run.avi)
   cli_error(render.movie_missing_folder "hashire: error: --movie: folder 'no-such-folder' does not exist"
             render ${stop} -o "@DIR@/frame.####.png" --movie no-such-folder/run.mp4)
-  cli_error(render.movie_unwritable_folder "hashire: error: --movie: folder '/proc/sys' is not writable"
+  cli_error(render.movie_unwritable_folder "hashire: error: --movie: folder '/proc/sys' is not writable: Permission denied"
             render ${stop} -o "@DIR@/frame.####.png" --movie /proc/sys/run.mp4)
 endif()
 cli_error(render.burn_in_font_missing "hashire: error: no/such.ttf: burn-in font not found" ${seq} --burn-in --burn-in-font no/such.ttf)
@@ -148,10 +167,13 @@ cli_error(render.pattern_unknown_extension "hashire: error: @DIR@/frame.0000.xyz
           render ${stop} -o "@DIR@/frame.####.xyz")
 cli_error(render.output_folder_missing "hashire: error: no-such-folder/frame.0000.exr: output folder 'no-such-folder' does not exist"
           render ${stop} -o "no-such-folder/frame.####.exr")
-cli_error(render.output_folder_unwritable "hashire: error: /proc/sys/frame.0000.exr: output folder '/proc/sys' is not writable"
+cli_error(render.output_folder_unwritable "hashire: error: /proc/sys/frame.0000.exr: output folder '/proc/sys' is not writable: Permission denied"
           render ${stop} -o "/proc/sys/frame.####.exr")
 
 # ---- plan: options -------------------------------------------------------------------------------------
+# /proc passes access(W_OK) as root, but no file can be created in it: the folder is probed.
+cli_error(render.output_folder_proc "hashire: error: /proc/f.0000.exr: output folder '/proc' is not writable: No such file or directory"
+          render ${stop} -o "/proc/f.####.exr")
 cli_error(plan.neither "hashire: error: give a SCRIPT or --command TEXT" plan --json)
 cli_error(plan.both "hashire: error: script excludes --command" plan ${stop} --command 走れ)
 cli_error(plan.command_unknown "hashire: error: --command: unknown command '泳げ' (did you mean 走れ, 停止 or 右折?)" plan --command 泳げ --json)
@@ -168,7 +190,7 @@ cli_error(plan.models_missing "hashire: error: nowhere/running_sine.json: cannot
 cli_error(export.no_output "hashire: error: give --geometry OUT.json, --bvh OUT.bvh or both" export ${demo})
 cli_error(export.bvh_missing_folder "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
           export ${demo} --bvh no-such-folder/x.bvh)
-cli_error(export.bvh_unwritable_folder "hashire: error: /proc/sys/x.bvh: cannot write file: No such file or directory" export ${demo} --bvh /proc/sys/x.bvh)
+cli_error(export.bvh_unwritable_folder "hashire: error: /proc/sys/x.bvh: folder '/proc/sys' is not writable: Permission denied" export ${demo} --bvh /proc/sys/x.bvh)
 cli_error(export.bvh_with_time "hashire: error: --time: applies only to --geometry (a BVH holds every frame)"
           export ${demo} --bvh @DIR@/motion.bvh --time 2)
 cli_error(export.time_negative "hashire: error: --time: must be a time in seconds >= 0" export ${stop} --geometry @DIR@/pose.json --time -1)
@@ -205,15 +227,20 @@ geometry_error(negative_radius ": capsules[1].radius: must be a finite number > 
 geometry_error(unknown_material ": spheres[0].material: unknown material 'chrome' (known: body, hair, shirt, shoe, shorts, skin, white)"
                bad/unknown_material.json)
 geometry_error(material_albedo_two ": materials.skin.albedo: expected an array of 3 numbers" bad/material_albedo_two.json)
-geometry_error(albedo_above_one ": ground.albedo: each channel must be a finite number in [0, 1]" bad/albedo_above_one.json)
+geometry_error(albedo_above_one ": ground.albedo: each channel must be a finite number in [0, 1] (got [0.5, 1.5, 0.5])" bad/albedo_above_one.json)
 geometry_error(units_feet ": units: only \"m\" (metres) is supported" bad/units_feet.json)
 geometry_error(camera_perspective ": camera.projection: unsupported projection 'perspective' (supported: oblique_orthographic)"
                bad/camera_perspective.json)
-geometry_error(camera_elevation_90 ": camera.elevation_deg: must be a finite number strictly between -90 and 90" bad/camera_elevation_90.json)
-geometry_error(camera_elevation_below ": camera.elevation_deg: must be a finite number strictly between -90 and 90" bad/camera_elevation_below.json)
+geometry_error(camera_elevation_90 ": camera.elevation_deg: must be a finite number strictly between -90 and 90 (got 90)" bad/camera_elevation_90.json)
+geometry_error(camera_elevation_below ": camera.elevation_deg: must be a finite number strictly between -90 and 90 (got -120)" bad/camera_elevation_below.json)
 geometry_error(camera_view_height_zero ": camera.view_height: must be a finite number > 0 (got 0)" bad/camera_view_height_zero.json)
 geometry_error(sun_zero_direction ": sun.direction: must not be the zero vector" bad/sun_zero_direction.json)
-geometry_error(sun_angle_120 ": sun.angular_diameter_deg: must be a finite number in [0, 90]" bad/sun_angle_120.json)
+geometry_error(sun_angle_120 ": sun.angular_diameter_deg: must be a finite number in [0, 90] (got 120)" bad/sun_angle_120.json)
+geometry_error(camera_azimuth_huge ": camera.azimuth_deg: must be a finite number in [-360, 360] (got 1e+300)" bad/camera_azimuth_huge.json)
+geometry_error(duplicate_key ": spheres[0].radius: appears twice in the same object (JSON would keep the last silently)" bad/duplicate_key.json)
+geometry_error(duplicate_top_key ": camera: appears twice in the same object (JSON would keep the last silently)" bad/duplicate_top_key.json)
+geometry_error(duplicate_name ": capsules[2].name: 'thigh' is already the name of capsules[0]" bad/duplicate_name.json)
+geometry_error(name_with_comma ": spheres[0].name: 'head,neck': a name cannot contain a comma" bad/name_with_comma.json)
 geometry_error(sky_both ": sky: give either radiance (constant sky) or zenith and horizon (gradient), not both" bad/sky_both.json)
 
 # ---- render-geometry: options ---------------------------------------------------------------------------
@@ -235,8 +262,10 @@ cli_error(render_geometry.missing_folder "hashire: error: no-such-folder/x.exr: 
           render-geometry ${pose} -o no-such-folder/x.exr)
 cli_error(render_geometry.second_output_missing_folder "hashire: error: no-such-folder/x.png: output folder 'no-such-folder' does not exist"
           ${rg} -o no-such-folder/x.png)
-cli_error(render_geometry.unwritable_folder "hashire: error: /proc/sys/x.exr: output folder '/proc/sys' is not writable"
+cli_error(render_geometry.unwritable_folder "hashire: error: /proc/sys/x.exr: output folder '/proc/sys' is not writable: Permission denied"
           render-geometry ${pose} -o /proc/sys/x.exr)
+cli_error(render_geometry.output_folder_proc "hashire: error: /proc/x.exr: output folder '/proc' is not writable: No such file or directory"
+          render-geometry ${pose} -o /proc/x.exr)
 cli_error(render_geometry.unknown_extension "hashire: error: @DIR@/image.xyz: no image format writes '.xyz' files"
           render-geometry ${pose} -o @DIR@/image.xyz)
 cli_error(render_geometry.no_extension "hashire: error: @DIR@/image: output needs a file name with an image extension (.exr, .png, .jpg, .tif)"
@@ -257,11 +286,7 @@ manifest_error(manifest_no_scale "metres_per_unit: expected a number > 0")
 manifest_error(manifest_empty_clips "clips: expected a non-empty array")
 manifest_error(manifest_file_number "clips[0].file: expected a file name")
 manifest_error(bad_kind "clips[0].kind: expected \"run\" or \"jump\", found \"sprint\"")
-# Open (docs/bad-input.md): a clips.json that is not JSON (mocap_manifest_syntax, mocap_manifest_empty)
-# gives the JSON library's own text instead of FILE:LINE:COLUMN.
-#
-# Errors in a clip: the model files must not be written to OUT. The report goes to scratch, since
-# fit creates the report folder before it reads the clips (open, docs/bad-input.md).
+# Errors in a clip: the model files must not be written to OUT (the report goes to scratch).
 function(bvh_error name expect)
   cli_error(fit.${name} "hashire: error: bad/mocap_${name}/${expect}" fit bad/mocap_${name} -o @DIR@ --report ${scratch}/fit-report)
 endfunction()
@@ -275,13 +300,14 @@ bvh_error(truncated_motion "run.bvh:16:1: the file declares 3 frames of 3 channe
 bvh_error(short_frame "run.bvh:15:1: frame 2 has 2 values; every frame needs 3 on one line")
 bvh_error(extra_frame "run.bvh:16:1: more values than the 2 frames declared")
 bvh_error(non_numeric "run.bvh:15:3: expected a channel value, found 'abc'")
-# Open: mocap_long_frame (a frame with one value too many is blamed on the next frame) and
-# mocap_clip_is_folder (a folder read as an empty file).
+bvh_error(long_frame "run.bvh:14:7: frame 1 has more than 3 values; every frame needs 3 on one line")
 cli_error(fit.missing_folder "hashire: error: nowhere: not a folder" fit nowhere -o @DIR@)
 cli_error(fit.output_missing "hashire: error: nowhere: output folder does not exist" fit ${cmu} -o nowhere)
 cli_error(fit.no_output "hashire: error: --output is required" fit ${cmu})
 
 # ---- sample ----------------------------------------------------------------------------------------------
+cli_error(sample.run_negative "hashire: error: --run: a speed cannot be negative (got -5)" sample --run -5)
+cli_error(sample.jump_negative "hashire: error: --jump: a distance cannot be negative (got -1)" sample --jump -1)
 cli_error(sample.both "hashire: error: --run excludes --jump" sample --run 13 --jump 1)
 cli_error(sample.neither "hashire: error: give exactly one of --run KMH or --jump METRES" sample)
 cli_error(sample.run_nan "hashire: error: --run: must be a finite number" sample --run NaN)
@@ -328,10 +354,13 @@ cli_error(sweep.bad_script "hashire: error: bad/script_fps_zero.txt:1:7: fps: ex
 cli_error(sweep.output_parent_missing "hashire: error: no-such-folder/sweep: folder 'no-such-folder' does not exist"
           sweep ${stop} -o no-such-folder/sweep --speeds 10)
 cli_error(sweep.output_is_file "hashire: error: bad/empty.json: is a file, not a folder" sweep ${stop} -o bad/empty.json --speeds 10)
-cli_error(sweep.output_unwritable "hashire: error: /proc/sys/sweep: cannot create or write to the folder" sweep ${stop} -o /proc/sys/sweep --speeds 10)
+cli_error(sweep.output_unwritable "hashire: error: /proc/sys/sweep: cannot create the folder: No such file or directory" sweep ${stop} -o /proc/sys/sweep --speeds 10)
 
 # ---- the command line itself -----------------------------------------------------------------------------
 cli_error(main.no_subcommand "hashire: error: A subcommand is required")
+cli_error(main.unknown_option "hashire: error: unknown option '--frobnicate' (before a subcommand, only --help and --version; a subcommand's options come after it)" --frobnicate)
+cli_error(main.option_before_subcommand "hashire: error: unknown option '--threads' (before a subcommand, only --help and --version; a subcommand's options come after it)"
+          --threads=2 render ${stop} -o "@DIR@/f.####.exr")
 cli_error(main.unknown_subcommand "hashire: error: unknown subcommand 'paint' (known: render-geometry, bench, fit, sample, plan, render, export, sweep)" paint)
 
 # Files and folders in the wrong place.
@@ -354,6 +383,14 @@ cli_error(render.burn_in_font_without_burn_in "hashire: error: --burn-in-font re
 cli_error(sweep.frames_backwards "hashire: error: --frames: expected A-B with 0 <= A <= B (got '5-2')" sweep ${stop} -o @DIR@/sweep --speeds 10 --frames 5-2)
 cli_error(sample.seconds_nan "hashire: error: --seconds: must be in (0, 3600] (got nan)" sample --run 13 --seconds nan)
 cli_error(render_geometry.seed_negative "hashire: error: --seed: must be a whole number >= 0" render-geometry ${pose} -o @OUT@ --seed -1)
+
+# The corpus, one test per group (plan, render, export, ...), each group in one process.
+add_executable(corpus_runner corpus_runner.cpp)
+target_link_libraries(corpus_runner PRIVATE hashire_cli hashire_warnings)
+get_property(groups GLOBAL PROPERTY hashire_cli_error_groups)
+foreach(group IN LISTS groups)
+  add_test(NAME cli.corpus.${group} COMMAND corpus_runner ${corpus_manifest} ${group} WORKING_DIRECTORY ${cli_dir})
+endforeach()
 
 # Every case is in docs/bad-input.md's tables.
 get_property(cases GLOBAL PROPERTY hashire_cli_error_cases)

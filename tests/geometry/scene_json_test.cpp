@@ -85,10 +85,18 @@ TEST(SceneJson, RejectsBadValuesNamingTheField) {
   EXPECT_EQ(errorOf(R"({"camera": {"projection": "perspective"}})"),
             "t.json: camera.projection: unsupported projection 'perspective' (supported: oblique_orthographic)");
   EXPECT_EQ(errorOf(R"({"camera": {"elevation_deg": 90}})"),
-            "t.json: camera.elevation_deg: must be a finite number strictly between -90 and 90");
+            "t.json: camera.elevation_deg: must be a finite number strictly between -90 and 90 (got 90)");
+  EXPECT_EQ(errorOf(R"({"camera": {"azimuth_deg": -400}})"), "t.json: camera.azimuth_deg: must be a finite number in [-360, 360] (got -400)");
   EXPECT_EQ(errorOf(R"({"sun": {"direction": [0,0,0]}})"), "t.json: sun.direction: must not be the zero vector");
   EXPECT_EQ(errorOf(R"({"materials": {"x": {"albedo": [2,0,0]}}})"),
-            "t.json: materials.x.albedo: each channel must be a finite number in [0, 1]");
+            "t.json: materials.x.albedo: each channel must be a finite number in [0, 1] (got [2, 0, 0])");
+  // A key given twice would be kept last and silently; the path through arrays and objects names it.
+  EXPECT_EQ(errorOf(R"({"spheres": [{"center":[0,1,0],"radius":1}, {"center":[0,1,0],"radius":1,"radius":2}]})"),
+            "t.json: spheres[1].radius: appears twice in the same object (JSON would keep the last silently)");
+  EXPECT_EQ(errorOf(R"({"materials": {"x": {"albedo": [1,0,0]}, "x": {"albedo": [0,1,0]}}})"),
+            "t.json: materials.x: appears twice in the same object (JSON would keep the last silently)");
+  EXPECT_EQ(errorOf(R"({"capsules": [{"name":"arm","a":[0,1,0],"b":[1,1,0],"radius":0.1}], "spheres": [{"name":"arm","center":[0,1,0],"radius":1}]})"),
+            "t.json: spheres[0].name: 'arm' is already the name of capsules[0]");
   EXPECT_EQ(errorOf(R"({"units": "cm"})"), "t.json: units: only \"m\" (metres) is supported");
   EXPECT_EQ(errorOf(R"([1,2])"), "t.json: (top level): expected an object");
 }

@@ -229,6 +229,19 @@ TEST(BvhParse, AFrameSplitOverTwoLinesIsRefused) {
   }
 }
 
+TEST(BvhParse, AFrameWithAnExtraValueIsNamedOnItsOwnLine) {
+  // The extra value must not be counted as the next frame's first: the error is on the long line.
+  const std::string text =
+      "HIERARCHY\nROOT Pelvis\n{\n OFFSET 0 0 0\n CHANNELS 2 Xrotation Zposition\n End Site\n {\n  OFFSET 0 1 0\n }\n}\n"
+      "MOTION\nFrames: 2\nFrame Time: 0.5\n10 20\n30 40 50\n";
+  try {
+    parseBvh(text, "long.bvh");
+    FAIL() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_STREQ(e.what(), "long.bvh:15:7: frame 2 has more than 2 values; every frame needs 2 on one line");
+  }
+}
+
 TEST(BvhParse, AUtf8ByteOrderMarkIsIgnored) {
   const std::string plain = "HIERARCHY\nROOT P\n{\n OFFSET 0 0 0\n CHANNELS 1 Xrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\n"
                             "MOTION\nFrames: 1\nFrame Time: 0.5\n7\n";
@@ -752,7 +765,11 @@ TEST(BvhErrors, HugeFrameCountIsAnErrorNotAnAllocation) {
 }
 
 TEST(BvhErrors, MoreValuesThanDeclared) {
-  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7 8 9\n")), "t.bvh:20:9: more values than the 2 frames declared");
+  // An extra value on the last frame's line makes that frame too long; on a line of its own, it is
+  // one value more than the file declares.
+  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7 8 9\n")),
+            "t.bvh:20:9: frame 2 has more than 4 values; every frame needs 4 on one line");
+  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7 8\n9\n")), "t.bvh:21:1: more values than the 2 frames declared");
   EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7 8\n\n  x\n")),
             "t.bvh:22:3: more values than the 2 frames declared");
   EXPECT_EQ(errorOf(replaced(kBase, "Frames: 2", "Frames: 1")), "t.bvh:20:1: more values than the 1 frame declared");

@@ -96,9 +96,16 @@ TEST(SequenceLimits, TheEstimateInTheMessageFollowsTheFrames) {
 }
 
 TEST(SequenceLimits, WarnsWhenTheFilesDoNotFitTheFolder) {
-  // /proc reports no free space at all.
-  const std::string warning = checkSequenceLimits(settings(160, 90, 1), 10, {"/proc/run.####.exr"});
-  EXPECT_EQ(warning, "the 10 frames need about 1 MB and '/proc' has 0 kB free");
+  const std::filesystem::space_info small{1'000'000'000, 400'000, 300'000};  // capacity, free, available
+  EXPECT_EQ(freeSpaceWarning(10, 1.2e6, "out", small), "the 10 frames need about 1 MB and 'out' has 300 kB free");
+  EXPECT_EQ(freeSpaceWarning(10, 2.9e5, "out", small), "");  // fits the space available to us
+}
+
+TEST(SequenceLimits, APseudoFileSystemGetsNoWarning) {
+  // /proc reports no capacity and no free space: a warning would only add a second, misleading line
+  // before the probe of the folder refuses it (docs/bad-input.md, render.output_folder_proc).
+  EXPECT_EQ(freeSpaceWarning(10, 1.2e6, "/proc", std::filesystem::space_info{0, 0, 0}), "");
+  EXPECT_EQ(checkSequenceLimits(settings(160, 90, 1), 10, {"/proc/run.####.exr"}), "");
 }
 
 }  // namespace
