@@ -9,31 +9,32 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(HASHIRE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HASHIRE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (clang: also the fuzzers)" OFF)
 option(HASHIRE_WERROR "Treat warnings in our code as errors" OFF)
-option(HASHIRE_FUZZ "Build only the libFuzzer targets (needs clang; see scripts/fuzz.sh)" OFF)
 
 # Warnings apply to our targets only (system headers are included with -isystem).
 add_library(hashire_warnings INTERFACE)
 target_compile_options(hashire_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<BOOL:${HASHIRE_WERROR}>:-Werror>)
-if(HASHIRE_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
 # AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer on everything built here: the
 # libraries, hashire and every test binary (Embree, TBB, OIIO stay uninstrumented system libraries).
 # Any UB report is fatal. HASHIRE_SANITIZE_OPT replaces the build type's -O level (later options
 # win); -g1 is line tables only, enough for the reports' stacks and 25 % quicker to build than -g.
 # tools/ and tests/ (template-heavy glue, never hot) get HASHIRE_SANITIZE_GLUE_OPT after it: -O0
-# builds them in about half the time. ctest's options are set at the end; scripts/test-sanitize.sh
-# builds all this in build-sanitize/.
+# builds them in about half the time. With clang (scripts/test-sanitize.sh uses it: it builds this
+# in 60 % of g++'s time) the same build holds the libFuzzer targets of tests/fuzz, so that one
+# instrumented build serves the suite and the fuzzers (scripts/fuzz.sh). ctest's options are set at
+# the end.
 set(HASHIRE_SANITIZE_OPT "-O1 -g1" CACHE STRING "Optimisation and debug options of the HASHIRE_SANITIZE build")
 set(HASHIRE_SANITIZE_GLUE_OPT "-O0" CACHE STRING "Added for tools/ and tests/ in the HASHIRE_SANITIZE build")
 if(HASHIRE_SANITIZE)
   separate_arguments(sanitize_opt UNIX_COMMAND "${HASHIRE_SANITIZE_OPT}")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined ${sanitize_opt})
   add_link_options(-fsanitize=address,undefined)
+endif()
+set(HASHIRE_FUZZERS OFF)
+if(HASHIRE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(HASHIRE_FUZZERS ON)
 endif()
 
 find_package(embree 3.13 REQUIRED)
@@ -49,9 +50,8 @@ find_package(fmt REQUIRED)
 add_subdirectory(base)      # user-facing error type shared by every library
 add_subdirectory(geometry)  # the plain capsule/sphere/camera description: the contract between halves
 add_subdirectory(motion)    # bodies and words, no pixels (no Embree/OIIO header, ever)
-if(HASHIRE_FUZZ)
+if(HASHIRE_FUZZERS)
   add_subdirectory(tests/fuzz)
-  return()
 endif()
 add_subdirectory(renderer)  # light and pixels, no commands
 add_subdirectory(tools)     # the hashire executable wiring them
@@ -86,24 +86,14 @@ if(HASHIRE_SANITIZE)
 endif()
 
 if(HASHIRE_SANITIZE AND BUILD_TESTING)
-  # ctest reads this before any test, so every test (gtest cases, cmake -P and bash scripts, and every
-  # hashire they start) inherits the options; options already in the environment come last and win.
-  set(lsan_suppressions ${PROJECT_SOURCE_DIR}/scripts/sanitize/lsan.supp)
+  # ctest reads this before any test, so every test (gtest shards, cmake -P and bash scripts, and
+  # every hashire they start) inherits the options; options already in the environment come last
+  # and win. No leak is suppressed: OIIO leaked reading truncated PNGs, which renderer/image_check
+  # now refuses before OIIO sees them.
   set(sanitize_env ${CMAKE_BINARY_DIR}/sanitize_env.cmake)
   file(WRITE ${sanitize_env} [=[
 set(ENV{ASAN_OPTIONS} "detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_string_checks=1:$ENV{ASAN_OPTIONS}")
 set(ENV{UBSAN_OPTIONS} "print_stacktrace=1:halt_on_error=1:$ENV{UBSAN_OPTIONS}")
-]=] "set(ENV{LSAN_OPTIONS} \"suppressions=${lsan_suppressions}:print_suppressions=0:\$ENV{LSAN_OPTIONS}\")\n")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${sanitize_env})
-  # tools_tests reads truncated PNGs on purpose, where OpenImageIO leaks; its suppression (lsan.supp)
-  # needs the slow unwinder, which costs about 0.3 s a process, so only those tests get it.
-  if(TARGET tools_tests)
-    get_target_property(tools_tests_dir tools_tests BINARY_DIR)
-    file(WRITE ${CMAKE_BINARY_DIR}/sanitize_tools_tests.cmake [=[
-if(tools_tests_TESTS)
-  set_tests_properties(${tools_tests_TESTS} PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
-endif()
 ]=])
-    set_property(DIRECTORY ${tools_tests_dir} APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_BINARY_DIR}/sanitize_tools_tests.cmake)
-  endif()
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${sanitize_env})
 endif()

@@ -2,11 +2,29 @@ find_package(GTest REQUIRED)
 find_program(IDIFF idiff REQUIRED)
 include(GoogleTest)
 
+# hashire_gtests(TARGET): one CTest test per case, so a failure names its case and ctest spreads
+# them over the cores. In the sanitizer build a process takes about a second to start (ASan maps
+# its shadow memory, then 260 shared libraries load), which made start-up most of that suite's
+# time; there each binary runs as two GoogleTest shards instead, whose output names the failure.
+set(HASHIRE_SANITIZE_GTEST_SHARDS 2)
+function(hashire_gtests target)
+  if(HASHIRE_SANITIZE)
+    math(EXPR last "${HASHIRE_SANITIZE_GTEST_SHARDS} - 1")
+    foreach(shard RANGE ${last})
+      add_test(NAME ${target}.shard${shard} COMMAND ${target})
+      set_tests_properties(${target}.shard${shard} PROPERTIES
+        ENVIRONMENT "GTEST_TOTAL_SHARDS=${HASHIRE_SANITIZE_GTEST_SHARDS};GTEST_SHARD_INDEX=${shard}")
+    endforeach()
+  else()
+    gtest_discover_tests(${target})
+  endif()
+endfunction()
+
 # Unit and analytic tests, one binary per library as in pbrt-v4.
 add_executable(geometry_tests geometry/scene_json_test.cpp)
 target_link_libraries(geometry_tests PRIVATE hashire_geometry GTest::gtest_main hashire_warnings)
 target_compile_definitions(geometry_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(geometry_tests)
+hashire_gtests(geometry_tests)
 
 add_executable(renderer_tests
   renderer/burn_in_test.cpp
@@ -15,6 +33,7 @@ add_executable(renderer_tests
   renderer/embree_device_test.cpp
   renderer/end_caps_test.cpp
   renderer/furnace_test.cpp
+  renderer/image_check_test.cpp
   renderer/image_output_test.cpp
   renderer/motion_blur_test.cpp
   renderer/sampler_test.cpp
@@ -23,7 +42,7 @@ add_executable(renderer_tests
   renderer/traceable_scene_test.cpp)
 target_link_libraries(renderer_tests PRIVATE hashire_renderer OpenImageIO::OpenImageIO GTest::gtest_main hashire_warnings)
 target_compile_definitions(renderer_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(renderer_tests)
+hashire_gtests(renderer_tests)
 
 # The architecture as a test: motion/ and geometry/ never see Embree or OIIO; renderer/ never sees motion/.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
@@ -46,7 +65,7 @@ add_executable(motion_tests
   motion/timeline_test.cpp)
 target_link_libraries(motion_tests PRIVATE hashire_motion hashire_motion_fit GTest::gtest_main hashire_warnings)
 target_compile_definitions(motion_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(motion_tests)
+hashire_gtests(motion_tests)
 
 # The committed models are exactly what `hashire fit` makes of the vendored clips.
 add_test(NAME committed_models_are_reproducible
@@ -58,12 +77,17 @@ add_test(NAME render_frame_ranges_are_bit_identical
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/chunks -P ${CMAKE_CURRENT_SOURCE_DIR}/render_chunks.cmake)
 
 # Faults during a sequence (tests/sequence/*.sh): kill -9 and resume, SIGINT/SIGTERM, two workers
-# sharing a folder, a disk filling up. Each compares with a clean render of its own, byte for byte.
+# sharing a folder, a disk filling up. Each compares, byte for byte, with one clean render of the
+# whole sequence (the sequence.reference fixture).
+set(sequence_reference ${CMAKE_CURRENT_BINARY_DIR}/sequence/reference)
+add_test(NAME sequence.reference
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sequence/reference.sh $<TARGET_FILE:hashire> ${PROJECT_SOURCE_DIR} ${sequence_reference})
+set_tests_properties(sequence.reference PROPERTIES FIXTURES_SETUP sequence_reference)
 foreach(case kill_and_resume signals shared_folder_workers disk_full)
   add_test(NAME sequence.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sequence/${case}.sh $<TARGET_FILE:hashire> ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/sequence/${case})
-  set_tests_properties(sequence.${case} PROPERTIES SKIP_RETURN_CODE 77)
+                   ${CMAKE_CURRENT_BINARY_DIR}/sequence/${case} ${sequence_reference})
+  set_tests_properties(sequence.${case} PROPERTIES SKIP_RETURN_CODE 77 FIXTURES_REQUIRED sequence_reference)
 endforeach()
 
 add_test(NAME sweep_speeds_reports_and_matches_plain_renders

@@ -1,5 +1,8 @@
-# libFuzzer targets (clang only): scripts/fuzz.sh builds this folder with -DHASHIRE_FUZZ=ON and runs
-# each target for a bounded time on its seed corpus in corpus/<target>/.
+# libFuzzer targets, in the clang sanitizer build (HASHIRE_SANITIZE with clang; scripts/fuzz.sh runs
+# each for a bounded time on its seed corpus in corpus/<target>/). The parsers they drive (motion/
+# and base/) get libFuzzer's coverage instrumentation, which guides the search; it costs the tests
+# of that build little, as no test spends long in a parser.
+target_compile_options(hashire_motion PRIVATE -fsanitize=fuzzer-no-link)
 foreach(target fuzz_commands fuzz_script fuzz_bvh)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE hashire_motion)

@@ -9,7 +9,6 @@ mkdir -p "$full" "$readonly_dir"
 mount -t tmpfs -o size=256k tmpfs "$full" 2>/dev/null || { echo "SKIP: cannot mount tmpfs here"; exit 77; }
 mount -t tmpfs -o ro,size=64k tmpfs "$readonly_dir" || { umount "$full"; echo "SKIP: cannot mount tmpfs here"; exit 77; }
 trap 'umount "$full" "$readonly_dir" 2>/dev/null || true' EXIT
-reference "$WORK/clean"
 
 set +e
 "$HASHIRE" render "$SCRIPT" -o "$full/f.####.exr" --png "${COMMON[@]}" 2>"$WORK/full.err"
@@ -24,7 +23,7 @@ grep -Eq "^hashire: error: $full/f\.[0-9]{4}\.(exr|png): cannot write image: .*(
 [ -z "$(find "$full" -maxdepth 1 -name '.*partial*')" ] || fail "disk full left temporaries: $(ls -a "$full")"
 n=$(find "$full" -maxdepth 1 -name 'f.[0-9]*' | wc -l)
 [ "$n" -gt 0 ] || fail "the disk filled before the first frame: make the tmpfs larger"
-no_partial_frames "$full" "$WORK/clean"
+no_partial_frames "$full" "$CLEAN"
 echo "disk full after $n complete frame files"
 
 set +e
@@ -32,5 +31,5 @@ err=$("$HASHIRE" render "$SCRIPT" -o "$readonly_dir/f.####.exr" "${COMMON[@]}" 2
 code=$?
 set -e
 [ "$code" -eq 2 ] || fail "read-only folder: exit code $code"
-[ "$err" = "hashire: error: $readonly_dir/f.0000.exr: output folder '$readonly_dir' is not writable" ] || fail "read-only folder: '$err'"
+[ "$err" = "hashire: error: $readonly_dir/f.0000.exr: output folder '$readonly_dir' is not writable: Read-only file system" ] || fail "read-only folder: '$err'"
 echo PASS

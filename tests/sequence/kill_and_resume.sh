@@ -2,7 +2,6 @@
 # kill -9 at several moments leaves no partial frame; --resume then completes the sequence with
 # files bit-identical to a clean render; a corrupted frame is rendered again.
 source "$(dirname "$0")/lib.sh"
-reference "$WORK/clean"
 mkdir -p "$WORK/killed"
 for delay in 0.3 0.9 1.7 2.6; do
   "$HASHIRE" render "$SCRIPT" -o "$WORK/killed/f.####.exr" --png "${COMMON[@]}" --resume &
@@ -10,7 +9,7 @@ for delay in 0.3 0.9 1.7 2.6; do
   sleep "$delay"
   kill -9 "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
-  no_partial_frames "$WORK/killed" "$WORK/clean"
+  no_partial_frames "$WORK/killed" "$CLEAN"
   echo "killed after $delay s: $(find "$WORK/killed" -maxdepth 1 -name 'f.[0-9]*.exr' | wc -l) EXR frames complete"
 done
 # A frame truncated behind our back (a disk error, a careless copy) is not "done".
@@ -21,7 +20,7 @@ out=$("$HASHIRE" render "$SCRIPT" -o "$WORK/killed/f.####.exr" --png --width 128
 echo "$out"
 echo "$out" | grep -q "already done" || fail "resume did not skip the finished frames"
 rm -f "$WORK"/killed/.f.*.partial-*   # the temporaries the kills left (hidden, never a frame's name)
-same_frames "$WORK/clean" "$WORK/killed"
+same_frames "$CLEAN" "$WORK/killed"
 # Frames made with other settings are not done either: a resume at another spp redoes them all.
 out=$("$HASHIRE" render "$SCRIPT" -o "$WORK/killed/f.####.exr" --frames 0-3 --width 128 --height 72 --spp 2 --resume)
 echo "$out" | grep -q "rendered 4 of frames 0-3.*4 redone" || fail "resume kept frames of other settings: $out"

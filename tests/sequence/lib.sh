@@ -3,6 +3,7 @@ set -euo pipefail
 HASHIRE=$1
 SOURCE=$2
 WORK=$3
+CLEAN=${4:-}  # the clean render of the whole sequence (the sequence.reference fixture), to compare with
 SCRIPT=$SOURCE/scenes/commands/stop.txt   # 145 frames: start, run, stop
 COMMON=(--width 128 --height 72 --spp 4 -q)
 rm -rf "$WORK"
@@ -38,3 +39,7 @@ no_partial_frames() {
     cmp -s "$f" "$2/$(basename "$f")" || fail "$(basename "$f") is partial or wrong ($(stat -c %s "$f") bytes)"
   done
 }
+
+if [ -n "$CLEAN" ] && [ ! -f "$CLEAN/f.0144.png" ]; then
+  fail "no clean render in $CLEAN: the sequence.reference test makes it"
+fi

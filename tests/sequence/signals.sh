@@ -2,7 +2,6 @@
 # SIGINT and SIGTERM: the render stops within moments, exits 128+signal, says how far it got,
 # leaves no placeholder or partial file, and --resume finishes it bit-identically.
 source "$(dirname "$0")/lib.sh"
-reference "$WORK/clean"
 for sig in INT TERM; do
   dir=$WORK/$sig
   mkdir -p "$dir"
@@ -27,9 +26,9 @@ for sig in INT TERM; do
   grep -q "^hashire: interrupted by SIG$sig: [0-9]* of frames 0-144 done" "$dir.err" || fail "SIG$sig message: $(cat "$dir.err")"
   [ "$(wc -l < "$dir.err")" -eq 1 ] || fail "SIG$sig: more than one line on stderr"
   [ -z "$(find "$dir" -maxdepth 1 -name '.f.*')" ] || fail "SIG$sig left temporaries: $(ls -a "$dir")"
-  no_partial_frames "$dir" "$WORK/clean"
+  no_partial_frames "$dir" "$CLEAN"
   echo "SIG$sig: $(cat "$dir.err")"
   "$HASHIRE" render "$SCRIPT" -o "$dir/f.####.exr" --png "${COMMON[@]}" --resume
-  same_frames "$WORK/clean" "$dir"
+  same_frames "$CLEAN" "$dir"
 done
 echo PASS

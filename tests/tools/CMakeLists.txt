@@ -7,4 +7,4 @@ add_executable(tools_tests
   resolved_settings_test.cpp
   sequence_limits_test.cpp)
 target_link_libraries(tools_tests PRIVATE hashire_cli GTest::gtest_main hashire_warnings)
-gtest_discover_tests(tools_tests)
+hashire_gtests(tools_tests)
