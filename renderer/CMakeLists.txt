@@ -1,5 +1,6 @@
 # renderer/: light and pixels, no commands. Geometry description in, images out.
 find_package(Freetype REQUIRED)  # burn-in text (renderer/burn_in.*)
+find_package(ZLIB REQUIRED)      # CRCs of PNG chunks (renderer/image_check.cpp)
 add_library(hashire_renderer
   bare_trace.cpp
   burn_in.cpp
@@ -14,4 +15,4 @@ add_library(hashire_renderer
 target_include_directories(hashire_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_renderer
   PUBLIC hashire_geometry embree glm::glm TBB::tbb
-  PRIVATE OpenImageIO::OpenImageIO Freetype::Freetype fmt::fmt hashire_warnings)
+  PRIVATE OpenImageIO::OpenImageIO Freetype::Freetype ZLIB::ZLIB fmt::fmt hashire_warnings)

@@ -8,27 +8,34 @@
 #include <vector>
 
 #include <OpenImageIO/imageio.h>
+#include <zlib.h>
 
 namespace hashire::render {
 
 namespace {
 
-// Walks a PNG's chunks to IEND without decoding. A truncated PNG handed to OIIO makes libpng print
-// "libpng error: ..." straight to stderr (not through OIIO's error), a stray line in hashire's
-// one-line output; most truncations are caught here first, quietly.
-bool pngChunksReachTheEnd(const std::string& path) {
+// Walks a PNG's chunks to IEND, checking each chunk's CRC, without decoding. A truncated or
+// corrupt PNG handed to OIIO makes libpng print "libpng error: ..." straight to stderr (not through
+// OIIO's error), a stray line in hashire's one-line output; such files are caught here, quietly.
+bool pngChunksAreWhole(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   constexpr std::array<unsigned char, 8> kSignature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  std::array<unsigned char, 8> bytes{};
-  if (!in.read(reinterpret_cast<char*>(bytes.data()), bytes.size()) || bytes != kSignature) return false;
+  std::array<unsigned char, 8> header{};
+  if (!in.read(reinterpret_cast<char*>(header.data()), header.size()) || header != kSignature) return false;
   const auto size = static_cast<std::uint64_t>(std::filesystem::file_size(path));
-  std::uint64_t at = bytes.size();
-  while (in.read(reinterpret_cast<char*>(bytes.data()), bytes.size())) {  // length (big-endian) and type
-    const std::uint64_t length = (std::uint64_t{bytes[0]} << 24) | (bytes[1] << 16) | (bytes[2] << 8) | bytes[3];
+  std::uint64_t at = header.size();
+  std::vector<unsigned char> data;
+  while (in.read(reinterpret_cast<char*>(header.data()), header.size())) {  // length (big-endian) and type
+    const std::uint64_t length = (std::uint64_t{header[0]} << 24) | (header[1] << 16) | (header[2] << 8) | header[3];
     at += 8 + length + 4;  // the chunk's header, data and CRC
     if (at > size) return false;
-    if (bytes[4] == 'I' && bytes[5] == 'E' && bytes[6] == 'N' && bytes[7] == 'D') return true;
-    in.seekg(static_cast<std::streamoff>(at));
+    data.resize(length + 4);
+    if (!in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()))) return false;
+    uLong crc = crc32(0L, header.data() + 4, 4);  // the CRC covers the type and the data
+    crc = crc32(crc, data.data(), static_cast<uInt>(length));
+    const unsigned char* stored = data.data() + length;
+    if (crc != ((uLong{stored[0]} << 24) | (uLong{stored[1]} << 16) | (uLong{stored[2]} << 8) | stored[3])) return false;
+    if (header[4] == 'I' && header[5] == 'E' && header[6] == 'N' && header[7] == 'D') return true;
   }
   return false;
 }
@@ -50,7 +57,7 @@ ImageCheck checkImage(const std::string& path, const std::string& stringAttribut
     check.problem = "empty (a placeholder)";
     return check;
   }
-  if (isPng(path) && !pngChunksReachTheEnd(path)) {
+  if (isPng(path) && !pngChunksAreWhole(path)) {
     check.problem = "truncated or corrupt";
     return check;
   }

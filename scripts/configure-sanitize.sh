@@ -9,5 +9,5 @@ if [ -f build-sanitize/CMakeCache.txt ] && ! grep -q "^CMAKE_CXX_COMPILER:.*clan
   rm -rf build-sanitize
 fi
 if [ ! -f build-sanitize/build.ninja ]; then
-  CC=clang CXX=clang++ cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DHASHIRE_SANITIZE=ON ${CMAKE_ARGS:-} >/dev/null
+  CC=clang-14 CXX=clang++-14 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DHASHIRE_SANITIZE=ON ${CMAKE_ARGS:-} >/dev/null
 fi

@@ -8,6 +8,7 @@ packages=(
   libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev
   libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libeigen3-dev libutf8proc-dev fonts-dejavu-core googletest libgtest-dev clang-14 libclang-rt-14-dev
+  zlib1g-dev                            # CRCs of PNG chunks (renderer/image_check)
   libfreetype-dev fonts-ipafont-gothic  # the burn-in's Japanese text (OIIO's render_text cannot decode UTF-8)
   ffmpeg                                # render --movie, and its test
   slurm-wlm munge                       # tests/slurm: a real single-node cluster

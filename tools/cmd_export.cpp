@@ -41,7 +41,7 @@ int run(const Args& a) {
   if (a.geometry.empty() && a.bvh.empty()) throw UserError("give --geometry OUT.json, --bvh OUT.bvh or both");
   // A BVH holds every frame: a --time for it alone would silently do nothing.
   if (a.timeGiven && a.geometry.empty()) throw UserError(SourceLocation{{}, 0, 0, "--time"}, "applies only to --geometry (a BVH holds every frame)");
-  if (!std::isfinite(a.time) || a.time < 0) throw UserError(SourceLocation{{}, 0, 0, "--time"}, "must be a time in seconds >= 0");
+  if (!std::isfinite(a.time) || a.time < 0) throw UserError(SourceLocation{{}, 0, 0, "--time"}, fmt::format("must be a time in seconds >= 0 (got {})", a.time));
   const motion::Script script = motion::loadScript(a.script);
   const motion::RunningModel running = loadRunningModel(a.models, script.settings.model);
   const motion::JumpingModel jumping = loadJumpingModel(a.models);

@@ -73,7 +73,7 @@ int run(const Args& a) {
   const std::vector<double> values = kind == SweepKind::kSpeed ? parseSweepValues(a.speeds, "--speeds") : parseSweepValues(a.distances, "--distances");
   if (!(a.shutterDeg >= 0.0 && a.shutterDeg <= 360.0))
     throw UserError(SourceLocation{{}, 0, 0, "--shutter"}, fmt::format("must be from 0 to 360 degrees (got {})", a.shutterDeg));
-  if (a.sheetColumns < 1 || a.sheetColumns > 64) throw UserError(SourceLocation{{}, 0, 0, "--sheet-columns"}, "must be from 1 to 64");
+  if (a.sheetColumns < 1 || a.sheetColumns > 64) throw UserError(SourceLocation{{}, 0, 0, "--sheet-columns"}, fmt::format("must be from 1 to 64 (got {})", a.sheetColumns));
   render::validate(a.render.settings);
   render::validate(a.render.output);
   parseFrameRange(a.frames, std::numeric_limits<int>::max());  // its form now; the range per variant

@@ -130,6 +130,9 @@ Script parseScript(const std::string& rawText, const std::string& file) {
   Script script;
   script.file = file;
   std::string_view text = rawText;
+  // An image or a binary given by mistake would otherwise be blamed on its first odd byte.
+  if (text.find('\0') != std::string_view::npos)
+    throw UserError(SourceLocation{file, 0, 0, {}}, "not a text file (it has NUL bytes): a script is UTF-8 text");
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   std::map<std::string, int> seen;
   double previous = -1.0;

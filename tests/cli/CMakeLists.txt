@@ -114,8 +114,8 @@ script_error(script_unknown_model "hashire: error: bad/script_unknown_model.txt:
              bad/script_unknown_model.txt)
 script_error(script_seed_negative "hashire: error: bad/script_seed_negative.txt:1:8: seed: expected a whole number >= 0 (got '-1')"
              bad/script_seed_negative.txt)
-# Open (docs/bad-input.md): invalid UTF-8 and binary files name a byte but no column; an empty script,
-# one of comments only and a folder given as the script are accepted. Their files are in bad/.
+script_error(script_binary_file "hashire: error: bad/binary.png: not a text file (it has NUL bytes): a script is UTF-8 text"
+             bad/binary.png)
 
 # ---- render: options ----------------------------------------------------------------------------------
 set(seq render ${stop} -o "@DIR@/frame.####.exr")
@@ -193,8 +193,8 @@ cli_error(export.bvh_missing_folder "hashire: error: no-such-folder/x.bvh: folde
 cli_error(export.bvh_unwritable_folder "hashire: error: /proc/sys/x.bvh: folder '/proc/sys' is not writable: Permission denied" export ${demo} --bvh /proc/sys/x.bvh)
 cli_error(export.bvh_with_time "hashire: error: --time: applies only to --geometry (a BVH holds every frame)"
           export ${demo} --bvh @DIR@/motion.bvh --time 2)
-cli_error(export.time_negative "hashire: error: --time: must be a time in seconds >= 0" export ${stop} --geometry @DIR@/pose.json --time -1)
-cli_error(export.time_nan "hashire: error: --time: must be a time in seconds >= 0" export ${stop} --geometry @DIR@/pose.json --time nan)
+cli_error(export.time_negative "hashire: error: --time: must be a time in seconds >= 0 (got -1)" export ${stop} --geometry @DIR@/pose.json --time -1)
+cli_error(export.time_nan "hashire: error: --time: must be a time in seconds >= 0 (got nan)" export ${stop} --geometry @DIR@/pose.json --time nan)
 cli_error(export.time_beyond_script "hashire: error: --time: the script ends at 6.000 s (got 99)" export ${stop} --geometry @DIR@/pose.json --time 99)
 # Two outputs, the second unwritable: neither is written.
 cli_error(export.geometry_ok_bvh_not "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
@@ -347,7 +347,7 @@ cli_error(sweep.nan_in_range "hashire: error: --speeds: expected FIRST:LAST:STEP
 cli_error(sweep.distances_without_jump "hashire: error: ${stop}: --distances: the script never jumps (no 跳躍), so its distance changes nothing"
           ${sw} --distances 1)
 cli_error(sweep.shutter_400 "hashire: error: --shutter: must be from 0 to 360 degrees (got 400)" ${sw} --speeds 10 --shutter 400)
-cli_error(sweep.sheet_columns_zero "hashire: error: --sheet-columns: must be from 1 to 64" ${sw} --speeds 10 --sheet-columns 0)
+cli_error(sweep.sheet_columns_zero "hashire: error: --sheet-columns: must be from 1 to 64 (got 0)" ${sw} --speeds 10 --sheet-columns 0)
 cli_error(sweep.spp_70000 "hashire: error: spp: must be in [1, 65536] (got 70000)" ${sw} --speeds 10 --spp 70000)
 cli_error(sweep.bad_script "hashire: error: bad/script_fps_zero.txt:1:7: fps: expected a number from 1 to 240 frames per second (got '0')"
           sweep bad/script_fps_zero.txt -o @DIR@/sweep --speeds 10)

@@ -59,6 +59,7 @@ TEST(Script, MistakesAreNamedByLineAndColumn) {
   EXPECT_EQ(errorOf("duration = 5\n0 走れ\n6 停止\n"), "s.txt:3:1: command at 6 s is after the end of the script (duration = 5)");
   EXPECT_EQ(errorOf("0 走れ\n1 \xff停止\n"), "s.txt:2:3: invalid UTF-8 (byte 0xFF)");
   EXPECT_EQ(errorOf("9999 走れ\n"), "s.txt:1:1: time 9999 is beyond the longest script (3600 s)");
+  EXPECT_EQ(errorOf(std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)), "s.txt: not a text file (it has NUL bytes): a script is UTF-8 text");
   // No command at all: named at the end of the file, where one is missing.
   const std::string none = ": the script has no commands: give at least one, as a time and a command (0 走れ, or 0 停止 to stand)";
   EXPECT_EQ(errorOf(""), "s.txt:1:1" + none);

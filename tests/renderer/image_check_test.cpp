@@ -1,6 +1,6 @@
 // checkImage decides what `render --resume` keeps: a complete image, and nothing else, whatever the
-// point at which a write was cut short. A truncated PNG must also be judged quietly: handed to OIIO,
-// libpng prints its own "libpng error: ..." line on stderr.
+// point at which a write was cut short or a byte went bad. A broken PNG must also be judged quietly:
+// handed to OIIO, libpng prints its own "libpng error: ..." line on stderr.
 
 #include "renderer/image_check.h"
 
@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -68,6 +69,24 @@ TEST_F(ImageCheckTest, APngCutAnywhereIsIncompleteAndNothingIsPrinted) {
     EXPECT_FALSE(check.complete) << "cut to " << bytes << " of " << size << " bytes";
     EXPECT_EQ(check.problem, "truncated or corrupt") << bytes;
     EXPECT_EQ(printed, "") << "cut to " << bytes << " bytes";
+  }
+}
+
+TEST_F(ImageCheckTest, APngWithAnyByteChangedIsIncompleteAndNothingIsPrinted) {
+  // A disk error or a careless edit inside the pixel data: every chunk's CRC catches it.
+  const auto size = fs::file_size(dir_ / "frame.png");
+  std::string bytes(size, '\0');
+  std::ifstream(dir_ / "frame.png", std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(size));
+  for (std::size_t at = 0; at < size; at += 3) {
+    std::string changed = bytes;
+    changed[at] = static_cast<char>(changed[at] ^ 0x10);
+    const fs::path path = dir_ / "changed.png";
+    std::ofstream(path, std::ios::binary | std::ios::trunc).write(changed.data(), static_cast<std::streamsize>(size));
+    ::testing::internal::CaptureStderr();
+    const ImageCheck check = checkImage(path.string(), "");
+    const std::string printed = ::testing::internal::GetCapturedStderr();
+    EXPECT_FALSE(check.complete) << "byte " << at << " of " << size << " changed";
+    EXPECT_EQ(printed, "") << "byte " << at << " changed";
   }
 }
 
