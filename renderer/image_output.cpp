@@ -125,6 +125,8 @@ void checkOutputPath(const std::string& path) {
   if (fs::is_directory(target, ec)) fail(path, "output path is a folder");
 }
 
+void encodeImagesOnTheWritingThread() { OIIO::attribute("exr_threads", -1); }
+
 void writeImage(const Film& film, const std::string& path, const OutputOptions& options, const ImageMetadata& metadata) {
   checkOutputPath(path);
   const fs::path target(path);

@@ -40,6 +40,12 @@ void checkOutputPath(const std::string& path);
 
 void writeImage(const Film& film, const std::string& path, const OutputOptions& options, const ImageMetadata& metadata);
 
+// For a process whose images are written by a background thread while others trace: OpenEXR then
+// compresses on the writing thread itself instead of fanning out to a pool of its own, which on a
+// machine whose cores the tracing already fills only adds threads to preempt it (and 10 % more CPU
+// for the same file). Files are byte-identical either way. Process-wide (an OIIO attribute).
+void encodeImagesOnTheWritingThread();
+
 // The PNG/JPEG transfer: linear radiance → 8-bit sRGB code value.
 unsigned char encodeDisplay(float linear, float exposureScale);
 

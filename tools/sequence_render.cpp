@@ -83,6 +83,7 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
   render::RenderSettings settings = job.settings;
   std::vector<SceneDescription> instants = shutterScenes(timeline, job.frames.first / fps, shutterSeconds);
   render::TraceableScene traceable(device, instants);
+  render::encodeImagesOnTheWritingThread();  // the writer runs beside the tracing threads (below)
   std::future<void> writing;
   int done = 0;
   for (int f = job.frames.first; f <= job.frames.last; ++f, ++done) {

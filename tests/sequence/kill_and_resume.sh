@@ -12,6 +12,20 @@ for delay in 0.3 0.9 1.7 2.6; do
   no_partial_frames "$WORK/killed" "$CLEAN"
   echo "killed after $delay s: $(find "$WORK/killed" -maxdepth 1 -name 'f.[0-9]*.exr' | wc -l) EXR frames complete"
 done
+# On a loaded machine the fixed delays may all fall before the first frame: kill once more when
+# frames are being written, wherever the writer is.
+"$HASHIRE" render "$SCRIPT" -o "$WORK/killed/f.####.exr" --png "${COMMON[@]}" --resume &
+pid=$!
+before=$(find "$WORK/killed" -maxdepth 1 -name 'f.[0-9]*.exr' | wc -l)
+for _ in $(seq 1200); do
+  [ "$(find "$WORK/killed" -maxdepth 1 -name 'f.[0-9]*.exr' | wc -l)" -ge $((before + 3)) ] && break
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.05
+done
+kill -9 "$pid" 2>/dev/null || true
+wait "$pid" 2>/dev/null || true
+no_partial_frames "$WORK/killed" "$CLEAN"
+echo "killed while writing: $(find "$WORK/killed" -maxdepth 1 -name 'f.[0-9]*.exr' | wc -l) EXR frames complete"
 # A frame truncated behind our back (a disk error, a careless copy) is not "done".
 victim=$(find "$WORK/killed" -maxdepth 1 -name 'f.[0-9]*.exr' | sort | head -1)
 [ -n "$victim" ] || fail "no frame was written before the kills"
