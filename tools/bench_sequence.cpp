@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <thread>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -19,6 +20,13 @@
 namespace hashire::tools {
 
 namespace {
+// The middle value (the mean of the two middle ones for an even count).
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 double processCpuSeconds() {
   timespec t{};
   ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
@@ -51,17 +59,36 @@ int benchSequence(const SequenceBenchArgs& a) {
   SequenceReport traceOnly, full;
   double fullCpu = 0.0;  // every thread of the process over the writing pass (OpenEXR compresses on its own pool)
   traceOnly.tracingSeconds = traceOnly.seconds = full.seconds = 1e30;
+  // Load from other processes moves both passes by several per cent between runs; a pass and its
+  // neighbour share most of it, so each repeat's own ratio is kept too, and their median reported.
+  // The order alternates, so that a drifting load favours neither pass.
+  std::vector<double> pairOverheads, pairCpuOverheads;
   for (int r = 0; r < a.repeat; ++r) {
-    job.patterns.clear();
-    const SequenceReport t = renderSequence(device, job, nullptr);
+    SequenceReport t, f;
+    double cpu = 0.0;
+    auto tracePass = [&] {
+      job.patterns.clear();
+      t = renderSequence(device, job, nullptr);
+    };
+    auto writePass = [&] {
+      job.patterns = files;
+      const double cpuBefore = processCpuSeconds();
+      f = renderSequence(device, job, nullptr);
+      cpu = processCpuSeconds() - cpuBefore;
+    };
+    if (r % 2 == 0) {
+      tracePass();
+      writePass();
+    } else {
+      writePass();
+      tracePass();
+    }
+    pairOverheads.push_back(f.seconds / t.tracingSeconds - 1.0);
+    pairCpuOverheads.push_back((cpu - t.tracingCpuSeconds) / t.tracingCpuSeconds);
     if (t.tracingSeconds < traceOnly.tracingSeconds) traceOnly.tracingSeconds = t.tracingSeconds;
     if (t.seconds < traceOnly.seconds) traceOnly.seconds = t.seconds;
     if (r == 0 || t.tracingCpuSeconds < traceOnly.tracingCpuSeconds) traceOnly.tracingCpuSeconds = t.tracingCpuSeconds;
     if (r == 0 || t.updateSeconds < traceOnly.updateSeconds) traceOnly.updateSeconds = t.updateSeconds;
-    job.patterns = files;
-    const double cpuBefore = processCpuSeconds();
-    const SequenceReport f = renderSequence(device, job, nullptr);
-    const double cpu = processCpuSeconds() - cpuBefore;
     if (r == 0 || cpu < fullCpu) fullCpu = cpu;
     if (f.seconds < full.seconds) full.seconds = f.seconds;
     if (r == 0 || f.writeCpuSeconds < full.writeCpuSeconds) full.writeCpuSeconds = f.writeCpuSeconds;
@@ -77,6 +104,8 @@ int benchSequence(const SequenceBenchArgs& a) {
   const double tracingCpu = traceOnly.tracingCpuSeconds / n, updateWall = traceOnly.updateSeconds / n;
   const double writeCpu = fullCpu / n - tracingCpu;  // all the writing pass's CPU beyond tracing
   const double cpuOverhead = writeCpu / tracingCpu;
+  const double medianOverhead = median(pairOverheads), medianCpuOverhead = median(pairCpuOverheads);
+  const auto [lowest, highest] = std::minmax_element(pairOverheads.begin(), pairOverheads.end());
   if (a.json) {
     const nlohmann::ordered_json out = {{"script", a.script},           {"frames", a.frames},
                                         {"shutter_deg", a.shutterDeg},  {"png", a.png},
@@ -85,7 +114,9 @@ int benchSequence(const SequenceBenchArgs& a) {
                                         {"full_wall_s_per_frame", written}, {"overhead_without_files", overheadNoFiles},
                                         {"overhead", overhead},
                                         {"tracing_cpu_s_per_frame", tracingCpu}, {"update_s_per_frame", updateWall},
-                                        {"write_cpu_s_per_frame", writeCpu}, {"cpu_overhead", cpuOverhead}};
+                                        {"write_cpu_s_per_frame", writeCpu}, {"cpu_overhead", cpuOverhead},
+                                        {"pair_overheads", pairOverheads}, {"median_pair_overhead", medianOverhead},
+                                        {"median_pair_cpu_overhead", medianCpuOverhead}};
     fmt::print("{}\n", out.dump(1));
     return 0;
   }
@@ -94,7 +125,9 @@ int benchSequence(const SequenceBenchArgs& a) {
   fmt::print("  tracing (renderFrame) only          {:7.3f} s per frame\n", tracing);
   fmt::print("  + timeline, capsules, Embree update {:7.3f} s per frame  ({:+.1f} %)\n", updating, 100.0 * overheadNoFiles);
   fmt::print("  + writing {:<25} {:7.3f} s per frame  ({:+.1f} %)\n", a.png ? "EXR and PNG" : "EXR", written, 100.0 * overhead);
-  fmt::print("  overhead outside tracing: {:.1f} % of the tracing time\n", 100.0 * overhead);
+  fmt::print("  overhead outside tracing: {:.1f} % of the tracing time (best of each pass)\n", 100.0 * overhead);
+  fmt::print("  per repeat, against its neighbouring pass: median {:.1f} % (from {:.1f} to {:.1f} %), in CPU time {:.1f} %\n",
+             100.0 * medianOverhead, 100.0 * *lowest, 100.0 * *highest, 100.0 * medianCpuOverhead);
   fmt::print("  in CPU time (all threads): tracing {:.3f} s; the writing pass {:.3f} s more per frame: {:.1f} % of the tracing work\n",
              tracingCpu, writeCpu, 100.0 * cpuOverhead);
   return 0;

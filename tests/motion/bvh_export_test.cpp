@@ -14,20 +14,13 @@
 
 #include "motion/body/bvh_skeleton.h"
 #include "motion/bvh/bvh_writer.h"
-#include "motion/models/model_files.h"
 #include "motion/timeline/timeline_bvh.h"
+#include "tests/motion/committed_models.h"
 
 namespace hashire::motion {
 namespace {
 
-struct Models {
-  RunningModel running{runningModelFromJson(readTextFile(HASHIRE_SOURCE_DIR "/motion/models/running_sine.json"), "running")};
-  JumpingModel jumping{jumpingModelFromJson(readTextFile(HASHIRE_SOURCE_DIR "/motion/models/jumping.json"), "jumping")};
-};
-const Models& models() {
-  static const Models m;
-  return m;
-}
+const CommittedModels& models() { return committedModels(); }
 
 // A script, its timeline, and its BVH as another tool would see it: written, then read back.
 struct Export {

@@ -6,18 +6,13 @@
 #include "base/text_file.h"
 #include "motion/analysis/gait_metrics.h"
 #include "motion/models/model_files.h"
+#include "tests/motion/committed_models.h"
 
 namespace hashire::motion {
 namespace {
 
-RunningModel sineModel() {
-  const std::string path = HASHIRE_SOURCE_DIR "/motion/models/running_sine.json";
-  return RunningModel(runningModelFromJson(readTextFile(path), path));
-}
-JumpingModel jumpModel() {
-  const std::string path = HASHIRE_SOURCE_DIR "/motion/models/jumping.json";
-  return JumpingModel(jumpingModelFromJson(readTextFile(path), path));
-}
+const RunningModel& sineModel() { return committedModels().running; }
+const JumpingModel& jumpModel() { return committedModels().jumping; }
 
 TEST(GaitMetrics, CadenceAndStrideFollowFromTheStridePeriod) {
   const RunningModel model = sineModel();

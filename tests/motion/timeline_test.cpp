@@ -6,20 +6,13 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "motion/models/model_files.h"
 #include "motion/timeline/timeline.h"
+#include "tests/motion/committed_models.h"
 
 namespace hashire::motion {
 namespace {
 
-struct Models {
-  RunningModel running{runningModelFromJson(readTextFile(HASHIRE_SOURCE_DIR "/motion/models/running_sine.json"), "running")};
-  JumpingModel jumping{jumpingModelFromJson(readTextFile(HASHIRE_SOURCE_DIR "/motion/models/jumping.json"), "jumping")};
-};
-const Models& models() {
-  static const Models m;
-  return m;
-}
+const CommittedModels& models() { return committedModels(); }
 
 // The largest change of any angle (either side) between consecutive frames at `fps`.
 double largestStep(const Timeline& t, double fps, double from, double to) {
