@@ -77,6 +77,9 @@ int runCommandLine(int argc, char** argv) {
   } catch (const std::exception& e) {
     fmt::print(stderr, "hashire: internal error: {}\n", oneLine(e.what()));
     return kInternalError;
+  } catch (...) {
+    fmt::print(stderr, "hashire: internal error: an exception of unknown type\n");
+    return kInternalError;
   }
 }
 
