@@ -19,10 +19,10 @@ target_compile_options(hashire_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer on everything built here: the
 # libraries, hashire and every test binary (Embree, TBB, OIIO stay uninstrumented system libraries).
 # Any UB report is fatal. HASHIRE_SANITIZE_OPT replaces the build type's -O level (later options
-# win); -g1 is line tables only, enough for the reports' stacks and 25 % quicker to build than -g.
+# win); -g1 is line tables only, enough for the reports' stacks and lighter to build than -g.
 # tools/ and tests/ (template-heavy glue, never hot) get HASHIRE_SANITIZE_GLUE_OPT after it: -O0
-# builds them in about half the time. With clang (scripts/test-sanitize.sh uses it: it builds this
-# in 60 % of g++'s time) the same build holds the libFuzzer targets of tests/fuzz, so that one
+# builds them faster (CLI11's header alone: 5 s instead of 8 s at -O2). With clang (scripts/test-sanitize.sh uses it: it builds this
+# in two thirds of g++'s CPU time) the same build holds the libFuzzer targets of tests/fuzz, so that one
 # instrumented build serves the suite and the fuzzers (scripts/fuzz.sh). ctest's options are set at
 # the end.
 set(HASHIRE_SANITIZE_OPT "-O1 -g1" CACHE STRING "Optimisation and debug options of the HASHIRE_SANITIZE build")

@@ -111,28 +111,48 @@ void validate(const OutputOptions& options) {
     throw UserError(SourceLocation{{}, 0, 0, "exposure"}, fmt::format("must be a finite number of stops in [-20, 20] (got {})", options.exposureEv));
 }
 
-void checkOutputPath(const std::string& path) {
+namespace {
+
+// What writeImage checks of every frame: cheap, no file made. The format and the folder's
+// writability are checked once, up front, by checkOutputPath; a folder that turns unwritable later
+// fails the write itself, naming the frame.
+void checkTarget(const std::string& path) {
   const fs::path target(path);
   if (target.filename().empty() || target.extension().empty())
     fail(path, "output needs a file name with an image extension (.exr, .png, .jpg, .tif)");
-  if (!OIIO::ImageOutput::create(path)) fail(path, fmt::format("no image format writes '{}' files", target.extension().string()));
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   std::error_code ec;
   if (fs::exists(folder, ec) && !fs::is_directory(folder, ec)) fail(path, fmt::format("'{}' is a file, not a folder", folder.string()));
   if (!fs::is_directory(folder, ec)) fail(path, fmt::format("output folder '{}' does not exist", folder.string()));
+  if (fs::is_directory(target, ec)) fail(path, "output path is a folder");
+}
+
+std::string unknownFormat(const fs::path& target) {
+  return fmt::format("no image format writes '{}' files", target.extension().string());
+}
+
+}  // namespace
+
+void checkOutputPath(const std::string& path) {
+  checkTarget(path);
+  const fs::path target(path);
+  if (!OIIO::ImageOutput::create(path)) fail(path, unknownFormat(target));
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   if (const std::string why = whyFolderIsNotWritable(folder); !why.empty())
     fail(path, fmt::format("output folder '{}' is not writable: {}", folder.string(), why));
-  if (fs::is_directory(target, ec)) fail(path, "output path is a folder");
 }
 
 void encodeImagesOnTheWritingThread() { OIIO::attribute("exr_threads", -1); }
 
 void writeImage(const Film& film, const std::string& path, const OutputOptions& options, const ImageMetadata& metadata) {
-  checkOutputPath(path);
+  checkTarget(path);
   const fs::path target(path);
   const fs::path temporary = temporaryPathFor(target);
   auto out = OIIO::ImageOutput::create(temporary.string());
-  if (!out) fail(path, "cannot create an image writer: " + OIIO::geterror());
+  if (!out) {
+    OIIO::geterror();  // consumed: our message says it
+    fail(path, unknownFormat(target));
+  }
 
   const bool linear = isLinearFormat(path);
   OIIO::ImageSpec spec = linear ? linearSpec(film, options)

@@ -35,7 +35,8 @@ bool isLinearFormat(const std::string& path);  // .exr
 void validate(const OutputOptions& options);
 
 // Refuses, before any rendering, a path OIIO cannot write (unknown extension) or whose folder is
-// missing or not writable. Throws UserError naming the path.
+// missing or not writable (found out by creating a file in it). Throws UserError naming the path.
+// writeImage repeats only the cheap part of this for every frame.
 void checkOutputPath(const std::string& path);
 
 void writeImage(const Film& film, const std::string& path, const OutputOptions& options, const ImageMetadata& metadata);
