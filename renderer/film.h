@@ -17,6 +17,7 @@ class Film {
   enum Channel { kR = 0, kG = 1, kB = 2, kA = 3, kZ = 4, kNormal = 5, kAlbedo = 8, kId = 11 };
   static constexpr float kBackgroundDepth = 1e10f;  // Z where nothing was hit (Blender's convention)
 
+  Film() = default;  // empty, 0x0
   Film(int width, int height)
       : width_(width), height_(height), data_(static_cast<std::size_t>(width) * height * kChannels, 0.0f) {}
 
@@ -29,7 +30,7 @@ class Film {
   static constexpr std::uint64_t bytesPerPixel() { return kChannels * sizeof(float); }
 
  private:
-  int width_, height_;
+  int width_ = 0, height_ = 0;
   std::vector<float> data_;
 };
 

@@ -59,16 +59,15 @@ OIIO::ImageSpec linearSpec(const Film& film, const OutputOptions& options) {
   return spec;
 }
 
-// The film in the file's own per-channel layout (half colour, 32-bit Z and id), packed per pixel.
-// OIIO converts a float buffer to mixed channel formats one value at a time through a generic path
-// that costs more than the zip compression itself (0.26 s of a 0.49 s write at 1280x720); this loop
-// takes about 0.02 s.
-std::vector<unsigned char> nativeLinearPixels(const Film& film, const OIIO::ImageSpec& spec) {
-  const std::size_t pixelBytes = spec.pixel_bytes(true);
-  std::vector<unsigned char> out(pixelBytes * static_cast<std::size_t>(film.width()) * film.height());
+// Rows [y0, y1) of the film in the file's own per-channel layout (half colour, 32-bit Z and id),
+// packed per pixel. OIIO converts a float buffer to mixed channel formats one value at a time through
+// a generic path that costs more than the zip compression itself (0.26 s of a 0.49 s write at
+// 1280x720); this loop takes about 0.02 s for a whole frame.
+void packLinearRows(const Film& film, const OIIO::ImageSpec& spec, int y0, int y1, std::vector<unsigned char>& out) {
+  out.resize(spec.pixel_bytes(true) * static_cast<std::size_t>(film.width()) * static_cast<std::size_t>(y1 - y0));
   unsigned char* q = out.data();
-  const float* p = film.data().data();
-  const std::size_t values = static_cast<std::size_t>(film.width()) * film.height() * Film::kChannels;
+  const float* p = film.pixel(0, y0);
+  const std::size_t values = static_cast<std::size_t>(film.width()) * static_cast<std::size_t>(y1 - y0) * Film::kChannels;
   for (std::size_t i = 0; i < values; i += Film::kChannels) {
     for (int c = 0; c < Film::kChannels; ++c) {
       if (spec.channelformats[static_cast<std::size_t>(c)] == OIIO::TypeDesc::HALF) {
@@ -81,19 +80,41 @@ std::vector<unsigned char> nativeLinearPixels(const Film& film, const OIIO::Imag
       }
     }
   }
-  return out;
 }
 
-std::vector<unsigned char> displayPixels(const Film& film, float exposureEv) {
-  const float scale = std::exp2(exposureEv);
-  std::vector<unsigned char> out(static_cast<std::size_t>(film.width()) * film.height() * 3);
-  for (int y = 0; y < film.height(); ++y)
-    for (int x = 0; x < film.width(); ++x) {
+// Rows [y0, y1) as 8-bit display RGB.
+void packDisplayRows(const Film& film, float exposureScale, int y0, int y1, std::vector<unsigned char>& out) {
+  out.resize(static_cast<std::size_t>(film.width()) * static_cast<std::size_t>(y1 - y0) * 3);
+  unsigned char* q = out.data();
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < film.width(); ++x, q += 3) {
       const float* p = film.pixel(x, y);
-      unsigned char* q = &out[(static_cast<std::size_t>(y) * film.width() + x) * 3];
-      for (int c = 0; c < 3; ++c) q[c] = encodeDisplay(p[Film::kR + c], scale);
+      for (int c = 0; c < 3; ++c) q[c] = encodeDisplay(p[Film::kR + c], exposureScale);
     }
-  return out;
+}
+
+// Writes the pixels in blocks of rows, each packed into one small buffer used again for the next:
+// a whole frame packed at once is 25 MB of new pages at 1280x720, and faulting them in cost more
+// than packing them. 16 rows is OpenEXR's largest zip block, so each call completes blocks.
+bool writeRows(OIIO::ImageOutput& out, const Film& film, const OIIO::ImageSpec& spec, bool linear, const OutputOptions& options) {
+  constexpr int kRows = 16;
+  std::vector<unsigned char> rows;
+  const float exposureScale = std::exp2(options.exposureEv);
+  for (int y0 = 0; y0 < film.height(); y0 += kRows) {
+    const int y1 = std::min(film.height(), y0 + kRows);
+    bool ok = false;
+    if (linear && options.floatExr) {
+      ok = out.write_scanlines(y0, y1, 0, OIIO::TypeDesc::FLOAT, film.pixel(0, y0));
+    } else if (linear) {
+      packLinearRows(film, spec, y0, y1, rows);
+      ok = out.write_scanlines(y0, y1, 0, OIIO::TypeDesc::UNKNOWN, rows.data());  // UNKNOWN: already in the file's formats
+    } else {
+      packDisplayRows(film, exposureScale, y0, y1, rows);
+      ok = out.write_scanlines(y0, y1, 0, OIIO::TypeDesc::UINT8, rows.data());
+    }
+    if (!ok) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -167,18 +188,7 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
   // No wall-clock stamp: the same inputs must give bit-identical files (OIIO adds DateTime unless told).
   spec.attribute("DateTime", "");
 
-  bool ok = out->open(temporary.string(), spec);
-  if (ok) {
-    if (linear && options.floatExr) {
-      ok = out->write_image(OIIO::TypeDesc::FLOAT, film.data().data());
-    } else if (linear) {
-      const auto pixels = nativeLinearPixels(film, spec);
-      ok = out->write_image(OIIO::TypeDesc::UNKNOWN, pixels.data());  // UNKNOWN: already in the file's formats
-    } else {
-      const auto pixels = displayPixels(film, options.exposureEv);
-      ok = out->write_image(OIIO::TypeDesc::UINT8, pixels.data());
-    }
-  }
+  bool ok = out->open(temporary.string(), spec) && writeRows(*out, film, spec, linear, options);
   ok = out->close() && ok;
   std::error_code ec;
   if (!ok) {

@@ -63,6 +63,8 @@ void renderPixel(const Integrator& integrator, const OrthographicCamera& camera,
       depth = sample.object == kNoObject ? Film::kBackgroundDepth : sample.depth;
     }
   }
+  // Every channel is written here, once: a recycled film (renderFrame) is not cleared first.
+  static_assert(Film::kChannels == 12, "a new channel must be written below too");
   const float inv = 1.0f / static_cast<float>(settings.spp);
   for (int c = 0; c < 3; ++c) {
     out[Film::kR + c] = radiance[c] * inv;
@@ -77,10 +79,11 @@ void renderPixel(const Integrator& integrator, const OrthographicCamera& camera,
 }  // namespace
 
 FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& desc, const RenderSettings& settings,
-                        const std::atomic<bool>* cancel) {
+                        const std::atomic<bool>* cancel, Film recycled) {
   validate(settings);
   const auto start = std::chrono::steady_clock::now();
-  FrameResult result{Film(settings.width, settings.height),
+  const bool reusable = recycled.width() == settings.width && recycled.height() == settings.height;
+  FrameResult result{reusable ? std::move(recycled) : Film(settings.width, settings.height),
                      makeCamera(desc.camera, settings.width, settings.height, scene.bodyBounds()), {}, 0.0};
   const Integrator integrator(scene, desc, settings.bounces);
   const bool motionBlur = scene.timeSteps() > 1;

@@ -33,7 +33,11 @@ struct FrameResult {
 
 // `cancel`, when given, is polled once per tile, so that an interrupted sequence (SIGINT) stops
 // within a tile's time rather than a frame's.
+// `recycled`, when it has the frame's size, is the film rendered into (every value of it is
+// overwritten): a sequence hands back the film of a frame already written instead of allocating a
+// new one. A fresh film is 48 bytes a pixel of new pages, and faulting them in is serial work
+// before the tiles start: 0.12 s at 1280x720 on the development VM, 6 % of a bench frame.
 FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& desc, const RenderSettings& settings,
-                        const std::atomic<bool>* cancel = nullptr);
+                        const std::atomic<bool>* cancel = nullptr, Film recycled = {});
 
 }  // namespace hashire::render

@@ -115,6 +115,7 @@ int benchSequence(const SequenceBenchArgs& a) {
                                         {"overhead", overhead},
                                         {"tracing_cpu_s_per_frame", tracingCpu}, {"update_s_per_frame", updateWall},
                                         {"write_cpu_s_per_frame", writeCpu}, {"cpu_overhead", cpuOverhead},
+                                        {"writer_thread_cpu_s_per_frame", full.writeCpuSeconds / n},
                                         {"pair_overheads", pairOverheads}, {"median_pair_overhead", medianOverhead},
                                         {"median_pair_cpu_overhead", medianCpuOverhead}};
     fmt::print("{}\n", out.dump(1));
@@ -130,6 +131,7 @@ int benchSequence(const SequenceBenchArgs& a) {
              100.0 * medianOverhead, 100.0 * *lowest, 100.0 * *highest, 100.0 * medianCpuOverhead);
   fmt::print("  in CPU time (all threads): tracing {:.3f} s; the writing pass {:.3f} s more per frame: {:.1f} % of the tracing work\n",
              tracingCpu, writeCpu, 100.0 * cpuOverhead);
+  fmt::print("  the writer thread itself (burn-in, packing, encoding, files): {:.3f} CPU-s per frame\n", full.writeCpuSeconds / n);
   return 0;
 }
 

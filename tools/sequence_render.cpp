@@ -84,7 +84,12 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
   std::vector<SceneDescription> instants = shutterScenes(timeline, job.frames.first / fps, shutterSeconds);
   render::TraceableScene traceable(device, instants);
   render::encodeImagesOnTheWritingThread();  // the writer runs beside the tracing threads (below)
-  std::future<void> writing;
+  // Frame f is written while frame f+1 traces: writing is single-threaded and would leave a core
+  // idle. At most one write is in flight; its errors surface when the next frame is handed over, or
+  // after the loop. The two films take turns, the one just written becoming the next one traced
+  // into, so no frame allocates (and page-faults in) a film of its own.
+  std::future<render::Film> writing;
+  render::Film spare;
   int done = 0;
   for (int f = job.frames.first; f <= job.frames.last; ++f, ++done) {
     if (cancel && cancel->load()) break;
@@ -109,16 +114,14 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
     settings.frame = static_cast<std::uint32_t>(f);
     const SceneDescription& scene = instants[instants.size() / 2];
     const double cpuBefore = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
-    render::FrameResult result = render::renderFrame(traceable, scene, settings, cancel);
+    render::FrameResult result = render::renderFrame(traceable, scene, settings, cancel, std::move(spare));
     report.tracingCpuSeconds += cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - cpuBefore;
     if (result.cancelled) break;  // the placeholder goes with it
     report.tracingSeconds += result.seconds;
     report.rays += static_cast<double>(result.rays.total());
     render::ImageMetadata meta = frameMetadata(job, settings, scene, result.camera, f, t);
     std::vector<std::string> lines = job.burnIn ? burnInLines(timeline, t) : std::vector<std::string>{};
-    // Frame f is written while frame f+1 traces: writing is single-threaded and would leave a core
-    // idle. At most one write is in flight; its errors surface here, or after the loop.
-    if (writing.valid()) writing.get();
+    if (writing.valid()) spare = writing.get();
     writing = std::async(std::launch::async, [&job, &report, f, paths = std::move(paths), film = std::move(result.film),
                                               meta = std::move(meta), lines = std::move(lines),
                                               claim = std::move(placeholder)]() mutable {
@@ -128,6 +131,7 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
       report.writeCpuSeconds += cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - writeCpuBefore;
       report.lastWritten = f;
       ++report.rendered;
+      return std::move(film);
     });
     printProgress(job, f, done + 1, job.frames.count(), secondsSince(start), render::millions(result.rays.total()) / result.seconds);
   }

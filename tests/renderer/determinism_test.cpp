@@ -2,6 +2,7 @@
 // beyond float rounding.
 
 #include <cstring>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -24,6 +25,28 @@ TEST(Determinism, BitIdenticalWithOneOrTwoThreadsAndRepeatedRuns) {
   ASSERT_EQ(one.data().size(), two.data().size());
   EXPECT_EQ(0, std::memcmp(one.data().data(), two.data().data(), one.data().size() * sizeof(float)));
   EXPECT_EQ(0, std::memcmp(two.data().data(), again.data().data(), two.data().size() * sizeof(float)));
+}
+
+// A sequence renders into the film of a frame already written, without clearing it: every value must
+// be overwritten, whatever the film held.
+TEST(Determinism, ARecycledFilmGivesTheSameImageAsAFreshOne) {
+  const SceneDescription scene = loadScene(HASHIRE_SOURCE_DIR "/scenes/bench/pose.json");
+  EmbreeDevice device;
+  TraceableScene traceable(device, scene);
+  const Film fresh = renderFrame(traceable, scene, settings(2)).film;
+  Film stale(fresh.width(), fresh.height());
+  for (int y = 0; y < stale.height(); ++y)
+    for (int x = 0; x < stale.width(); ++x)
+      for (int c = 0; c < Film::kChannels; ++c) stale.pixel(x, y)[c] = std::numeric_limits<float>::quiet_NaN();
+  const float* before = stale.data().data();
+  const Film reused = renderFrame(traceable, scene, settings(2), nullptr, std::move(stale)).film;
+  EXPECT_EQ(before, reused.data().data()) << "the recycled film's memory was not used";
+  ASSERT_EQ(fresh.data().size(), reused.data().size());
+  EXPECT_EQ(0, std::memcmp(fresh.data().data(), reused.data().data(), fresh.data().size() * sizeof(float)));
+  // A film of another size is not used: the frame comes out at the settings' size.
+  const Film resized = renderFrame(traceable, scene, settings(2), nullptr, Film(7, 5)).film;
+  EXPECT_EQ(fresh.width(), resized.width());
+  EXPECT_EQ(0, std::memcmp(fresh.data().data(), resized.data().data(), fresh.data().size() * sizeof(float)));
 }
 
 TEST(Determinism, FrameAndSeedChangeTheNoiseButNotTheMean) {
