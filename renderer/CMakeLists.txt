@@ -6,6 +6,7 @@ add_library(hashire_renderer
   burn_in.cpp
   camera.cpp
   embree_device.cpp
+  exr_pixels.cpp
   image_check.cpp
   image_output.cpp
   integrator.cpp

@@ -32,6 +32,7 @@ add_executable(renderer_tests
   renderer/determinism_test.cpp
   renderer/embree_device_test.cpp
   renderer/end_caps_test.cpp
+  renderer/exr_pixels_test.cpp
   renderer/furnace_test.cpp
   renderer/image_check_test.cpp
   renderer/image_output_test.cpp
