@@ -4,16 +4,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 
-#include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include "base/user_error.h"
 #include "base/writable_folder.h"
+#include "renderer/exr_pixels.h"
 
 namespace hashire::render {
 
@@ -53,33 +56,15 @@ OIIO::ImageSpec linearSpec(const Film& film, const OutputOptions& options) {
   spec.alpha_channel = Film::kA;
   spec.z_channel = Film::kZ;
   spec.attribute("oiio:ColorSpace", "Linear");
-  // zip at level 1: within 10 % of the default level's size at a tenth of its time (BENCHMARKS.md);
-  // readers do not care about the level.
-  spec.attribute("compression", "zip:1");
+  spec.attribute("compression", options.exrCompression);
   return spec;
 }
 
-// Rows [y0, y1) of the film in the file's own per-channel layout (half colour, 32-bit Z and id),
-// packed per pixel. OIIO converts a float buffer to mixed channel formats one value at a time through
-// a generic path that costs more than the zip compression itself (0.26 s of a 0.49 s write at
-// 1280x720); this loop takes about 0.02 s for a whole frame.
-void packLinearRows(const Film& film, const OIIO::ImageSpec& spec, int y0, int y1, std::vector<unsigned char>& out) {
-  out.resize(spec.pixel_bytes(true) * static_cast<std::size_t>(film.width()) * static_cast<std::size_t>(y1 - y0));
-  unsigned char* q = out.data();
-  const float* p = film.pixel(0, y0);
-  const std::size_t values = static_cast<std::size_t>(film.width()) * static_cast<std::size_t>(y1 - y0) * Film::kChannels;
-  for (std::size_t i = 0; i < values; i += Film::kChannels) {
-    for (int c = 0; c < Film::kChannels; ++c) {
-      if (spec.channelformats[static_cast<std::size_t>(c)] == OIIO::TypeDesc::HALF) {
-        const half h(p[i + static_cast<std::size_t>(c)]);
-        std::memcpy(q, &h, sizeof h);
-        q += sizeof h;
-      } else {
-        std::memcpy(q, &p[i + static_cast<std::size_t>(c)], sizeof(float));
-        q += sizeof(float);
-      }
-    }
-  }
+// Rows [y0, y1) of the film in the file's own per-channel layout (renderer/exr_pixels.h).
+void packLinearRows(const Film& film, int y0, int y1, std::vector<unsigned char>& out) {
+  const std::size_t pixels = static_cast<std::size_t>(film.width()) * static_cast<std::size_t>(y1 - y0);
+  out.resize(kExrPixelBytes * pixels);
+  packExrPixels(film.pixel(0, y0), pixels, out.data());
 }
 
 // Rows [y0, y1) as 8-bit display RGB.
@@ -97,6 +82,8 @@ void packDisplayRows(const Film& film, float exposureScale, int y0, int y1, std:
 // a whole frame packed at once is 25 MB of new pages at 1280x720, and faulting them in cost more
 // than packing them. 16 rows is OpenEXR's largest zip block, so each call completes blocks.
 bool writeRows(OIIO::ImageOutput& out, const Film& film, const OIIO::ImageSpec& spec, bool linear, const OutputOptions& options) {
+  if (linear && !options.floatExr && spec.pixel_bytes(true) != kExrPixelBytes)
+    throw std::logic_error("the EXR channel formats do not match renderer/exr_pixels.h");
   constexpr int kRows = 16;
   std::vector<unsigned char> rows;
   const float exposureScale = std::exp2(options.exposureEv);
@@ -106,7 +93,7 @@ bool writeRows(OIIO::ImageOutput& out, const Film& film, const OIIO::ImageSpec& 
     if (linear && options.floatExr) {
       ok = out.write_scanlines(y0, y1, 0, OIIO::TypeDesc::FLOAT, film.pixel(0, y0));
     } else if (linear) {
-      packLinearRows(film, spec, y0, y1, rows);
+      packLinearRows(film, y0, y1, rows);
       ok = out.write_scanlines(y0, y1, 0, OIIO::TypeDesc::UNKNOWN, rows.data());  // UNKNOWN: already in the file's formats
     } else {
       packDisplayRows(film, exposureScale, y0, y1, rows);
@@ -130,6 +117,26 @@ bool isLinearFormat(const std::string& path) { return extensionOf(path) == ".exr
 void validate(const OutputOptions& options) {
   if (!(std::abs(options.exposureEv) <= 20.0f))  // NaN fails too
     throw UserError(SourceLocation{{}, 0, 0, "exposure"}, fmt::format("must be a finite number of stops in [-20, 20] (got {})", options.exposureEv));
+  const std::string& codec = options.exrCompression;
+  const auto colon = codec.find(':');
+  const std::string name = codec.substr(0, colon), level = colon == std::string::npos ? "" : codec.substr(colon + 1);
+  const SourceLocation where{{}, 0, 0, "exr-compression"};
+  static const char* const kCodecs[] = {"none", "rle", "zip", "zips", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"};
+  if (std::find(std::begin(kCodecs), std::end(kCodecs), name) == std::end(kCodecs))
+    throw UserError(where, fmt::format("unknown EXR codec '{}' (none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab)", name));
+  if (colon == std::string::npos) return;
+  // OIIO reads the level with atoi/atof and would take "zip:x" as level 0 without a word.
+  char* end = nullptr;
+  const double value = level.empty() ? 0.0 : std::strtod(level.c_str(), &end);
+  if (name == "zip" || name == "zips") {
+    if (level.size() != 1 || level[0] < '1' || level[0] > '9')
+      throw UserError(where, fmt::format("the zlib level of '{}' must be a whole number from 1 to 9 (got '{}')", name, level));
+  } else if (name == "dwaa" || name == "dwab") {
+    if (level.empty() || *end != '\0' || !(value > 0.0 && value <= 1000.0))
+      throw UserError(where, fmt::format("the quality of '{}' must be a number in (0, 1000] (got '{}')", name, level));
+  } else {
+    throw UserError(where, fmt::format("the EXR codec '{}' takes no level (got '{}')", name, codec));
+  }
 }
 
 namespace {

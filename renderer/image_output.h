@@ -20,6 +20,10 @@ namespace hashire::render {
 struct OutputOptions {
   bool floatExr = false;
   float exposureEv = 0.0f;  // display formats only
+  // OpenEXR's codec, as OIIO names it: none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab; zip
+  // and zips take a zlib level (zips:1), dwaa and dwab a quality (dwaa:45). The lossless codecs
+  // give the same pixels back; pxr24 rounds 32-bit channels (Z, id) to 24 bits and b44/dwa are lossy.
+  std::string exrCompression = "zips:1";
 };
 
 struct ImageMetadata {
@@ -31,7 +35,8 @@ struct ImageMetadata {
 
 bool isLinearFormat(const std::string& path);  // .exr
 
-// Throws UserError when an option is out of range (exposure must be finite, within ±20 stops).
+// Throws UserError when an option is out of range (exposure must be finite, within ±20 stops) or the
+// EXR codec is not one of the above.
 void validate(const OutputOptions& options);
 
 // Refuses, before any rendering, a path OIIO cannot write (unknown extension) or whose folder is

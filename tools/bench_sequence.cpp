@@ -1,6 +1,5 @@
 #include "tools/bench_sequence.h"
 
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "base/user_error.h"
 #include "motion/timeline/timeline.h"
 #include "renderer/embree_device.h"
 #include "tools/model_loading.h"
@@ -27,11 +27,30 @@ double median(std::vector<double> v) {
   return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-double processCpuSeconds() {
-  timespec t{};
-  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+struct Means {
+  double withFiles = 0.0, without = 0.0, tracingWithout = 0.0;
+};
+
+// The mean period after a frame with files and after one without, and the mean trace of the latter.
+Means periodMeans(const SequenceReport& r) {
+  Means m;
+  int with = 0, without = 0;
+  for (const auto& p : r.periods) {
+    if (p.withFiles) {
+      m.withFiles += p.seconds, ++with;
+    } else {
+      m.without += p.seconds, m.tracingWithout += p.tracing, ++without;
+    }
+  }
+  m.withFiles /= with, m.without /= without, m.tracingWithout /= without;
+  return m;
 }
+
+// One writing configuration over the repeats.
+struct Variant {
+  std::string codec;
+  std::vector<double> overheads, steadyWith, steadyWithout, tracing, writerCpu;
+};
 }  // namespace
 
 int benchSequence(const SequenceBenchArgs& a) {
@@ -41,97 +60,82 @@ int benchSequence(const SequenceBenchArgs& a) {
   const motion::JumpingModel jumping = loadJumpingModel(kDefaultModelDir);
   const motion::Timeline timeline(script, running, jumping);
   const int frameCount = static_cast<int>(std::floor(timeline.duration() * script.settings.fps + 1e-9)) + 1;
-  const fs::path folder = fs::temp_directory_path() / fmt::format("hashire-bench-{}", ::getpid());
-  fs::create_directories(folder);
 
   SequenceJob job;
   job.timeline = &timeline;
   job.scriptPath = a.script;
   job.frames = parseFrameRange(a.frames, frameCount - 1);
+  // Each pass needs a period after a frame with files and one after a frame without, whichever the
+  // parity of its first frame.
+  if (job.frames.count() < 4)
+    throw UserError(SourceLocation{{}, 0, 0, "--frames"}, fmt::format("the bench compares neighbouring frames: give at least 4 (got '{}')", a.frames));
   job.shutterDeg = a.shutterDeg;
   job.settings.threads = a.threads;  // the bench settings: 1280x720, 16 spp, 1 bounce
   job.settings.seed = script.settings.seed;
   job.settingsHash = "bench";
   job.progress = Progress::kQuiet;
-  const std::vector<std::string> files = a.png ? std::vector<std::string>{(folder / "f.####.exr").string(), (folder / "f.####.png").string()}
-                                               : std::vector<std::string>{(folder / "f.####.exr").string()};
+  std::vector<Variant> variants;
+  for (const std::string& codec : a.exrCodecs.empty() ? std::vector<std::string>{job.output.exrCompression} : a.exrCodecs) {
+    render::OutputOptions o;
+    o.exrCompression = codec;
+    render::validate(o);
+    variants.emplace_back().codec = codec;
+  }
+
+  const fs::path folder = fs::temp_directory_path() / fmt::format("hashire-bench-{}", ::getpid());
+  fs::create_directories(folder);
+  job.patterns.push_back((folder / "f.####.exr").string());
+  if (a.png) job.patterns.push_back((folder / "f.####.png").string());
   const render::EmbreeDevice device;
-  SequenceReport traceOnly, full;
-  double fullCpu = 0.0;  // every thread of the process over the writing pass (OpenEXR compresses on its own pool)
-  traceOnly.tracingSeconds = traceOnly.seconds = full.seconds = 1e30;
-  // Load from other processes moves both passes by several per cent between runs; a pass and its
-  // neighbour share most of it, so each repeat's own ratio is kept too, and their median reported.
-  // The order alternates, so that a drifting load favours neither pass.
-  std::vector<double> pairOverheads, pairCpuOverheads;
   for (int r = 0; r < a.repeat; ++r) {
-    SequenceReport t, f;
-    double cpu = 0.0;
-    auto tracePass = [&] {
-      job.patterns.clear();
-      t = renderSequence(device, job, nullptr);
-    };
-    auto writePass = [&] {
-      job.patterns = files;
-      const double cpuBefore = processCpuSeconds();
-      f = renderSequence(device, job, nullptr);
-      cpu = processCpuSeconds() - cpuBefore;
-    };
-    if (r % 2 == 0) {
-      tracePass();
-      writePass();
-    } else {
-      writePass();
-      tracePass();
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+      // Rotated each repeat, so that a load drifting across a repeat lands on every variant in turn.
+      Variant& v = variants[(k + static_cast<std::size_t>(r)) % variants.size()];
+      job.output.exrCompression = v.codec;
+      double overhead = 0.0, with = 0.0, without = 0.0, tracing = 0.0, cpu = 0.0;
+      for (int parity = 0; parity < 2; ++parity) {
+        job.benchFileParity = parity;
+        const SequenceReport report = renderSequence(device, job, nullptr);
+        const Means m = periodMeans(report);
+        overhead += 0.5 * (m.withFiles / m.without - 1.0);
+        with += 0.5 * m.withFiles, without += 0.5 * m.without, tracing += 0.5 * m.tracingWithout;
+        int withFiles = 0;
+        for (int f = job.frames.first; f <= job.frames.last; ++f) withFiles += f % 2 == parity;
+        cpu += 0.5 * report.writeCpuSeconds / withFiles;
+      }
+      v.overheads.push_back(overhead), v.steadyWith.push_back(with), v.steadyWithout.push_back(without);
+      v.tracing.push_back(tracing), v.writerCpu.push_back(cpu);
     }
-    pairOverheads.push_back(f.seconds / t.tracingSeconds - 1.0);
-    pairCpuOverheads.push_back((cpu - t.tracingCpuSeconds) / t.tracingCpuSeconds);
-    if (t.tracingSeconds < traceOnly.tracingSeconds) traceOnly.tracingSeconds = t.tracingSeconds;
-    if (t.seconds < traceOnly.seconds) traceOnly.seconds = t.seconds;
-    if (r == 0 || t.tracingCpuSeconds < traceOnly.tracingCpuSeconds) traceOnly.tracingCpuSeconds = t.tracingCpuSeconds;
-    if (r == 0 || t.updateSeconds < traceOnly.updateSeconds) traceOnly.updateSeconds = t.updateSeconds;
-    if (r == 0 || cpu < fullCpu) fullCpu = cpu;
-    if (f.seconds < full.seconds) full.seconds = f.seconds;
-    if (r == 0 || f.writeCpuSeconds < full.writeCpuSeconds) full.writeCpuSeconds = f.writeCpuSeconds;
   }
   fs::remove_all(folder);
 
-  const int n = job.frames.count();
-  const double tracing = traceOnly.tracingSeconds / n, updating = traceOnly.seconds / n, written = full.seconds / n;
   const unsigned threads = a.threads > 0 ? static_cast<unsigned>(a.threads) : std::thread::hardware_concurrency();
-  const double overheadNoFiles = updating / tracing - 1.0, overhead = written / tracing - 1.0;
-  // The same in CPU time, which load from other processes barely moves: the work done outside
-  // tracing over the work of tracing.
-  const double tracingCpu = traceOnly.tracingCpuSeconds / n, updateWall = traceOnly.updateSeconds / n;
-  const double writeCpu = fullCpu / n - tracingCpu;  // all the writing pass's CPU beyond tracing
-  const double cpuOverhead = writeCpu / tracingCpu;
-  const double medianOverhead = median(pairOverheads), medianCpuOverhead = median(pairCpuOverheads);
-  const auto [lowest, highest] = std::minmax_element(pairOverheads.begin(), pairOverheads.end());
   if (a.json) {
-    const nlohmann::ordered_json out = {{"script", a.script},           {"frames", a.frames},
-                                        {"shutter_deg", a.shutterDeg},  {"png", a.png},
-                                        {"threads", threads},           {"repeat", a.repeat},
-                                        {"tracing_s_per_frame", tracing}, {"trace_only_wall_s_per_frame", updating},
-                                        {"full_wall_s_per_frame", written}, {"overhead_without_files", overheadNoFiles},
-                                        {"overhead", overhead},
-                                        {"tracing_cpu_s_per_frame", tracingCpu}, {"update_s_per_frame", updateWall},
-                                        {"write_cpu_s_per_frame", writeCpu}, {"cpu_overhead", cpuOverhead},
-                                        {"writer_thread_cpu_s_per_frame", full.writeCpuSeconds / n},
-                                        {"pair_overheads", pairOverheads}, {"median_pair_overhead", medianOverhead},
-                                        {"median_pair_cpu_overhead", medianCpuOverhead}};
+    nlohmann::ordered_json out = {{"script", a.script}, {"frames", a.frames}, {"shutter_deg", a.shutterDeg}, {"png", a.png},
+                                  {"threads", threads}, {"repeat", a.repeat}, {"writing", nlohmann::ordered_json::array()}};
+    for (const Variant& v : variants)
+      out["writing"].push_back({{"exr_compression", v.codec},
+                                {"median_overhead", median(v.overheads)},
+                                {"overhead_per_repeat", v.overheads},
+                                {"median_tracing_s", median(v.tracing)},
+                                {"median_frame_without_files_s", median(v.steadyWithout)},
+                                {"median_frame_with_files_s", median(v.steadyWith)},
+                                {"median_writer_cpu_s", median(v.writerCpu)}});
     fmt::print("{}\n", out.dump(1));
     return 0;
   }
-  fmt::print("bench --sequence: {} frames {}, 1280x720, 16 spp, 1 bounce, shutter {}°, {} threads, best of {}\n", a.script, a.frames,
+  fmt::print("bench --sequence: {} frames {}, 1280x720, 16 spp, 1 bounce, shutter {}°, {} threads, {} repeats\n", a.script, a.frames,
              a.shutterDeg, threads, a.repeat);
-  fmt::print("  tracing (renderFrame) only          {:7.3f} s per frame\n", tracing);
-  fmt::print("  + timeline, capsules, Embree update {:7.3f} s per frame  ({:+.1f} %)\n", updating, 100.0 * overheadNoFiles);
-  fmt::print("  + writing {:<25} {:7.3f} s per frame  ({:+.1f} %)\n", a.png ? "EXR and PNG" : "EXR", written, 100.0 * overhead);
-  fmt::print("  overhead outside tracing: {:.1f} % of the tracing time (best of each pass)\n", 100.0 * overhead);
-  fmt::print("  per repeat, against its neighbouring pass: median {:.1f} % (from {:.1f} to {:.1f} %), in CPU time {:.1f} %\n",
-             100.0 * medianOverhead, 100.0 * *lowest, 100.0 * *highest, 100.0 * medianCpuOverhead);
-  fmt::print("  in CPU time (all threads): tracing {:.3f} s; the writing pass {:.3f} s more per frame: {:.1f} % of the tracing work\n",
-             tracingCpu, writeCpu, 100.0 * cpuOverhead);
-  fmt::print("  the writer thread itself (burn-in, packing, encoding, files): {:.3f} CPU-s per frame\n", full.writeCpuSeconds / n);
+  fmt::print("  a frame in the steady state, after a frame with files against one without, medians over the repeats:\n");
+  for (const Variant& v : variants) {
+    const auto [lowest, highest] = std::minmax_element(v.overheads.begin(), v.overheads.end());
+    const double tracing = median(v.tracing), without = median(v.steadyWithout);
+    fmt::print("    {}{}: tracing {:.3f} s, frame without files {:.3f} s ({:+.1f} %: timeline, capsules, Embree update), with files {:.3f} s\n",
+               v.codec, a.png ? " EXR and PNG" : " EXR", tracing, without, 100.0 * (without / tracing - 1.0),
+               median(v.steadyWith));
+    fmt::print("      overhead of writing: median {:+.1f} % (repeats from {:+.1f} to {:+.1f} %); the writer's own work {:.3f} CPU-s a frame\n",
+               100.0 * median(v.overheads), 100.0 * *lowest, 100.0 * *highest, median(v.writerCpu));
+  }
   return 0;
 }
 

@@ -108,6 +108,9 @@ Runner addBench(CLI::App& app) {
   cmd->add_option("--frames", args->sequence.frames, "with --sequence: the frames, A-B")->capture_default_str();
   cmd->add_option("--shutter", args->sequence.shutterDeg, "with --sequence: shutter angle in degrees")->capture_default_str();
   cmd->add_flag("--png", args->sequence.png, "with --sequence: write PNG beside EXR");
+  cmd->add_option("--exr-compression", args->sequence.exrCodecs,
+                  "with --sequence: the EXR codecs to compare, one writing pass each (default: the render default)")
+      ->delimiter(',');
   return [cmd, args] { return cmd->parsed() ? run(*args) : -1; };
 }
 

@@ -18,6 +18,9 @@ void addRenderOptions(CLI::App& command, RenderOptions& o) {
   command.add_option("--frame", s.frame, "frame number (decorrelates noise between frames)")->capture_default_str();
   command.add_flag("--float", o.output.floatExr, "write 32-bit float EXR channels instead of half");
   command.add_option("--exposure", o.output.exposureEv, "exposure in stops for PNG/JPEG output")->capture_default_str();
+  command.add_option("--exr-compression", o.output.exrCompression,
+                     "EXR codec: none, rle, zip[:level], zips[:level], piz, pxr24, b44, b44a, dwaa[:quality], dwab[:quality]")
+      ->capture_default_str();
 }
 
 render::ImageMetadata describeRender(const render::RenderSettings& settings, const SceneDescription& scene,

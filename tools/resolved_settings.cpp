@@ -29,6 +29,7 @@ std::string resolvedSettingsJson(const SequenceLook& look) {
       {"shutter_deg", look.shutterDeg},
       {"exposure_ev", look.output.exposureEv},
       {"float_exr", look.output.floatExr},
+      {"exr_compression", look.output.exrCompression},
       {"burn_in", look.burnIn ? nlohmann::ordered_json(look.burnInFont) : nlohmann::ordered_json(false)},
       {"software", "hashire " HASHIRE_VERSION},
   };

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <future>
 #include <map>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -58,6 +59,16 @@ void printProgress(const SequenceJob& job, int f, int done, int count, double el
   else fmt::print("{}\n", line), std::fflush(stdout);
 }
 
+// A traced frame waiting to be written, with everything its files need.
+struct PendingWrite {
+  int frame = 0;
+  std::vector<std::string> paths;
+  render::Film film;
+  render::ImageMetadata metadata;
+  std::vector<std::string> burnIn;  // lines; empty: none
+  Placeholder claim;                // released once the files are in place
+};
+
 }  // namespace
 
 std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t) {
@@ -85,24 +96,35 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
   render::TraceableScene traceable(device, instants);
   render::encodeImagesOnTheWritingThread();  // the writer runs beside the tracing threads (below)
   // Frame f is written while frame f+1 traces: writing is single-threaded and would leave a core
-  // idle. At most one write is in flight; its errors surface when the next frame is handed over, or
+  // idle. At most one write is in flight; its errors surface when the next frame has traced, or
   // after the loop. The two films take turns, the one just written becoming the next one traced
   // into, so no frame allocates (and page-faults in) a film of its own.
-  std::future<render::Film> writing;
+  std::optional<PendingWrite> pending;  // the frame being written; untouched until `writing` is done
+  std::future<void> writing;
   render::Film spare;
+  auto write = [&job, &report, &pending] {
+    const double writeCpuBefore = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
+    if (!pending->burnIn.empty()) job.burnIn->draw(pending->film, pending->burnIn);
+    for (const auto& path : pending->paths) render::writeImage(pending->film, path, job.output, pending->metadata);
+    report.writeCpuSeconds += cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - writeCpuBefore;
+    report.lastWritten = pending->frame;
+    ++report.rendered;
+  };
+  double lastHandOff = -1.0;
   int done = 0;
   for (int f = job.frames.first; f <= job.frames.last; ++f, ++done) {
     if (cancel && cancel->load()) break;
     std::vector<std::string> paths;
-    for (const auto& p : job.patterns) paths.push_back(expandFramePattern(p, f));
+    if (job.benchFileParity < 0 || f % 2 == job.benchFileParity)
+      for (const auto& p : job.patterns) paths.push_back(expandFramePattern(p, f));
     bool stale = false;
-    if (frameIsDone(paths, job.existing, job.settingsHash, stale)) {
+    if (!paths.empty() && frameIsDone(paths, job.existing, job.settingsHash, stale)) {
       ++report.skipped;
       continue;
     }
     report.stale += stale ? 1 : 0;
     Placeholder placeholder;
-    if (job.placeholders && !placeholder.claim(paths.front()) && job.existing == ExistingFrames::kKeep) {
+    if (job.placeholders && !paths.empty() && !placeholder.claim(paths.front()) && job.existing == ExistingFrames::kKeep) {
       ++report.skipped;  // another process claimed it between the check and now
       continue;
     }
@@ -116,26 +138,24 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
     const double cpuBefore = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
     render::FrameResult result = render::renderFrame(traceable, scene, settings, cancel, std::move(spare));
     report.tracingCpuSeconds += cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - cpuBefore;
+    if (writing.valid()) writing.get();
+    const bool wroteFiles = pending && !pending->paths.empty();
+    if (pending) {
+      spare = std::move(pending->film);
+      pending.reset();
+    }
     if (result.cancelled) break;  // the placeholder goes with it
     report.tracingSeconds += result.seconds;
     report.rays += static_cast<double>(result.rays.total());
-    render::ImageMetadata meta = frameMetadata(job, settings, scene, result.camera, f, t);
-    std::vector<std::string> lines = job.burnIn ? burnInLines(timeline, t) : std::vector<std::string>{};
-    if (writing.valid()) spare = writing.get();
-    writing = std::async(std::launch::async, [&job, &report, f, paths = std::move(paths), film = std::move(result.film),
-                                              meta = std::move(meta), lines = std::move(lines),
-                                              claim = std::move(placeholder)]() mutable {
-      const double writeCpuBefore = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
-      if (!lines.empty()) job.burnIn->draw(film, lines);
-      for (const auto& path : paths) render::writeImage(film, path, job.output, meta);
-      report.writeCpuSeconds += cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - writeCpuBefore;
-      report.lastWritten = f;
-      ++report.rendered;
-      return std::move(film);
-    });
+    const double handOff = secondsSince(start);
+    if (lastHandOff >= 0.0) report.periods.push_back({handOff - lastHandOff, result.seconds, wroteFiles});
+    lastHandOff = handOff;
+    pending.emplace(PendingWrite{f, std::move(paths), std::move(result.film), frameMetadata(job, settings, scene, result.camera, f, t),
+                                 job.burnIn ? burnInLines(timeline, t) : std::vector<std::string>{}, std::move(placeholder)});
+    writing = std::async(std::launch::async, write);
     printProgress(job, f, done + 1, job.frames.count(), secondsSince(start), render::millions(result.rays.total()) / result.seconds);
   }
-  if (writing.valid()) writing.get();
+  if (writing.valid()) writing.get();  // the last frame, or the one in flight when interrupted
   report.interrupted = cancel && cancel->load();
   report.seconds = secondsSince(start);
   if (job.progress == Progress::kTerminal) fmt::print("\n");

@@ -35,6 +35,7 @@ struct SequenceJob {
   const render::BurnIn* burnIn = nullptr;  // the latest command at the top of the frame, when given
   std::string label;                      // progress prefix, e.g. "12 km/h" in a sweep
   Progress progress = Progress::kLines;
+  int benchFileParity = -1;   // bench only: files for the frames of this parity (0 even, 1 odd) alone; -1: all
 };
 
 struct SequenceReport {
@@ -46,6 +47,16 @@ struct SequenceReport {
   // thread itself (burn-in and files; OpenEXR's compression runs on its own pool, not counted here),
   // and the wall time of the timeline, capsules and Embree update.
   double tracingCpuSeconds = 0.0, writeCpuSeconds = 0.0, updateSeconds = 0.0;
+  // Also for the bench, one per frame handed to the writer after the first: the time since the hand-off
+  // before it, which holds this frame's update and trace with the previous frame's write beside them
+  // (each hand-off waits for the write before it), that trace's own time, and whether that write
+  // had files. The first frame's trace (no write beside it) and the last write (none beside it) fall
+  // outside: what is left is the steady state of a long sequence.
+  struct Period {
+    double seconds = 0.0, tracing = 0.0;
+    bool withFiles = false;
+  };
+  std::vector<Period> periods;
   double rays = 0.0;
 };
 

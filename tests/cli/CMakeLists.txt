@@ -137,6 +137,15 @@ cli_error(render.width_100000 "hashire: error: width: must be in [1, 16384] (got
 cli_error(render.threads_5000 "hashire: error: threads: must be in [0, 1024] (got 5000)" ${seq} --threads 5000)
 cli_error(render.bounces_65 "hashire: error: bounces: must be in [0, 64] (got 65)" ${seq} --bounces 65)
 cli_error(render.exposure_inf "hashire: error: exposure: must be a finite number of stops in [-20, 20] (got inf)" ${seq} --exposure inf)
+cli_error(render.exr_codec_unknown "hashire: error: exr-compression: unknown EXR codec 'lzma' (none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab)"
+          ${seq} --exr-compression lzma)
+cli_error(render.exr_codec_level_zero "hashire: error: exr-compression: the zlib level of 'zip' must be a whole number from 1 to 9 (got '0')"
+          ${seq} --exr-compression zip:0)
+cli_error(render.exr_codec_level_word "hashire: error: exr-compression: the zlib level of 'zips' must be a whole number from 1 to 9 (got 'fast')"
+          ${seq} --exr-compression zips:fast)
+cli_error(render.exr_codec_no_level "hashire: error: exr-compression: the EXR codec 'piz' takes no level (got 'piz:3')" ${seq} --exr-compression piz:3)
+cli_error(render.exr_codec_dwa_nan "hashire: error: exr-compression: the quality of 'dwaa' must be a number in (0, 1000] (got 'nan')"
+          ${seq} --exr-compression dwaa:nan)
 cli_error(render.image_memory "hashire: error: resolution: 16000x16000 needs about 24.6 GB of image memory; the limit is 4.0 GB"
           ${seq} --width 16000 --height 16000)
 cli_error(render.frame_samples "hashire: error: spp: 3840x2160 at 16384 spp is 1.4e+11 samples per frame, about 5 hours on 2 cores; the limit is 1e+11"
@@ -257,6 +266,8 @@ cli_error(render_geometry.negative_bounces "hashire: error: bounces: must be in 
 cli_error(render_geometry.threads_2000 "hashire: error: threads: must be in [0, 1024] (got 2000)" ${rg} --threads 2000)
 cli_error(render_geometry.width_not_a_number "hashire: error: Could not convert: --width = abc" ${rg} --width abc)
 cli_error(render_geometry.frame_negative "hashire: error: Could not convert: --frame = -1" ${rg} --frame -1)
+cli_error(render_geometry.exr_codec_empty "hashire: error: exr-compression: unknown EXR codec '' (none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab)"
+          ${rg} --exr-compression "")
 cli_error(render_geometry.exposure_nan "hashire: error: exposure: must be a finite number of stops in [-20, 20] (got nan)" ${rg} --exposure nan)
 cli_error(render_geometry.missing_folder "hashire: error: no-such-folder/x.exr: output folder 'no-such-folder' does not exist"
           render-geometry ${pose} -o no-such-folder/x.exr)
@@ -334,6 +345,10 @@ cli_error(bench.sequence_missing "hashire: error: nowhere.txt: cannot open file"
 cli_error(bench.sequence_bad_script "hashire: error: bad/script_fps_zero.txt:1:7: fps: expected a number from 1 to 240 frames per second (got '0')"
           bench --sequence bad/script_fps_zero.txt)
 cli_error(bench.sequence_frames_backwards "hashire: error: --frames: expected A-B with 0 <= A <= B (got '9-2')" bench --sequence ${stop} --frames 9-2)
+cli_error(bench.sequence_too_few_frames "hashire: error: --frames: the bench compares neighbouring frames: give at least 4 (got '0-2')"
+          bench --sequence ${stop} --frames 0-2)
+cli_error(bench.sequence_bad_codec "hashire: error: exr-compression: unknown EXR codec 'lzma' (none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab)"
+          bench --sequence ${stop} --exr-compression zips:1,lzma)
 
 # ---- sweep -----------------------------------------------------------------------------------------------
 set(sw sweep ${stop} -o @DIR@/sweep)

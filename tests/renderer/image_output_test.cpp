@@ -1,5 +1,6 @@
 #include "renderer/image_output.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <OpenImageIO/imageio.h>
@@ -67,6 +68,49 @@ TEST_F(ImageOutput, ExrHasStandardChannelsValuesAndMetadata) {
           EXPECT_NEAR(got, want, std::abs(want) * 1e-3f + 1e-4f) << Film::kChannelNames[c];  // half
       }
   EXPECT_EQ(files(), std::vector<std::string>{"frame.exr"});  // no temporary left behind
+}
+
+// The lossless codecs give back exactly what the default one does; the file says which was used.
+TEST_F(ImageOutput, LosslessExrCodecsGiveTheSamePixels) {
+  auto read = [](const std::string& path, std::string& compression) {
+    auto in = OIIO::ImageInput::open(path);
+    EXPECT_TRUE(in);
+    if (!in) return std::vector<float>{};
+    compression = in->spec().get_string_attribute("compression");
+    std::vector<float> pixels(in->spec().image_pixels() * static_cast<std::size_t>(in->spec().nchannels));
+    EXPECT_TRUE(in->read_image(0, 0, 0, in->spec().nchannels, OIIO::TypeDesc::FLOAT, pixels.data()));
+    return pixels;
+  };
+  // Taller than one 16-row zip block and not a multiple of it, so that rows are written in pieces.
+  Film tall(7, 37);
+  for (int y = 0; y < tall.height(); ++y)
+    for (int x = 0; x < tall.width(); ++x)
+      for (int c = 0; c < Film::kChannels; ++c) tall.pixel(x, y)[c] = 0.37f * static_cast<float>(x * x + 3 * y + c) + 1e-3f * static_cast<float>(y * c);
+  const std::string reference = (dir_ / "default.exr").string();
+  writeImage(tall, reference, {}, metadata_);
+  std::string defaultCodec;
+  const std::vector<float> want = read(reference, defaultCodec);
+  EXPECT_EQ(defaultCodec, OutputOptions{}.exrCompression.substr(0, OutputOptions{}.exrCompression.find(':')));
+  for (const char* codec : {"none", "rle", "zip", "zip:9", "zips", "zips:1", "piz"}) {
+    std::string name = codec;
+    std::replace(name.begin(), name.end(), ':', '_');
+    const std::string path = (dir_ / (name + ".exr")).string();
+    OutputOptions options;
+    options.exrCompression = codec;
+    validate(options);
+    writeImage(tall, path, options, metadata_);
+    std::string got;
+    EXPECT_EQ(read(path, got), want) << codec;
+    EXPECT_EQ(got, std::string(codec).substr(0, std::string(codec).find(':'))) << codec;
+  }
+  for (const char* bad : {"zip:0", "zip:10", "zips:", "piz:1", "dwab:0", "dwaa:1001", "ZIP", "zip1", ""}) {
+    OutputOptions options;
+    options.exrCompression = bad;
+    EXPECT_THROW(validate(options), UserError) << bad;
+  }
+  OutputOptions lossy;
+  lossy.exrCompression = "dwaa:45";
+  EXPECT_NO_THROW(validate(lossy));
 }
 
 TEST_F(ImageOutput, FloatExrKeepsFullPrecision) {
