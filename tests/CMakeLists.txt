@@ -112,6 +112,11 @@ add_test(NAME export_geometry_reproduces_the_frame
 add_test(NAME export_bvh_writes_the_motion
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/demo.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export_bvh -P ${CMAKE_CURRENT_SOURCE_DIR}/export_bvh.cmake)
+if(NOT HASHIRE_SANITIZE)  # 8 frames at the bench settings: minutes under ASan, for nothing the unit tests miss
+  add_test(NAME bench_sequence_reports_the_overhead
+           COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/commands/stop.txt
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_sequence.cmake)
+endif()
 add_subdirectory(golden)
 
 # A real single-node Slurm cluster on localhost (munged, slurmctld, slurmd in a temporary folder,
