@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <iterator>
@@ -68,13 +69,13 @@ void packLinearRows(const Film& film, int y0, int y1, std::vector<unsigned char>
 }
 
 // Rows [y0, y1) as 8-bit display RGB.
-void packDisplayRows(const Film& film, float exposureScale, int y0, int y1, std::vector<unsigned char>& out) {
+void packDisplayRows(const Film& film, const DisplayEncoder& encode, int y0, int y1, std::vector<unsigned char>& out) {
   out.resize(static_cast<std::size_t>(film.width()) * static_cast<std::size_t>(y1 - y0) * 3);
   unsigned char* q = out.data();
   for (int y = y0; y < y1; ++y)
     for (int x = 0; x < film.width(); ++x, q += 3) {
       const float* p = film.pixel(x, y);
-      for (int c = 0; c < 3; ++c) q[c] = encodeDisplay(p[Film::kR + c], exposureScale);
+      for (int c = 0; c < 3; ++c) q[c] = encode(p[Film::kR + c]);
     }
 }
 
@@ -86,7 +87,7 @@ bool writeRows(OIIO::ImageOutput& out, const Film& film, const OIIO::ImageSpec& 
     throw std::logic_error("the EXR channel formats do not match renderer/exr_pixels.h");
   constexpr int kRows = 16;
   std::vector<unsigned char> rows;
-  const float exposureScale = std::exp2(options.exposureEv);
+  const DisplayEncoder encode(std::exp2(options.exposureEv));
   for (int y0 = 0; y0 < film.height(); y0 += kRows) {
     const int y1 = std::min(film.height(), y0 + kRows);
     bool ok = false;
@@ -96,7 +97,7 @@ bool writeRows(OIIO::ImageOutput& out, const Film& film, const OIIO::ImageSpec& 
       packLinearRows(film, y0, y1, rows);
       ok = out.write_scanlines(y0, y1, 0, OIIO::TypeDesc::UNKNOWN, rows.data());  // UNKNOWN: already in the file's formats
     } else {
-      packDisplayRows(film, exposureScale, y0, y1, rows);
+      packDisplayRows(film, encode, y0, y1, rows);
       ok = out.write_scanlines(y0, y1, 0, OIIO::TypeDesc::UINT8, rows.data());
     }
     if (!ok) return false;
@@ -110,6 +111,25 @@ unsigned char encodeDisplay(float linear, float exposureScale) {
   const float v = std::clamp(linear * exposureScale, 0.0f, 1.0f);  // NaN-free inputs by construction
   const float encoded = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
   return static_cast<unsigned char>(std::lround(encoded * 255.0f));
+}
+
+DisplayEncoder::DisplayEncoder(float exposureScale) {
+  // encodeDisplay never decreases with its input, so each step is where it first exceeds k. Floats
+  // >= 0 are ordered as their bit patterns, which the bisection runs on; the largest finite float
+  // already codes 255 (clamped to 1).
+  for (unsigned k = 0; k < steps_.size(); ++k) {
+    std::uint32_t lo = 0, hi = 0x7f7fffffu;  // encodeDisplay(lo) <= k < encodeDisplay(hi)
+    auto at = [](std::uint32_t bits) {
+      float v;
+      std::memcpy(&v, &bits, sizeof v);
+      return v;
+    };
+    while (hi - lo > 1) {
+      const std::uint32_t mid = lo + (hi - lo) / 2;
+      (encodeDisplay(at(mid), exposureScale) > k ? hi : lo) = mid;
+    }
+    steps_[k] = at(hi);
+  }
 }
 
 bool isLinearFormat(const std::string& path) { return extensionOf(path) == ".exr"; }

@@ -7,6 +7,7 @@
 // The file is written under a temporary name in the target folder and renamed when complete, so a
 // failed or interrupted write never leaves a partial image under the real name.
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,5 +55,23 @@ void encodeImagesOnTheWritingThread();
 
 // The PNG/JPEG transfer: linear radiance → 8-bit sRGB code value.
 unsigned char encodeDisplay(float linear, float exposureScale);
+
+// encodeDisplay at one exposure, by table: the 255 linear values at which the code steps up, found
+// by bisection on encodeDisplay itself, so that a lookup (8 comparisons) gives exactly its result
+// without a powf and an lroundf per value, which were 40 % of a PNG write.
+class DisplayEncoder {
+ public:
+  explicit DisplayEncoder(float exposureScale);
+  // How many steps are at or below `linear`, by binary lifting: eight steps without a branch (a
+  // branching search mispredicts on noisy pixels and cost as much as the powf).
+  unsigned char operator()(float linear) const {
+    unsigned i = 0;
+    for (unsigned step = 128; step > 0; step >>= 1) i += steps_[i + step - 1] <= linear ? step : 0;
+    return static_cast<unsigned char>(i);
+  }
+
+ private:
+  std::array<float, 255> steps_;  // steps_[k]: the least value whose code is above k
+};
 
 }  // namespace hashire::render

@@ -1,7 +1,11 @@
 #include "renderer/image_output.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <limits>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -132,6 +136,39 @@ TEST_F(ImageOutput, DisplayTransferIsClampedSrgb) {
   EXPECT_EQ(encodeDisplay(0.5f, 1.0f), 188);   // sRGB(0.5) = 0.7354
   EXPECT_EQ(encodeDisplay(0.25f, 2.0f), 188);  // one stop up
   EXPECT_EQ(encodeDisplay(0.002f, 1.0f), 7);   // linear toe: 12.92 · 0.002 · 255 = 6.6
+}
+
+// The table gives exactly what the formula gives: across [0, 2] at a stride of 4099 floats, within
+// 64 floats either side of every step (located from the inverse sRGB curve), and outside [0, 1].
+TEST(DisplayEncoder, MatchesEncodeDisplayExactly) {
+  auto bitsOf = [](float v) {
+    std::uint32_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  };
+  auto floatOf = [](std::uint32_t b) {
+    float v;
+    std::memcpy(&v, &b, sizeof v);
+    return v;
+  };
+  for (const float ev : {0.0f, 1.0f, -1.0f, 3.7f, -12.0f, 20.0f, -20.0f}) {
+    const float scale = std::exp2(ev);
+    const DisplayEncoder table(scale);
+    std::vector<float> probes = {-1.0f, -0.0f, 0.0f, 1e-30f, 1e30f, std::numeric_limits<float>::max()};
+    for (std::uint32_t b = 0; b <= bitsOf(2.0f); b += 4099) probes.push_back(floatOf(b));
+    for (int k = 0; k < 255; ++k) {
+      const double e = (k + 0.5) / 255.0;
+      const double linear = e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
+      const std::uint32_t centre = bitsOf(static_cast<float>(linear / scale));
+      for (std::uint32_t b = centre - 64; b <= centre + 64; ++b) probes.push_back(floatOf(b));
+    }
+    int checked = 0;
+    for (const float v : probes) {
+      ASSERT_EQ(table(v), encodeDisplay(v, scale)) << "at " << v << " (bits " << bitsOf(v) << "), exposure " << ev;
+      ++checked;
+    }
+    EXPECT_GT(checked, 290000);
+  }
 }
 
 TEST_F(ImageOutput, PngIsEightBitDisplayRgb) {
