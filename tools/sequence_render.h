@@ -2,8 +2,8 @@
 // Renders frames of a script's timeline to image files: what `render` does for one script and
 // `sweep` for each variant, sharing one Embree device. Per frame: the timeline's poses over the
 // shutter become capsules, the one TraceableScene is updated and committed (never re-created), the
-// frame is traced, and a background thread writes it (with its metadata and optional burn-in) while
-// the next one traces.
+// frame is traced into the film of the frame written before it, and a background thread writes it
+// (with its metadata and optional burn-in) while the next one traces.
 
 #include <atomic>
 #include <string>
@@ -44,8 +44,8 @@ struct SequenceReport {
   bool interrupted = false;
   double seconds = 0.0, tracingSeconds = 0.0;
   // For `bench --sequence`: CPU time of the whole process while tracing (all threads), of the writer
-  // thread itself (burn-in and files; OpenEXR's compression runs on its own pool, not counted here),
-  // and the wall time of the timeline, capsules and Embree update.
+  // thread itself (burn-in, packing, OpenEXR's compression, files), and the wall time of the
+  // timeline, capsules and Embree update.
   double tracingCpuSeconds = 0.0, writeCpuSeconds = 0.0, updateSeconds = 0.0;
   // Also for the bench, one per frame handed to the writer after the first: the time since the hand-off
   // before it, which holds this frame's update and trace with the previous frame's write beside them
