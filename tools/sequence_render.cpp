@@ -129,15 +129,11 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
       continue;
     }
     const double t = f / fps;
-    const auto updateStart = Clock::now();
     instants = shutterScenes(timeline, t, shutterSeconds);
     traceable.update(instants);
-    report.updateSeconds += secondsSince(updateStart);
     settings.frame = static_cast<std::uint32_t>(f);
     const SceneDescription& scene = instants[instants.size() / 2];
-    const double cpuBefore = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
     render::FrameResult result = render::renderFrame(traceable, scene, settings, cancel, std::move(spare));
-    report.tracingCpuSeconds += cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - cpuBefore;
     if (writing.valid()) writing.get();
     const bool wroteFiles = pending && !pending->paths.empty();
     if (pending) {

@@ -43,10 +43,9 @@ struct SequenceReport {
   int lastWritten = -1;                      // the highest frame written, -1 if none
   bool interrupted = false;
   double seconds = 0.0, tracingSeconds = 0.0;
-  // For `bench --sequence`: CPU time of the whole process while tracing (all threads), of the writer
-  // thread itself (burn-in, packing, OpenEXR's compression, files), and the wall time of the
-  // timeline, capsules and Embree update.
-  double tracingCpuSeconds = 0.0, writeCpuSeconds = 0.0, updateSeconds = 0.0;
+  // For `bench --sequence`: the CPU time of the writer thread itself (burn-in, packing, OpenEXR's
+  // compression, files).
+  double writeCpuSeconds = 0.0;
   // Also for the bench, one per frame handed to the writer after the first: the time since the hand-off
   // before it, which holds this frame's update and trace with the previous frame's write beside them
   // (each hand-off waits for the write before it), that trace's own time, and whether that write
