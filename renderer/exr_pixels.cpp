@@ -7,6 +7,7 @@
 #include "renderer/film.h"
 
 #if defined(__x86_64__)
+#include <cpuid.h>
 #include <immintrin.h>
 #endif
 
@@ -57,9 +58,26 @@ void packExrPixelsPortable(const float* p, std::size_t count, unsigned char* q) 
   }
 }
 
+bool cpuHasF16c() {
+#if defined(__x86_64__)
+  // F16C is VEX-encoded: it needs the AVX register state enabled by the OS (OSXSAVE, and XCR0's SSE
+  // and AVX bits), not just the CPUID bit. By hand, as clang 14's __builtin_cpu_supports has no
+  // "f16c".
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (!__get_cpuid(1, &a, &b, &c, &d)) return false;
+  const bool osxsave = c & (1u << 27), avx = c & (1u << 28), f16c = c & (1u << 29);
+  if (!(osxsave && avx && f16c)) return false;
+  unsigned lo = 0, hi = 0;
+  __asm__ volatile("xgetbv" : "=a"(lo), "=d"(hi) : "c"(0));
+  return (lo & 0x6u) == 0x6u;
+#else
+  return false;
+#endif
+}
+
 void packExrPixels(const float* pixels, std::size_t count, unsigned char* out) {
 #if defined(__x86_64__)
-  static const bool hasF16c = __builtin_cpu_supports("f16c");
+  static const bool hasF16c = cpuHasF16c();
   if (hasF16c) return packF16c(pixels, count, out);
 #endif
   packExrPixelsPortable(pixels, count, out);

@@ -17,4 +17,6 @@ void packExrPixels(const float* pixels, std::size_t count, unsigned char* out);
 // The same, one value at a time through Imath: for CPUs without F16C, and to test the fast path.
 void packExrPixelsPortable(const float* pixels, std::size_t count, unsigned char* out);
 
+bool cpuHasF16c();  // and the OS saves the AVX registers it needs
+
 }  // namespace hashire::render

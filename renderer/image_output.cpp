@@ -7,9 +7,10 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <iterator>
 #include <filesystem>
+#include <iterator>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <OpenImageIO/imageio.h>
@@ -87,7 +88,8 @@ bool writeRows(OIIO::ImageOutput& out, const Film& film, const OIIO::ImageSpec& 
     throw std::logic_error("the EXR channel formats do not match renderer/exr_pixels.h");
   constexpr int kRows = 16;
   std::vector<unsigned char> rows;
-  const DisplayEncoder encode(std::exp2(options.exposureEv));
+  std::optional<DisplayEncoder> encode;  // its table costs about 8000 powf: for display formats only
+  if (!linear) encode.emplace(std::exp2(options.exposureEv));
   for (int y0 = 0; y0 < film.height(); y0 += kRows) {
     const int y1 = std::min(film.height(), y0 + kRows);
     bool ok = false;
@@ -97,7 +99,7 @@ bool writeRows(OIIO::ImageOutput& out, const Film& film, const OIIO::ImageSpec& 
       packLinearRows(film, y0, y1, rows);
       ok = out.write_scanlines(y0, y1, 0, OIIO::TypeDesc::UNKNOWN, rows.data());  // UNKNOWN: already in the file's formats
     } else {
-      packDisplayRows(film, encode, y0, y1, rows);
+      packDisplayRows(film, *encode, y0, y1, rows);
       ok = out.write_scanlines(y0, y1, 0, OIIO::TypeDesc::UINT8, rows.data());
     }
     if (!ok) return false;

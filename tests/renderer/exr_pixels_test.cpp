@@ -18,9 +18,7 @@ namespace hashire::render {
 namespace {
 
 TEST(ExrPixels, FastPathMatchesImathBitForBit) {
-#if defined(__x86_64__)
-  if (!__builtin_cpu_supports("f16c")) GTEST_SKIP() << "no F16C here: both paths are the portable one";
-#endif
+  if (!cpuHasF16c()) GTEST_SKIP() << "no F16C here: both paths are the portable one";
   std::vector<float> values = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, 65504.0f, 65519.0f, 65520.0f, 1e10f, -1e10f,
                                std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
                                6e-8f, 3e-8f, 1e-5f, -6.1e-5f, 1e-30f, std::numeric_limits<float>::denorm_min()};
