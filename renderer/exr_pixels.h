@@ -11,7 +11,7 @@ namespace hashire::render {
 constexpr std::size_t kExrPixelBytes = 10 * 2 + 2 * 4;
 
 // `count` pixels of Film::kChannels floats each into count * kExrPixelBytes bytes. Halves are rounded
-// to nearest, ties to even, as Imath does; on CPUs with F16C (x86-64 since 2012) eight at a time.
+// to nearest, ties to even, as Imath does; on CPUs with F16C (x86-64 since 2012) four at a time.
 void packExrPixels(const float* pixels, std::size_t count, unsigned char* out);
 
 // The same, one value at a time through Imath: for CPUs without F16C, and to test the fast path.
