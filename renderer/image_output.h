@@ -58,7 +58,7 @@ unsigned char encodeDisplay(float linear, float exposureScale);
 
 // encodeDisplay at one exposure, by table: the 255 linear values at which the code steps up, found
 // by bisection on encodeDisplay itself, so that a lookup (8 comparisons) gives exactly its result
-// without a powf and an lroundf per value, which were 40 % of a PNG write.
+// without a powf and an lroundf per value, which were a fifth of a PNG write (perf, BENCHMARKS.md).
 class DisplayEncoder {
  public:
   explicit DisplayEncoder(float exposureScale);
