@@ -7,6 +7,8 @@ pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)
 # The runtime: BVH files, fitted models, the body. What the timeline and the renderer's caller use.
 add_library(hashire_motion
   analysis/gait_metrics.cpp
+  analysis/motion_analysis.cpp
+  analysis/motion_frames.cpp
   body/body_dimensions.cpp
   body/bvh_skeleton.cpp
   body/model_poses.cpp
@@ -21,6 +23,7 @@ add_library(hashire_motion
   script/script.cpp
   timeline/timeline.cpp
   timeline/timeline_bvh.cpp
+  timeline/timeline_frames.cpp
   models/jumping_model.cpp
   models/model_files.cpp
   models/running_model.cpp)

@@ -2,6 +2,7 @@
 # Everything but main() is a library, so that tests/tools can unit-test the pieces.
 find_package(Threads REQUIRED)
 add_library(hashire_cli STATIC
+  cmd_analyze.cpp
   cmd_render_geometry.cpp
   bench_sequence.cpp
   cmd_bench.cpp
@@ -24,6 +25,7 @@ add_library(hashire_cli STATIC
   sequence_limits.cpp
   sequence_render.cpp
   sweep_values.cpp
+  report/analysis_report.cpp
   report/contact_sheet.cpp
   report/line_plot.cpp
   report/sweep_report.cpp

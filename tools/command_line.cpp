@@ -32,7 +32,8 @@ int runCommandLine(int argc, char** argv) {
   app.set_version_flag("--version", "hashire " HASHIRE_VERSION);
   app.require_subcommand(1);
   const std::vector<Runner> runners = {addRenderGeometry(app), addBench(app), addFit(app),    addSample(app),
-                                       addPlan(app),           addRender(app), addExport(app), addSweep(app)};
+                                       addPlan(app),           addRender(app), addExport(app), addSweep(app),
+                                       addAnalyze(app)};
   // CLI11 answers a mistyped subcommand, or an unknown option before it, with "A subcommand is
   // required", which hides the typo.
   if (argc > 1 && argv[1][0] == '-') {

@@ -18,5 +18,6 @@ Runner addPlan(CLI::App& app);
 Runner addRender(CLI::App& app);
 Runner addExport(CLI::App& app);
 Runner addSweep(CLI::App& app);
+Runner addAnalyze(CLI::App& app);
 
 }  // namespace hashire::tools

@@ -35,15 +35,20 @@ struct Part {
   int parent;        // index within the side's list; −1 = Hips
   Segment segment;
 };
-constexpr std::array<Part, 5> kLeg = {{{"UpLeg", -1, kThighSeg}, {"Leg", 0, kShankSeg}, {"Foot", 1, kFootSeg},
-                                       {nullptr, 2, kFootSeg} /* heel */, {nullptr, 2, kFootSeg} /* toe */}};
+// The legs are written from their world positions (legChannels), not from angles: inverse kinematics
+// takes them out of the sagittal plane. The ball (ToeBase) is rigid on the foot: its rotation is 0.
+constexpr std::array<Part, 6> kLeg = {{{"UpLeg", -1, kThighSeg}, {"Leg", 0, kShankSeg}, {"Foot", 1, kFootSeg},
+                                       {nullptr, 2, kFootSeg} /* heel */, {"ToeBase", 2, kFootSeg} /* the ball */,
+                                       {nullptr, 4, kFootSeg} /* the toes' tip */}};
 constexpr std::array<Part, 8> kUpper = {{{"Spine", -1, kTrunkSeg}, {"Neck", 0, kNeckSeg}, {"Head", 1, kHeadSeg},
                                          {nullptr, 2, kHeadSeg} /* top */, {"Arm", 0, kUpperArmSeg},
                                          {"ForeArm", 4, kForearmSeg}, {"Hand", 5, kForearmSeg},
                                          {nullptr, 6, kForearmSeg} /* fingertips */}};
 
 // Rest positions of one side's parts, from markers() of the all-zero pose at the origin.
-std::array<glm::dvec3, kLeg.size()> legRest(const SideMarkers& m) { return {m.hipJoint, m.p[kKnee], m.ankle, m.p[kHeel], m.p[kToe]}; }
+std::array<glm::dvec3, kLeg.size()> legRest(const SideMarkers& m) {
+  return {m.hipJoint, m.p[kKnee], m.ankle, m.p[kHeel], m.p[kToe], m.toeTip};
+}
 std::array<glm::dvec3, kUpper.size()> upperRest(const SideMarkers& m, const BodyDimensions& b) {
   // The fingertips: the whole hand (Winter's wrist to fingertip) along the forearm, through the hand
   // sphere's centre.
@@ -97,8 +102,6 @@ glm::dmat3 rotationY(double a) {
   return glm::dmat3(c, 0, -s, 0, 1, 0, s, 0, c);
 }
 
-double nearest(double degrees, double previous) { return degrees + 360.0 * std::round((previous - degrees) / 360.0); }
-
 // Writes the Z rotation of each of one side's joints (its X and Y stay 0); returns the next joint's channels.
 template <std::size_t N>
 double* sideChannels(const std::array<Part, N>& parts, const std::array<double, kSegmentCount>& angles, double* v) {
@@ -111,8 +114,39 @@ double* sideChannels(const std::array<Part, N>& parts, const std::array<double, 
   return v;
 }
 
+// The world rotation of a limb segment whose rest direction is straight down with its hinge along
+// +Z (the body's right), now pointing along `direction` with its hinge along `axis`.
+glm::dmat3 limbRotation(glm::dvec3 direction, glm::dvec3 axis) {
+  const glm::dvec3 f1 = glm::normalize(direction);
+  const glm::dvec3 f3 = glm::normalize(axis - f1 * glm::dot(axis, f1));
+  const glm::dvec3 f2 = glm::cross(f3, f1);
+  // Rest frame: e1 = −Y (down), e3 = +Z, e2 = e3 × e1 = +X. R maps e_k to f_k.
+  const glm::dmat3 world(f1, f2, f3), rest(glm::dvec3(0, -1, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 0, 1));
+  return world * glm::transpose(rest);
+}
+
+// One leg's UpLeg, Leg, Foot and ToeBase rotations (ZXY Euler, degrees) relative to their parents.
+double* legChannels(const glm::dmat3& hips, const glm::dvec3& hip, const LegPose& leg, double* v) {
+  const glm::dmat3 thigh = limbRotation(leg.knee - hip, leg.kneeAxis);
+  const glm::dmat3 shank = limbRotation(leg.ankle - leg.knee, leg.kneeAxis);
+  const glm::dmat3 foot(leg.footForward, leg.footUp, glm::cross(leg.footForward, leg.footUp));  // rest: identity
+  for (const glm::dmat3& local : {glm::transpose(hips) * thigh, glm::transpose(thigh) * shank, glm::transpose(shank) * foot}) {
+    const glm::dvec3 e = eulerZXY(local) * kDegrees;
+    v[0] = e.x, v[1] = e.y, v[2] = e.z;
+    v += 3;
+  }
+  return v + 3;  // the ball: rigid, all zero
+}
+
 constexpr int kRootChannels = 6;
-constexpr int kChannels = kRootChannels + 2 * 3 * (3 + 6);  // per side: 3 leg joints and 6 upper-body joints
+constexpr int kChannels = kRootChannels + 2 * 3 * (4 + 6);  // per side: 4 leg joints and 6 upper-body joints
+
+// Moves each angle onto the turn nearest the same channel's value in the previous frame, so that
+// curves in an animation editor stay continuous.
+void unwrapAgainst(double* v, const double* previous) {
+  for (int c = 0; c < kChannels; ++c)
+    if (c >= 3) v[c] += 360.0 * std::round((previous[c] - v[c]) / 360.0);
+}
 
 }  // namespace
 
@@ -130,7 +164,7 @@ BvhBody bvhBody(const BodyDimensions& body) {
   for (int s = 0; s < 2; ++s) {
     BvhSideJoints& j = s == 0 ? bvh.right : bvh.left;
     const auto leg = addParts(bvh.clip, kLeg, legRest(s == 0 ? rest.right : rest.left), s == 0 ? "Right" : "Left");
-    j.hipJoint = leg[0], j.knee = leg[1], j.ankle = leg[2], j.heel = leg[3], j.toe = leg[4];
+    j.hipJoint = leg[0], j.knee = leg[1], j.ankle = leg[2], j.heel = leg[3], j.toe = leg[4], j.tip = leg[5];
   }
   for (int s = 0; s < 2; ++s) {
     BvhSideJoints& j = s == 0 ? bvh.right : bvh.left;
@@ -142,27 +176,27 @@ BvhBody bvhBody(const BodyDimensions& body) {
   return bvh;
 }
 
-void appendBvhFrame(BvhBody& bvh, const BodyPose& pose) {
+void appendBvhFrame(BvhBody& bvh, const BodyPose& pose, const BodyDimensions& body) {
   BvhClip& clip = bvh.clip;
   if (clip.channelCount != kChannels) throw std::logic_error("appendBvhFrame: not a clip made by bvhBody");
   const std::size_t at = clip.values.size();
-  clip.values.resize(at + kChannels, 0.0);  // X and Y rotations of every joint but the root stay 0
+  clip.values.resize(at + kChannels, 0.0);  // X and Y rotations of the upper body stay 0
   double* v = clip.values.data() + at;
-  // The root: heading turns the body frame about +Y; the lean then rolls the whole body about the
-  // forward axis through the ground point below the waist, by −lean (skeleton.cpp). Rolling about
-  // the world's forward axis after the heading is rolling about the body's +X before it.
-  const glm::dmat3 rotation = rotationY(pose.heading) * rotationX(-pose.lean);
-  const glm::dvec3 waist = glm::dvec3(pose.root.x, 0.0, pose.root.z) + rotation * glm::dvec3(0.0, pose.root.y, 0.0);
-  const glm::dvec3 euler = eulerZXY(rotation) * kDegrees;
-  for (int i = 0; i < 3; ++i) {
-    v[i] = waist[i];
-    v[3 + i] = at >= static_cast<std::size_t>(kChannels) ? nearest(euler[i], v[3 + i - kChannels]) : euler[i];
-  }
-  // Every other joint, in the order bvhBody added them: its segment's angle less its parent's,
-  // about the lateral axis (Z).
+  // The root: heading turns the body frame about +Y; the lean then rolls the pelvis and all above it
+  // about the forward axis through the ground point below the waist, by −lean (skeleton.cpp).
+  // Rolling about the world's forward axis after the heading is rolling about the body's +X before it.
+  const glm::dmat3 hips = rotationY(pose.heading) * rotationX(-pose.lean);
+  const PelvisFrame pelvis = pelvisFrame(pose);
+  const glm::dvec3 euler = eulerZXY(hips) * kDegrees;
+  for (int i = 0; i < 3; ++i) v[i] = pelvis.waist[i], v[3 + i] = euler[i];
   double* channel = v + kRootChannels;
-  for (int s = 0; s < 2; ++s) channel = sideChannels(kLeg, segmentAngles(s == 0 ? pose.right : pose.left), channel);
+  for (int s = 0; s < 2; ++s) {
+    const LegPose leg = pose.legs ? (*pose.legs)[static_cast<std::size_t>(s)] : legFromAngles(s == 0 ? pose.right : pose.left, pelvis, body, s);
+    channel = legChannels(hips, hipJoint(pelvis, body, s), leg, channel);
+  }
+  // The upper halves: each segment's angle less its parent's, about the lateral axis (Z).
   for (int s = 0; s < 2; ++s) channel = sideChannels(kUpper, segmentAngles(s == 0 ? pose.right : pose.left), channel);
+  if (at >= static_cast<std::size_t>(kChannels)) unwrapAgainst(v, v - kChannels);
 }
 
 }  // namespace hashire::motion

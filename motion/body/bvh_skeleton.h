@@ -8,8 +8,9 @@
 // therefore keeps each half whole, both rooted at the waist:
 //
 //   Hips (root: the waist, 6 channels)
-//   ├─ RightUpLeg ─ RightLeg ─ RightFoot ─ End Site (heel), End Site (toe: the ball of the foot)
-//   ├─ LeftUpLeg  ─ LeftLeg  ─ LeftFoot  ─ End Site (heel), End Site (toe)
+//   ├─ RightUpLeg ─ RightLeg ─ RightFoot ─┬─ End Site (heel)
+//   │                                     └─ RightToeBase (the ball) ─ End Site (the toes' tip)
+//   ├─ LeftUpLeg  ─ LeftLeg  ─ LeftFoot  …  (as the right)
 //   ├─ RightSpine (at the waist) ─┬─ RightNeck (shoulder centre) ─ RightHead (chin level) ─ End Site (top)
 //   │                             └─ RightArm (shoulder) ─ RightForeArm ─ RightHand (wrist) ─ End Site (fingertips)
 //   └─ LeftSpine …                  (as the right)
@@ -18,8 +19,11 @@
 // coincide. The rest pose (all offsets) is markers() of the pose with every angle 0 — upright, arms
 // and legs straight down, feet flat and forward — facing +X with the right side at +Z, in metres.
 // Root channels: Xposition Yposition Zposition Zrotation Xrotation Yrotation; every other joint:
-// Zrotation Xrotation Yrotation (ZXY, the rotation R = Rz·Rx·Ry). The sagittal angles are rotations
-// about the body's lateral axis, which is each joint's local Z, so only the root uses X and Y.
+// Zrotation Xrotation Yrotation (ZXY, the rotation R = Rz·Rx·Ry). The upper body's sagittal angles
+// are rotations about the body's lateral axis, each joint's local Z, so there only Z is non-zero. The
+// legs are written from where they are in the world (inverse kinematics places them on footprints,
+// out of the sagittal plane): any rotation, the knee's hinge kept as each leg segment's local Z. The
+// ball is rigid on the foot (ToeBase's rotation is always 0), as in hashire's capsule foot.
 
 #include "motion/body/body_dimensions.h"
 #include "motion/body/skeleton.h"
@@ -29,7 +33,7 @@ namespace hashire::motion {
 
 // Where the points markers() places are in the skeleton: indices into BvhBody::clip.joints.
 struct BvhSideJoints {
-  int hipJoint = -1, knee = -1, ankle = -1, heel = -1, toe = -1;       // UpLeg, Leg, Foot, its End Sites
+  int hipJoint = -1, knee = -1, ankle = -1, heel = -1, toe = -1, tip = -1;  // UpLeg, Leg, Foot, its End Site, ToeBase, its End Site
   int spine = -1, shoulderCentre = -1, headJoint = -1, headTop = -1;  // Spine (at the waist), Neck, Head, its End Site
   int shoulder = -1, elbow = -1, wrist = -1, fingertips = -1;         // Arm, ForeArm, Hand, its End Site
 };
@@ -42,8 +46,8 @@ struct BvhBody {
 
 BvhBody bvhBody(const BodyDimensions& body);
 
-// Appends one frame of `pose` to bvh.clip. The root's Euler angles are unwrapped against the
-// previous frame, so that a turn past ±180° stays a smooth curve in an animation editor.
-void appendBvhFrame(BvhBody& bvh, const BodyPose& pose);
+// Appends one frame of `pose` to bvh.clip. Every Euler angle is unwrapped against the previous
+// frame, so that a turn past ±180° stays a smooth curve in an animation editor.
+void appendBvhFrame(BvhBody& bvh, const BodyPose& pose, const BodyDimensions& body);
 
 }  // namespace hashire::motion

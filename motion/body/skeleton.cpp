@@ -11,21 +11,20 @@ namespace {
 
 constexpr double kRadians = 3.14159265358979323846 / 180.0;
 
-struct BodyFrame {
-  glm::dvec3 forward, up{0, 1, 0}, right;
-  explicit BodyFrame(double heading)
-      : forward(std::cos(heading), 0.0, -std::sin(heading)), right(std::sin(heading), 0.0, std::cos(heading)) {}
-  // Sagittal directions (forward-positive angles, degrees).
-  glm::dvec3 fromUp(double deg) const { return forward * std::sin(deg * kRadians) + up * std::cos(deg * kRadians); }
-  glm::dvec3 fromDown(double deg) const { return forward * std::sin(deg * kRadians) - up * std::cos(deg * kRadians); }
-  glm::dvec3 fromForward(double deg) const { return forward * std::cos(deg * kRadians) + up * std::sin(deg * kRadians); }
-};
+// Rolls v about the unit axis by angle (right-handed).
+glm::dvec3 rotate(glm::dvec3 v, glm::dvec3 axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return v * c + glm::cross(axis, v) * s + axis * glm::dot(axis, v) * (1.0 - c);
+}
 
-SideMarkers side(const Angles& a, const BodyFrame& f, const BodyDimensions& b, glm::dvec3 root, double lateral) {
+double sideSign(int side) { return side == 0 ? 1.0 : -1.0; }
+
+SideMarkers upperSide(const Angles& a, const PelvisFrame& f, const BodyDimensions& b, int side) {
   SideMarkers m;
-  const glm::dvec3 out = f.right * lateral;  // towards this side
-  m.p[kWaist] = root + out * b.hipHalfWidth;
-  m.shoulderCentre = root + f.fromUp(a[kTrunk]) * b.trunk;
+  const glm::dvec3 out = f.right * sideSign(side);  // towards this side
+  m.hipJoint = hipJoint(f, b, side);
+  m.p[kWaist] = m.hipJoint;
+  m.shoulderCentre = f.waist + f.fromUp(a[kTrunk]) * b.trunk;
   m.headJoint = m.shoulderCentre + f.fromUp(a[kNeck]) * b.neck;
   const glm::dvec3 headUp = f.fromUp(a[kHead]);
   m.headTop = m.headJoint + headUp * b.head;
@@ -39,41 +38,81 @@ SideMarkers side(const Angles& a, const BodyFrame& f, const BodyDimensions& b, g
   const glm::dvec3 forearm = f.fromDown(a[kForearm]);
   m.p[kWrist] = m.p[kElbow] + forearm * b.forearm;
   m.hand = m.p[kWrist] + forearm * (0.45 * b.hand);
-  m.hipJoint = root + out * b.hipHalfWidth;
-  m.p[kKnee] = m.hipJoint + f.fromDown(a[kThigh]) * b.thigh;
-  m.ankle = m.p[kKnee] + f.fromDown(a[kShank]) * b.shank;
-  const glm::dvec3 foot = f.fromForward(a[kFoot]);
-  m.p[kToe] = m.ankle + foot * b.ankleToToe;
-  // The heel: behind the ankle along the foot and down to the sole.
-  // forward × right is down (right-handed, Y up: +X × +Z = −Y).
-  const glm::dvec3 sole = glm::normalize(glm::cross(foot, f.right));  // perpendicular to the foot, downwards when flat
-  m.p[kHeel] = m.ankle - foot * b.heelBehindAnkle + sole * (b.ankleHeight - b.footRadius);
   return m;
 }
 
-// Rolls p about the forward axis through the ground point below the root.
-glm::dvec3 roll(glm::dvec3 p, glm::dvec3 pivot, glm::dvec3 axis, double angle) {
-  const glm::dvec3 v = p - pivot;
-  const double c = std::cos(angle), s = std::sin(angle);
-  return pivot + v * c + glm::cross(axis, v) * s + axis * glm::dot(axis, v) * (1.0 - c);
-}
-
-void rollSide(SideMarkers& m, glm::dvec3 pivot, glm::dvec3 axis, double angle) {
-  for (auto& p : m.p) p = roll(p, pivot, axis, angle);
-  for (glm::dvec3* p : {&m.ankle, &m.hipJoint, &m.headTop, &m.headJoint, &m.shoulderCentre, &m.hand}) *p = roll(*p, pivot, axis, angle);
+void placeLeg(SideMarkers& m, const LegPose& leg, const BodyDimensions& b) {
+  m.leg = leg;
+  m.p[kKnee] = leg.knee;
+  m.ankle = leg.ankle;
+  const FootMarkers foot = footMarkers(leg, b);
+  m.p[kHeel] = foot.heel;
+  m.p[kToe] = foot.toe;
+  m.toeTip = foot.tip;
 }
 
 }  // namespace
 
+glm::dvec3 PelvisFrame::fromUp(double deg) const { return forward * std::sin(deg * kRadians) + up * std::cos(deg * kRadians); }
+glm::dvec3 PelvisFrame::fromDown(double deg) const { return forward * std::sin(deg * kRadians) - up * std::cos(deg * kRadians); }
+glm::dvec3 PelvisFrame::fromForward(double deg) const { return forward * std::cos(deg * kRadians) + up * std::sin(deg * kRadians); }
+
+PelvisFrame pelvisFrame(const BodyPose& pose) {
+  PelvisFrame f;
+  f.forward = {std::cos(pose.heading), 0.0, -std::sin(pose.heading)};
+  f.right = {std::sin(pose.heading), 0.0, std::cos(pose.heading)};
+  // About +forward, a positive rotation tips up towards +right (forward × up = right); a lean to the
+  // left is the negative rotation.
+  f.up = rotate(glm::dvec3(0.0, 1.0, 0.0), f.forward, -pose.lean);
+  f.right = rotate(f.right, f.forward, -pose.lean);
+  f.waist = glm::dvec3(pose.root.x, 0.0, pose.root.z) + f.up * pose.root.y;
+  return f;
+}
+
+glm::dvec3 hipJoint(const PelvisFrame& f, const BodyDimensions& b, int side) { return f.waist + f.right * (sideSign(side) * b.hipHalfWidth); }
+
+LegPose legFromAngles(const Angles& a, const PelvisFrame& f, const BodyDimensions& b, int side) {
+  LegPose leg;
+  leg.knee = hipJoint(f, b, side) + f.fromDown(a[kThigh]) * b.thigh;
+  leg.ankle = leg.knee + f.fromDown(a[kShank]) * b.shank;
+  leg.kneeAxis = f.right;
+  leg.footForward = f.fromForward(a[kFoot]);
+  leg.footUp = f.fromForward(a[kFoot] + 90.0);
+  return leg;
+}
+
+FootMarkers footMarkers(const LegPose& leg, const BodyDimensions& b) {
+  FootMarkers m;
+  m.toe = leg.ankle + leg.footForward * b.ankleToToe;
+  // The heel: behind the ankle along the foot and down towards the sole, one foot radius above it, so
+  // that the capsule's underside is the sole.
+  m.heel = leg.ankle - leg.footForward * b.heelBehindAnkle - leg.footUp * (b.ankleHeight - b.footRadius);
+  m.tip = m.toe + leg.footForward * b.footRadius;
+  return m;
+}
+
+double flatFootDeg(const BodyDimensions& b) {
+  return -std::atan2(b.ankleHeight - b.footRadius, b.ankleToToe + b.heelBehindAnkle) / kRadians;
+}
+
+LegPose flatFootOnGround(glm::dvec3 ground, glm::dvec3 forward, const BodyDimensions& b) {
+  const double flat = flatFootDeg(b) * kRadians;
+  LegPose leg;
+  const glm::dvec3 up(0.0, 1.0, 0.0);
+  leg.footForward = forward * std::cos(flat) + up * std::sin(flat);
+  leg.footUp = -forward * std::sin(flat) + up * std::cos(flat);
+  leg.kneeAxis = glm::cross(forward, up);
+  // The toe marker one foot radius above the ground.
+  leg.ankle = glm::dvec3(ground.x, b.footRadius - b.ankleToToe * std::sin(flat), ground.z);
+  return leg;
+}
+
 BodyMarkers markers(const BodyPose& pose, const BodyDimensions& body) {
-  const BodyFrame f(pose.heading);
-  BodyMarkers m{side(pose.right, f, body, pose.root, +1.0), side(pose.left, f, body, pose.root, -1.0)};
-  if (pose.lean != 0.0) {
-    // About +forward, a positive rotation tips up towards +right (forward × up = right); a lean to
-    // the left is the negative rotation.
-    const glm::dvec3 pivot(pose.root.x, 0.0, pose.root.z);
-    rollSide(m.right, pivot, f.forward, -pose.lean);
-    rollSide(m.left, pivot, f.forward, -pose.lean);
+  const PelvisFrame f = pelvisFrame(pose);
+  BodyMarkers m{upperSide(pose.right, f, body, 0), upperSide(pose.left, f, body, 1)};
+  for (int s = 0; s < 2; ++s) {
+    const Angles& a = s == 0 ? pose.right : pose.left;
+    placeLeg(s == 0 ? m.right : m.left, pose.legs ? (*pose.legs)[static_cast<std::size_t>(s)] : legFromAngles(a, f, body, s), body);
   }
   return m;
 }

@@ -50,14 +50,39 @@ ClipManifest loadManifest(const std::string& folder) {
     const auto& c = j["clips"][i];
     const std::string at = fmt::format("clips[{}]", i);
     if (!c.is_object() || !c.contains("file") || !c["file"].is_string()) fail(at + ".file", "expected a file name");
-    if (!c.contains("kind") || !c["kind"].is_string()) fail(at + ".kind", "expected \"run\" or \"jump\"");
+    static constexpr const char* kKinds = "\"run\", \"jump\", \"start\" or \"running_jump\"";
+    if (!c.contains("kind") || !c["kind"].is_string()) fail(at + ".kind", fmt::format("expected {}", kKinds));
     for (const auto& [key, value] : c.items())
-      if (key != "file" && key != "kind") fail(at + "." + key, "unknown field (expected one of: file, kind)");
+      if (key != "file" && key != "kind" && key != "subject" && key != "frame_time")
+        fail(at + "." + key, "unknown field (expected one of: file, kind, subject, frame_time)");
     const std::string kind = c["kind"].get<std::string>();
-    if (kind != "run" && kind != "jump") fail(at + ".kind", fmt::format("expected \"run\" or \"jump\", found \"{}\"", kind));
-    m.clips.push_back({c["file"].get<std::string>(), kind == "run" ? ClipKind::kRun : ClipKind::kJump});
+    ClipEntry entry;
+    entry.file = c["file"].get<std::string>();
+    if (kind == "run") entry.kind = ClipKind::kRun;
+    else if (kind == "jump") entry.kind = ClipKind::kJump;
+    else if (kind == "start") entry.kind = ClipKind::kStart;
+    else if (kind == "running_jump") entry.kind = ClipKind::kRunningJump;
+    else fail(at + ".kind", fmt::format("expected {}, found \"{}\"", kKinds, kind));
+    if (c.contains("subject")) {
+      if (!c["subject"].is_string() || c["subject"].get<std::string>().empty()) fail(at + ".subject", "expected a non-empty string");
+      entry.subject = c["subject"].get<std::string>();
+    } else {
+      entry.subject = entry.file.substr(0, entry.file.find('_'));
+    }
+    if (c.contains("frame_time")) {
+      if (!c["frame_time"].is_number() || !(c["frame_time"].get<double>() > 0.0) || !std::isfinite(c["frame_time"].get<double>()))
+        fail(at + ".frame_time", "expected a number of seconds > 0");
+      entry.frameTime = c["frame_time"].get<double>();
+    }
+    m.clips.push_back(entry);
   }
   return m;
+}
+
+const ClipEntry* findClip(const ClipManifest& manifest, const std::string& file) {
+  for (const ClipEntry& c : manifest.clips)
+    if (c.file == file) return &c;
+  return nullptr;
 }
 
 }  // namespace hashire::motion

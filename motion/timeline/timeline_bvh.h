@@ -12,6 +12,7 @@ namespace hashire::motion {
 // them (the epsilon keeps a duration that is a whole number of frames from losing its last one).
 int frameCount(double durationSeconds, double fps);
 
-BvhClip timelineToBvh(const Timeline& timeline);
+// One frame per rendered frame at the script's fps, or at `fps` when it is > 0 (for analysis).
+BvhClip timelineToBvh(const Timeline& timeline, double fps = 0.0);
 
 }  // namespace hashire::motion

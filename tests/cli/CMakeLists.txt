@@ -296,7 +296,7 @@ manifest_error(manifest_unknown_field "fps: unknown field (expected one of: metr
 manifest_error(manifest_no_scale "metres_per_unit: expected a number > 0")
 manifest_error(manifest_empty_clips "clips: expected a non-empty array")
 manifest_error(manifest_file_number "clips[0].file: expected a file name")
-manifest_error(bad_kind "clips[0].kind: expected \"run\" or \"jump\", found \"sprint\"")
+manifest_error(bad_kind "clips[0].kind: expected \"run\", \"jump\", \"start\" or \"running_jump\", found \"sprint\"")
 # Errors in a clip: the model files must not be written to OUT (the report goes to scratch).
 function(bvh_error name expect)
   cli_error(fit.${name} "hashire: error: bad/mocap_${name}/${expect}" fit bad/mocap_${name} -o @DIR@ --report ${scratch}/fit-report)

@@ -77,6 +77,7 @@ Comparison compare(const Export& e) {
       check("ankle", at(j.ankle), x.ankle);
       check("heel", at(j.heel), x.p[kHeel]);
       check("toe", at(j.toe), x.p[kToe]);
+      check("toe tip", at(j.tip), x.toeTip);
       check("shoulder centre", at(j.shoulderCentre), x.shoulderCentre);
       check("head joint", at(j.headJoint), x.headJoint);
       check("head top", at(j.headTop), x.headTop);
@@ -175,7 +176,8 @@ TEST(BvhExport, HierarchyChannelsAndFrames) {
     EXPECT_EQ(joint.channels, (std::vector<C>{C::Zrotation, C::Xrotation, C::Yrotation})) << joint.name;
   }
   EXPECT_EQ(names,
-            "RightUpLeg RightLeg RightFoot RightFoot_End RightFoot_End LeftUpLeg LeftLeg LeftFoot LeftFoot_End LeftFoot_End "
+            "RightUpLeg RightLeg RightFoot RightFoot_End RightToeBase RightToeBase_End "
+            "LeftUpLeg LeftLeg LeftFoot LeftFoot_End LeftToeBase LeftToeBase_End "
             "RightSpine RightNeck RightHead RightHead_End RightArm RightForeArm RightHand RightHand_End "
             "LeftSpine LeftNeck LeftHead LeftHead_End LeftArm LeftForeArm LeftHand LeftHand_End");
   EXPECT_EQ(clip.frameTime, 1.0 / 30.0);
