@@ -10,6 +10,8 @@ add_library(hashire_motion
   analysis/motion_analysis.cpp
   analysis/motion_frames.cpp
   body/body_dimensions.cpp
+  body/leg_ik.cpp
+  body/running_bounce.cpp
   body/bvh_skeleton.cpp
   body/model_poses.cpp
   body/skeleton.cpp
@@ -22,6 +24,7 @@ add_library(hashire_motion
   commands/text_input.cpp
   script/script.cpp
   timeline/timeline.cpp
+  timeline/timeline_pose.cpp
   timeline/timeline_bvh.cpp
   timeline/timeline_frames.cpp
   models/jumping_model.cpp

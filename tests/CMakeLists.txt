@@ -59,6 +59,7 @@ add_executable(motion_tests
   motion/capture_test.cpp
   motion/fit_round_trip_test.cpp
   motion/gait_metrics_test.cpp
+  motion/leg_ik_test.cpp
   motion/model_files_test.cpp
   motion/natural_language_test.cpp
   motion/paper_commands_test.cpp

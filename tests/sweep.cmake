@@ -10,7 +10,7 @@ execute_process(COMMAND ${HASHIRE} sweep ${SCRIPT} --speeds 6,12,16 -o ${WORK}/s
 if(NOT code EQUAL 3)
   message(FATAL_ERROR "expected exit code 3 (a variant failed), got ${code}: ${err}")
 endif()
-if(NOT err MATCHES "^hashire: error: 6.0 km/h: 6 km/h is outside the sine running model's valid range [0-9.]+-[0-9.]+ km/h\n$")
+if(NOT err MATCHES "^hashire: error: 6.0 km/h: 6 km/h is outside the (sine|fourier) running model's valid range [0-9.]+-[0-9.]+ km/h\n$")
   message(FATAL_ERROR "unexpected stderr: '${err}'")
 endif()
 foreach(f contact_sheet.png plot.png metrics.csv metrics.json speed_12.00kmh/run.0011.png speed_16.00kmh/run.0000.png)

@@ -104,8 +104,8 @@ std::string rmseTable(const char* title, const char* measureName, const ModelPro
     s += fmt::format(" {:.1f} |\n", mean);
   };
   for (const auto& c : prov.clips) row(c.file, c.measure, c.rmseDeg);
-  for (const auto& c : prov.clips) row(c.file + " (leave-one-out)", c.measure, c.leaveOneOutRmseDeg);
-  return s + "\n";
+  for (const auto& c : prov.clips) row(c.file + " (subject " + c.subject + " held out)", c.measure, c.heldOutRmseDeg);
+  return s + fmt::format("\nMean over subjects of the held-out RMSE: {:.2f}°\n\n", prov.heldOutMeanRmseDeg);
 }
 
 int run(const Args& args) {
@@ -137,17 +137,37 @@ int run(const Args& args) {
   plotJumping(rep("jumping.png"), JumpingModel(r.jumping), r.jumps, r.jumpingProvenance);
 
   std::string table = "# Fit report\n\nRMSE in degrees of each model against each clip (in sample), and of the model fitted "
-                      "without that clip (leave-one-out). Written by `hashire fit`.\n\n";
+                      "without any clip of that clip's subject (held out). Written by `hashire fit`.\n\n";
   table += rmseTable("Running, sine (the paper's model)", "km/h", r.sineProvenance);
   table += rmseTable(fmt::format("Running, Fourier, K = {}", r.fourier.harmonics).c_str(), "km/h", r.fourierProvenance);
-  table += "Mean leave-one-out RMSE by harmonics: " + fmt::format("K = 1 (sine): {:.2f}°", r.sineLeaveOneOut);
-  for (const auto& [k, loo] : r.fourierLeaveOneOut) table += fmt::format("; K = {}: {:.2f}°", k, loo);
-  table += "\n\n" + rmseTable("Jumping", "m", r.jumpingProvenance);
+  table += fmt::format("Mean held-out RMSE: sine {:.2f}°; Fourier by harmonics K and speed-slope shrinkage s:\n\n| K | s | held-out RMSE ° |\n|---:|---:|---:|\n",
+                       r.sineProvenance.heldOutMeanRmseDeg);
+  for (const auto& c : r.fourierHeldOut) table += fmt::format("| {} | {:.2f} | {:.2f} |\n", c.harmonics, c.slopeShrink, c.heldOutRmseDeg);
+  table += fmt::format("\nKept: K = {}, s = {:.2f}. The default running model is the {} form.\n\n", r.fourier.harmonics, r.fourierSlopeShrink,
+                       r.defaultForm);
+  table += fmt::format("## Real runners as models of each other\n\nOne clip made periodic (its own {} harmonics) against another within "
+                       "{:.1f} km/h, mean RMSE over the eight angles:\n\n| model clip | other clip | same subject | RMSE ° |\n|---|---|---|---:|\n",
+                       r.fourier.harmonics, kRealVsRealMaxSpeedGapKmh);
+  for (const auto& x : r.realVsReal) table += fmt::format("| {} | {} | {} | {:.1f} |\n", x.model, x.other, x.sameSubject ? "yes" : "no", x.meanRmseDeg);
+  if (!r.starts.empty()) {
+    table += "\n## Starts from standing\n\n| clip | sets off s | steady from s | steady km/h | mean acceleration m/s² | trunk lean up to ° |\n"
+             "|---|---:|---:|---:|---:|---:|\n";
+    for (const auto& st : r.starts)
+      table += fmt::format("| {} | {:.2f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} |\n", st.file, st.setOff, st.steadyFrom, st.steadySpeedKmh,
+                           st.accelerationMs2, st.maxTrunkLeanDeg);
+  }
+  table += "\n" + rmseTable(fmt::format("Jumping (angle slopes in d shrunk by s = {:.2f})", r.jumpingSlopeShrink).c_str(), "m", r.jumpingProvenance);
+  table += "Jumping held-out RMSE by shrinkage:";
+  for (const auto& c : r.jumpingHeldOut) table += fmt::format(" s = {:.2f}: {:.2f}°;", c.slopeShrink, c.heldOutRmseDeg);
+  table += "\n";
   writeTextAtomically(rep("rmse.md"), table);
 
   if (!args.quiet) {
-    fmt::print("running (sine): valid {:.1f}–{:.1f} km/h, mean LOO RMSE {:.2f}°\n", r.sine.minSpeedKmh, r.sine.maxSpeedKmh, r.sineLeaveOneOut);
-    fmt::print("running (Fourier, K = {}): valid {:.1f}–{:.1f} km/h\n", r.fourier.harmonics, r.fourier.minSpeedKmh, r.fourier.maxSpeedKmh);
+    fmt::print("running (sine): valid {:.1f}–{:.1f} km/h, held-out RMSE {:.2f}°\n", r.sine.minSpeedKmh, r.sine.maxSpeedKmh,
+               r.sineProvenance.heldOutMeanRmseDeg);
+    fmt::print("running (Fourier, K = {}): valid {:.1f}–{:.1f} km/h, held-out RMSE {:.2f}°\n", r.fourier.harmonics, r.fourier.minSpeedKmh,
+               r.fourier.maxSpeedKmh, r.fourierProvenance.heldOutMeanRmseDeg);
+    fmt::print("default running model: {}\n", r.defaultForm);
     fmt::print("jumping: valid {:.2f}–{:.2f} m\n", r.jumping.minDistance, r.jumping.maxDistance);
     fmt::print("wrote {}/running_sine.json, running_fourier.json, jumping.json; report in {}\n", args.out, reportDir);
   }

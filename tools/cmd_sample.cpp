@@ -24,7 +24,7 @@ struct Args {
   double fps = 24.0;
   bool csv = false;
   std::string models = kDefaultModelDir;
-  std::string form = "sine";
+  std::string form = "default";
   double bodyHeight = 1.70;
 };
 
@@ -55,11 +55,13 @@ int run(const Args& a) {
     const RunningModel model = loadRunningModel(a.models, a.form);
     const double v = clampWithWarning(a.run, model.minSpeed(), model.maxSpeed(), "speed", "km/h");
     const double seconds = !a.secondsGiven ? 2.0 * model.strideSeconds(v) : a.seconds;
-    const RunningStride stride(model, body, v);
     for (int f = 0; f <= static_cast<int>(std::floor(seconds * a.fps + 1e-9)); ++f) {
       const double t = f / a.fps;
-      BodyPose pose = stride.pose(model.omega(v) * t);
-      pose.root.x += v / 3.6 * t;
+      const double phase = model.omega(v) * t;
+      BodyPose pose = runningPose(model, body, v, phase);
+      // Steady travel with the captured surge; the waist's spring–mass height (model_poses.h).
+      pose.root.x = v / 3.6 * t + model.rootSurge(v, phase) * body.legLength();
+      pose.root.y = runningWaistHeight(model, body, v, model.stanceFraction(v), phase);
       rows.push_back({t, pose});
     }
   } else {
@@ -107,7 +109,7 @@ Runner addSample(CLI::App& app) {
   cmd->add_option("--fps", args->fps, "samples per second")->capture_default_str();
   cmd->add_flag("--csv", args->csv, "comma-separated with a header line");
   cmd->add_option("--models", args->models, "folder of fitted model files")->capture_default_str();
-  cmd->add_option("--form", args->form, "running model: sine (the paper's) or fourier")->capture_default_str();
+  cmd->add_option("--form", args->form, "running model: default (the lower held-out error), sine (the paper's) or fourier")->capture_default_str();
   cmd->add_option("--body-height", args->bodyHeight, "body height in metres")->capture_default_str();
   return [cmd, args] {
     if (!cmd->parsed()) return -1;

@@ -112,7 +112,7 @@ int run(const Args& a) {
     v.pattern = (fs::path(v.folder) / (stem + ".####" + ext)).string();
     SheetTile tile{v.label, std::nullopt, ""};
     try {
-      if (const std::string why = outOfRange(kind, value, running, jumping, base.settings.model); !why.empty()) throw UserError(why);
+      if (const std::string why = outOfRange(kind, value, running, jumping, resolveRunningForm(a.models, base.settings.model)); !why.empty()) throw UserError(why);
       Script script = base;
       (kind == SweepKind::kSpeed ? script.settings.speedKmh : script.settings.jumpDistance) = value;
       const Timeline timeline(script, running, jumping);
@@ -148,8 +148,8 @@ int run(const Args& a) {
       }
       v.ok = true;
       v.framesRendered = report.rendered, v.framesSkipped = report.skipped, v.renderSeconds = report.seconds;
-      if (kind == SweepKind::kSpeed) v.running = runningMetrics(running, body, value);
-      else v.jump = jumpMetrics(jumping, body, value);
+      if (kind == SweepKind::kSpeed) v.running = runningMetrics(running, jumping, body.height, value);
+      else v.jump = jumpMetrics(running, jumping, body.height, value);
       const int frame = a.sheetFrame >= 0 ? std::clamp(a.sheetFrame, job.frames.first, job.frames.last) : (job.frames.first + job.frames.last) / 2;
       tile.image = expandFramePattern(job.patterns.back(), frame);
     } catch (const UserError& e) {

@@ -19,10 +19,19 @@ Model build(const std::string& path, Read read) {
 }
 }  // namespace
 
+std::string resolveRunningForm(const std::string& dir, const std::string& form) {
+  if (form != "sine" && form != "fourier" && form != "default")
+    throw UserError(SourceLocation{{}, 0, 0, "--form"}, "expected default, sine (the paper's model) or fourier, got '" + form + "'");
+  if (form != "default") return form;
+  auto heldOut = [&](const char* name) {
+    const std::string path = (std::filesystem::path(dir) / name).string();
+    return motion::heldOutMeanRmse(readTextFile(path), path);
+  };
+  return heldOut("running_fourier.json") < heldOut("running_sine.json") ? "fourier" : "sine";
+}
+
 motion::RunningModel loadRunningModel(const std::string& dir, const std::string& form) {
-  if (form != "sine" && form != "fourier")
-    throw UserError(SourceLocation{{}, 0, 0, "--form"}, "expected sine (the paper's model) or fourier, got '" + form + "'");
-  return build<motion::RunningModel>((std::filesystem::path(dir) / ("running_" + form + ".json")).string(),
+  return build<motion::RunningModel>((std::filesystem::path(dir) / ("running_" + resolveRunningForm(dir, form) + ".json")).string(),
                                      motion::runningModelFromJson);
 }
 

@@ -44,7 +44,7 @@ render::ImageMetadata frameMetadata(const SequenceJob& job, const render::Render
   meta.ints.push_back({"hashire:frame_number", f});
   meta.floats.push_back({"hashire:shutter_deg", static_cast<float>(job.shutterDeg)});
   meta.floats.push_back({"hashire:time_s", static_cast<float>(t)});
-  meta.floats.push_back({"hashire:speed_kmh", static_cast<float>(s.speedKmh * s.runWeight)});
+  meta.floats.push_back({"hashire:speed_kmh", static_cast<float>(s.speedKmh)});
   meta.floats.push_back({"hashire:heading_deg", static_cast<float>(s.heading * 180.0 / M_PI)});
   return meta;
 }
@@ -81,7 +81,7 @@ std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t)
   double heading = std::fmod(s.heading * 180.0 / M_PI, 360.0);
   if (heading < 0) heading += 360.0;
   return {fmt::format("コマンド: {}", command),
-          fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", state != kStates.end() ? state->second : s.state, s.speedKmh * s.runWeight,
+          fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", state != kStates.end() ? state->second : s.state, s.speedKmh,
                       heading)};
 }
 

@@ -1,24 +1,18 @@
 #pragma once
 // What a biomechanics teacher reads off a gait: cadence, stride and step length, flight and contact
 // times, and the range of every segment angle, for steady running at one speed and for one jump. The
-// figures come from the same poses the renderer draws (RunningStride with its planted feet, the
-// jumping model), so a sweep's table describes the film it sits beside.
-// Definitions: a stride is one full gait cycle (two steps, right strike to right strike); a foot is
-// on the ground while the lowest point of its capsule (heel or ball) is within 1 cm of it; flight is
-// when neither foot is.
+// figures are `hashire analyze`'s (motion_analysis.h) on the motion the renderer draws: a script
+// that runs at the speed (its start left out) or jumps the distance, so that a sweep's table
+// describes the film it sits beside.
 
 #include <array>
 
 #include "motion/angles.h"
-#include "motion/body/body_dimensions.h"
+#include "motion/body/skeleton.h"
 #include "motion/models/jumping_model.h"
 #include "motion/models/running_model.h"
 
 namespace hashire::motion {
-
-struct AngleRange {
-  double min = 0.0, max = 0.0;  // degrees, over the cycle or the jump (right side)
-};
 
 struct RunningMetrics {
   double speedKmh = 0.0;
@@ -27,7 +21,7 @@ struct RunningMetrics {
   double strideSeconds = 0.0;
   double flightSecondsPerStride = 0.0;  // both flights of the cycle together
   double contactSecondsPerStep = 0.0;   // one foot's stance
-  std::array<AngleRange, kAngleCount> ranges{};
+  std::array<AngleRange, kAngleCount> ranges{};  // right side, as drawn (legs on their footprints)
 };
 
 struct JumpMetrics {
@@ -38,7 +32,13 @@ struct JumpMetrics {
   std::array<AngleRange, kAngleCount> ranges{};
 };
 
-RunningMetrics runningMetrics(const RunningModel& model, const BodyDimensions& body, double speedKmh);
-JumpMetrics jumpMetrics(const JumpingModel& model, const BodyDimensions& body, double distance);
+// Steady running: the script `speed = v, 0 走れ`, measured from kSteadyAfterSeconds.
+constexpr double kSteadyAfterSeconds = 2.5;
+RunningMetrics runningMetrics(const RunningModel& running, const JumpingModel& jumping, double bodyHeight, double speedKmh);
+JumpMetrics jumpMetrics(const RunningModel& running, const JumpingModel& jumping, double bodyHeight, double distance);
+
+// The eight sagittal angles of one side of a drawn body, measured as for a capture: each segment
+// against the vertical (or the foot's sole against the horizontal) in the plane of `forward`.
+Angles drawnAngles(const SideMarkers& side, const LegPose& leg, const BodyDimensions& body, const PelvisFrame& pelvis);
 
 }  // namespace hashire::motion

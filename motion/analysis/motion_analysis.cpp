@@ -123,9 +123,19 @@ MotionReport analyseMotion(const MotionFrames& m) {
   // Contacts and stances.
   std::array<std::vector<Clearance>, 2> clearance;
   std::array<std::vector<bool>, 2> contact;
+  const int bridge = static_cast<int>(std::lround(kMinLiftSeconds / dt));
   for (int s = 0; s < 2; ++s) {
     clearance[s] = clearances(m, s);
     for (const Clearance& c : clearance[s]) contact[s].push_back(c.lowest() < kTouchMetres);
+    // A lift shorter than kMinLiftSeconds between two touches is noise on a planted foot.
+    for (int i = 1; i < n; ++i) {
+      if (contact[s][i] || !contact[s][i - 1]) continue;
+      int j = i;
+      while (j < n && !contact[s][j]) ++j;
+      if (j < n && j - i < bridge)
+        for (int k = i; k < j; ++k) contact[s][k] = true;
+      i = j;
+    }
   }
   std::vector<std::pair<int, int>> stanceFrames;  // first and last frame of each stance, as r.stances
   for (int s = 0; s < 2; ++s)
@@ -177,7 +187,9 @@ MotionReport analyseMotion(const MotionFrames& m) {
     double deepest = 0.0;
     for (const AnalysisFrame& a : f)
       for (const FootPoints& foot : a.feet) {
-        double low = std::min({foot.ankle.y - m.floor.ankleHeight, foot.ball.y - m.floor.soleRadius, foot.tip.y - m.floor.tipHeight});
+        // hashire's foot is a capsule from the heel to the ball: its lowest point is one radius below
+        // the lower end.
+        double low = foot.ball.y - m.floor.soleRadius;
         if (foot.hasHeel) low = std::min(low, foot.heel.y - m.floor.soleRadius);
         deepest = std::max(deepest, -low);
       }

@@ -24,6 +24,9 @@ constexpr double kContactMetres = 0.01;
 // Captured joints are not rigid on the floor: the ball of a running foot is 2–4 cm up while the toes
 // still push (09_01), so a 1 cm rule would halve the contact time.
 constexpr double kTouchMetres = 0.03;
+// A capture's planted foot can rise past kTouchMetres for a frame or two (09_01): a lift shorter than
+// this between two touches is bridged.
+constexpr double kMinLiftSeconds = 0.025;
 // Velocities and accelerations are central differences over this span (at least one frame each
 // side): 120 Hz capture noise would swamp a one-frame second difference.
 constexpr double kDifferenceSeconds = 0.025;

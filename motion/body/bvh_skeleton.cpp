@@ -126,10 +126,13 @@ glm::dmat3 limbRotation(glm::dvec3 direction, glm::dvec3 axis) {
 }
 
 // One leg's UpLeg, Leg, Foot and ToeBase rotations (ZXY Euler, degrees) relative to their parents.
-double* legChannels(const glm::dmat3& hips, const glm::dvec3& hip, const LegPose& leg, double* v) {
+// The rest pose's foot is flat, its ankle → toe line `flatDeg` from the horizontal.
+double* legChannels(const glm::dmat3& hips, const glm::dvec3& hip, const LegPose& leg, double flatDeg, double* v) {
   const glm::dmat3 thigh = limbRotation(leg.knee - hip, leg.kneeAxis);
   const glm::dmat3 shank = limbRotation(leg.ankle - leg.knee, leg.kneeAxis);
-  const glm::dmat3 foot(leg.footForward, leg.footUp, glm::cross(leg.footForward, leg.footUp));  // rest: identity
+  const double f = flatDeg / kDegrees;
+  const glm::dmat3 rest(glm::dvec3(std::cos(f), std::sin(f), 0.0), glm::dvec3(-std::sin(f), std::cos(f), 0.0), glm::dvec3(0.0, 0.0, 1.0));
+  const glm::dmat3 foot = glm::dmat3(leg.footForward, leg.footUp, glm::cross(leg.footForward, leg.footUp)) * glm::transpose(rest);
   for (const glm::dmat3& local : {glm::transpose(hips) * thigh, glm::transpose(thigh) * shank, glm::transpose(shank) * foot}) {
     const glm::dvec3 e = eulerZXY(local) * kDegrees;
     v[0] = e.x, v[1] = e.y, v[2] = e.z;
@@ -192,7 +195,7 @@ void appendBvhFrame(BvhBody& bvh, const BodyPose& pose, const BodyDimensions& bo
   double* channel = v + kRootChannels;
   for (int s = 0; s < 2; ++s) {
     const LegPose leg = pose.legs ? (*pose.legs)[static_cast<std::size_t>(s)] : legFromAngles(s == 0 ? pose.right : pose.left, pelvis, body, s);
-    channel = legChannels(hips, hipJoint(pelvis, body, s), leg, channel);
+    channel = legChannels(hips, hipJoint(pelvis, body, s), leg, flatFootDeg(body), channel);
   }
   // The upper halves: each segment's angle less its parent's, about the lateral axis (Z).
   for (int s = 0; s < 2; ++s) channel = sideChannels(kUpper, segmentAngles(s == 0 ? pose.right : pose.left), channel);

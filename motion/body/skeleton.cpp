@@ -76,8 +76,9 @@ LegPose legFromAngles(const Angles& a, const PelvisFrame& f, const BodyDimension
   leg.knee = hipJoint(f, b, side) + f.fromDown(a[kThigh]) * b.thigh;
   leg.ankle = leg.knee + f.fromDown(a[kShank]) * b.shank;
   leg.kneeAxis = f.right;
-  leg.footForward = f.fromForward(a[kFoot]);
-  leg.footUp = f.fromForward(a[kFoot] + 90.0);
+  // The model's foot angle is the sole's pitch from flat; this body's flat foot is flatFootDeg.
+  leg.footForward = f.fromForward(a[kFoot] + flatFootDeg(b));
+  leg.footUp = f.fromForward(a[kFoot] + flatFootDeg(b) + 90.0);
   return leg;
 }
 

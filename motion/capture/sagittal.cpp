@@ -24,6 +24,16 @@ double sagittalFraction(glm::dvec3 s, glm::dvec3 f) {
   return len > 0.0 ? std::hypot(glm::dot(s, f), s.y) / len : 0.0;
 }
 
+// The foot's angle from the shank's direction (knee to ankle), forward-positive: 90° at a neutral
+// ankle, less when dorsiflexed, more when the toes point (180° along the shank). Real ankles stay
+// within about [70°, 150°]; the limits leave a wide margin for marker error.
+constexpr double kAnkleMinDeg = 40.0, kAnkleMaxDeg = 200.0;
+bool plausibleAnkle(double shankFromDownDeg, double footFromForwardDeg) {
+  double r = footFromForwardDeg - (shankFromDownDeg - 90.0);
+  r -= 360.0 * std::floor((r + 90.0) / 360.0);  // into [−90, 270)
+  return r >= kAnkleMinDeg && r <= kAnkleMaxDeg;
+}
+
 // Makes one angle's series continuous: unwraps atan2's ±180° jumps between reliable frames and
 // interpolates linearly across unreliable ones (holding the nearest reliable value at the ends).
 void repairSeries(std::vector<double>& angle, const std::vector<bool>& reliable) {
@@ -48,6 +58,24 @@ void repairSeries(std::vector<double>& angle, const std::vector<bool>& reliable)
 double fromUp(glm::dvec3 s, glm::dvec3 f) { return std::atan2(glm::dot(s, f), s.y) * kDegrees; }
 double fromDown(glm::dvec3 s, glm::dvec3 f) { return std::atan2(glm::dot(s, f), -s.y) * kDegrees; }
 double fromForward(glm::dvec3 s, glm::dvec3 f) { return std::atan2(s.y, glm::dot(s, f)) * kDegrees; }
+
+// The foot angle while the right foot is flat: the median over the frames in which its ankle and toe
+// are both within kFlatFootMetres of their lowest, or, if no frame has both, at the frame closest to it.
+double flatFootAngle(const std::vector<SagittalFrame>& frames) {
+  double ankleLow = 1e30, toeLow = 1e30;
+  for (const auto& f : frames) ankleLow = std::min(ankleLow, f.rightAnkleHeight), toeLow = std::min(toeLow, f.rightToeHeight);
+  std::vector<double> flat;
+  std::size_t closest = 0;
+  double best = 1e30;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const double a = frames[i].rightAnkleHeight - ankleLow, t = frames[i].rightToeHeight - toeLow;
+    if (a < kFlatFootMetres && t < kFlatFootMetres) flat.push_back(frames[i].angles[kFoot]);
+    if (a + t < best) best = a + t, closest = i;
+  }
+  if (flat.empty()) return frames[closest].angles[kFoot];
+  std::nth_element(flat.begin(), flat.begin() + static_cast<std::ptrdiff_t>(flat.size() / 2), flat.end());
+  return flat[flat.size() / 2];
+}
 
 }  // namespace
 
@@ -111,6 +139,9 @@ SagittalClip analyseClip(const BvhClip& clip, const CaptureSettings& settings) {
       s.angles[a] = a <= kTrunk ? fromUp(seg, f) : a == kFoot ? fromForward(seg, f) : fromDown(seg, f);
       reliable[a].push_back(sagittalFraction(seg, f) >= kMinSagittalFraction);
     }
+    // A foot folded back against its shank is a reconstruction artefact, not an ankle (104_06's swing
+    // shows it for four frames): such frames are bridged like an arm raised sideways.
+    if (!plausibleAnkle(s.angles[kShank], s.angles[kFoot])) reliable[kFoot].back() = false;
     s.rootForward = glm::dot(p[root] - positions.front()[root], f);
     s.rootHeight = p[root].y - out.groundHeight;
     s.rightAnkleHeight = p[rAnkle].y - out.groundHeight;
@@ -127,6 +158,8 @@ SagittalClip analyseClip(const BvhClip& clip, const CaptureSettings& settings) {
     repairSeries(series, reliable[a]);
     for (std::size_t i = 0; i < series.size(); ++i) out.frames[i].angles[a] = series[i];
   }
+  out.footFlatDeg = flatFootAngle(out.frames);
+  for (auto& fr : out.frames) fr.angles[kFoot] -= out.footFlatDeg;
   return out;
 }
 

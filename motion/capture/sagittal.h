@@ -34,7 +34,7 @@ struct CaptureSettings {
 
 struct SagittalFrame {
   double time = 0.0;  // seconds from the first analysed frame
-  Angles angles{};    // degrees, right side
+  Angles angles{};    // degrees, right side; the foot's pitch from flat (see SagittalClip::footFlatDeg)
   double rootForward = 0.0;  // waist (hip-joint midpoint), metres along travel from its first position
   double rootHeight = 0.0;   // waist, metres above the ground
   double rightAnkleHeight = 0.0, rightToeHeight = 0.0, leftAnkleHeight = 0.0, leftToeHeight = 0.0;
@@ -48,8 +48,15 @@ struct SagittalClip {
   double speedKmh = 0.0;              // mean horizontal root speed along `forward`
   double groundHeight = 0.0;          // capture height (metres) taken as the ground: the lowest foot joint
   double legLength = 0.0;             // right hip to knee to ankle (metres), to scale heights between bodies
+  // The ankle → toe-base angle while the right foot stands flat (both joints within kFlatFootMetres
+  // of their lowest): −17° to −25° in CMU's skeletons, whose ankle joint sits far above the toe base.
+  // Frames store the foot angle less this, the sole's pitch from flat, so that any body's foot can
+  // take it (docs/motion.md, "The eight angles").
+  double footFlatDeg = 0.0;
   std::vector<SagittalFrame> frames;
 };
+
+constexpr double kFlatFootMetres = 0.015;
 
 // Throws UserError naming the file for a missing joint, too few frames or a clip that does not move
 // horizontally (no direction of travel).

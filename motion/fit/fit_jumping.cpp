@@ -102,7 +102,7 @@ JumpClipFit analyseJump(const SagittalClip& clip) {
   return fit;
 }
 
-JumpingModelParameters fitJumping(std::vector<JumpClipFit>& clips, const std::vector<SagittalClip>& sources) {
+JumpingModelParameters fitJumping(std::vector<JumpClipFit>& clips, const std::vector<SagittalClip>& sources, double slopeShrink) {
   if (clips.size() < 2) throw UserError("the jumping model needs at least two jumping clips");
   JumpingModelParameters p;
   double pre = kMaxCountermovementSeconds, post = kMaxRecoverySeconds;
@@ -140,7 +140,10 @@ JumpingModelParameters fitJumping(std::vector<JumpClipFit>& clips, const std::ve
     std::vector<double> y(clips.size());
     for (int i = 0; i < kAngleCount; ++i) {
       for (std::size_t c = 0; c < clips.size(); ++c) y[c] = clips[c].angles[i][k];
-      p.angles[i].push_back(fitLine(d, y));
+      const Linear full = fitLine(d, y);
+      double dm = 0.0;
+      for (double x : d) dm += x / static_cast<double>(d.size());
+      p.angles[i].push_back({full.slope * slopeShrink, full(dm) - full.slope * slopeShrink * dm});
     }
     for (std::size_t c = 0; c < clips.size(); ++c) y[c] = clips[c].rootForward[k];
     p.rootForward.push_back(fitLine(d, y));

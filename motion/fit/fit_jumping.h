@@ -41,7 +41,9 @@ JumpClipFit analyseJump(const SagittalClip& clip);
 
 // Resamples every clip on a common grid (durations: the shortest capture before take-off and after
 // landing, capped), then fits the laws. Needs at least two clips of different distances.
-JumpingModelParameters fitJumping(std::vector<JumpClipFit>& clips, const std::vector<SagittalClip>& sources);
+// `slopeShrink` scales the angles' slopes in d about the clips' mean distance (1: eq. 4–5 as the
+// paper has them); the phase durations and the root keep theirs, which physics sets.
+JumpingModelParameters fitJumping(std::vector<JumpClipFit>& clips, const std::vector<SagittalClip>& sources, double slopeShrink = 1.0);
 
 // Per-angle RMSE (degrees) of a model at a clip's distance against its resampled angles.
 Angles rmse(const JumpingModelParameters& model, const JumpClipFit& clip);

@@ -33,11 +33,11 @@ std::vector<std::vector<double>> angleSignals(const SagittalClip& clip, std::siz
 
 }  // namespace
 
-RunClipFit fitRunClip(const SagittalClip& clip) {
+RunClipFit fitRunClip(const SagittalClip& clip, const std::vector<double>& touchDowns) {
   const auto fail = [&](const std::string& m) { throw UserError(SourceLocation{clip.source, 0, 0, {}}, m); };
   std::vector<double> time, ankle;
   for (const auto& f : clip.frames) time.push_back(f.time), ankle.push_back(f.rightAnkleHeight);
-  const auto strikes = footStrikes(time, ankle);
+  const auto strikes = touchDowns.empty() ? footStrikes(time, ankle) : touchDowns;
   if (strikes.empty()) fail("no right foot strike found (the right ankle never comes down to the ground)");
 
   // The stride period from the whole clip first, then whole strides from a strike.
@@ -51,6 +51,7 @@ RunClipFit fitRunClip(const SagittalClip& clip) {
   RunClipFit fit;
   fit.source = clip.source;
   fit.speedKmh = clip.speedKmh;
+  fit.footFlatDeg = clip.footFlatDeg;
   // The window starts at the first strike that leaves room for whole strides, else ends at the clip's end.
   double start = duration - strides * period;
   for (double s : strikes)
@@ -72,14 +73,29 @@ RunClipFit fitRunClip(const SagittalClip& clip) {
   for (std::size_t f = from; f < to; ++f) fit.time.push_back(time[f] - fit.strikeTime);
   fit.angles = angleSignals(clip, from, to);
   for (std::size_t f = from; f < to; ++f) fit.rootHeight.push_back(clip.frames[f].rootHeight / clip.legLength);
+  // The surge: the root's forward position less the straight line through it.
+  std::vector<double> forward;
+  for (std::size_t f = from; f < to; ++f) forward.push_back(clip.frames[f].rootForward);
+  const Linear steady = fitLine(fit.time, forward);
+  for (std::size_t s = 0; s < forward.size(); ++s) fit.rootSurge.push_back((forward[s] - steady(fit.time[s])) / clip.legLength);
 
   fit.sine = fitSharedFrequency(fit.time, fit.angles, omegaMin, omegaMax, 1);
   fit.rootFit = fitAtFrequency(fit.time, {fit.rootHeight}, 2.0 * fit.sine.omega, 1);
+  fit.surgeFit = fitAtFrequency(fit.time, {fit.rootSurge}, 2.0 * fit.sine.omega, 1);
   return fit;
 }
 
-RunningModelParameters regressRunning(const std::vector<RunClipFit>& clips, RunningForm form, int harmonics) {
+RunningModelParameters regressRunning(const std::vector<RunClipFit>& clips, RunningForm form, int harmonics, double slopeShrink) {
   if (clips.size() < 2) throw UserError("the running model needs at least two running clips");
+  // The angles' laws: the least-squares line with its slope scaled by slopeShrink about the clips'
+  // mean (v̄, ȳ); 1 is eq. (2) as the paper has it, 0 a constant.
+  auto angleLaw = [&](const std::vector<double>& x, const std::vector<double>& y) {
+    const Linear full = fitLine(x, y);
+    double xm = 0.0;
+    for (double xi : x) xm += xi / static_cast<double>(x.size());
+    const double ym = full(xm);
+    return Linear{full.slope * slopeShrink, ym - full.slope * slopeShrink * xm};
+  };
   RunningModelParameters p;
   p.form = form;
   p.harmonics = form == RunningForm::kSine ? 1 : harmonics;
@@ -95,21 +111,21 @@ RunningModelParameters regressRunning(const std::vector<RunClipFit>& clips, Runn
         phase.push_back(c.sine.series[i].phase());
         off.push_back(c.sine.series[i].c);
       }
-      p.amplitude[i] = fitLine(v, amp);
-      p.phase[i] = fitLine(v, unwrapNear(phase));
-      p.offset[i] = fitLine(v, off);
+      p.amplitude[i] = angleLaw(v, amp);
+      p.phase[i] = angleLaw(v, unwrapNear(phase));
+      p.offset[i] = angleLaw(v, off);
     } else {
       // Each clip's K harmonics at its own ω; the coefficients are linear in v.
       std::vector<FourierSeries> series;
       for (const auto& c : clips) series.push_back(fitAtFrequency(c.time, {c.angles[i]}, c.sine.omega, p.harmonics).series[0]);
       std::vector<double> off;
       for (const auto& s : series) off.push_back(s.c);
-      p.offset[i] = fitLine(v, off);
+      p.offset[i] = angleLaw(v, off);
       for (int k = 0; k < p.harmonics; ++k) {
         std::vector<double> a, b;
         for (const auto& s : series) a.push_back(s.a[k]), b.push_back(s.b[k]);
-        p.sinTerms[i].push_back(fitLine(v, a));
-        p.cosTerms[i].push_back(fitLine(v, b));
+        p.sinTerms[i].push_back(angleLaw(v, a));
+        p.cosTerms[i].push_back(angleLaw(v, b));
       }
     }
   }
@@ -122,24 +138,45 @@ RunningModelParameters regressRunning(const std::vector<RunClipFit>& clips, Runn
   p.rootOffset = fitLine(v, rootOff);
   p.rootAmplitude = fitLine(v, rootAmp);
   p.rootPhase = fitLine(v, unwrapNear(rootPhase));
+  std::vector<double> surgeSin, surgeCos, stance;
+  for (const auto& c : clips) {
+    surgeSin.push_back(c.surgeFit.series[0].a[0]), surgeCos.push_back(c.surgeFit.series[0].b[0]);
+    stance.push_back(c.stanceFraction);
+  }
+  p.surgeSin = fitLine(v, surgeSin);
+  p.surgeCos = fitLine(v, surgeCos);
+  p.stanceFraction = fitLine(v, stance);
+  for (int i = 0; i < kAngleCount; ++i) {
+    p.capturedRange[i] = {1e30, -1e30};
+    for (const auto& c : clips)
+      for (double a : c.angles[i]) p.capturedRange[i].min = std::min(p.capturedRange[i].min, a), p.capturedRange[i].max = std::max(p.capturedRange[i].max, a);
+  }
 
-  // Valid speeds: from half the slowest to 1.25× the fastest capture, cut where ω or the swing of a
-  // limb (upper arm to foot) would reach zero: the linear laws stop meaning anything there. Head,
-  // neck and trunk barely oscillate (a few degrees, phase noisy between subjects); their amplitude
-  // may cross zero inside the captured range and is clamped at 0 when sampled instead.
+  // Valid speeds: a jog to a fast run, 7–20 km/h, or wider where the captures reach further (from
+  // 0.75× the slowest to 1.25× the fastest), cut where ω would reach zero. Outside the captured
+  // speeds the laws extrapolate and every angle saturates into its captured range; amplitudes that
+  // would cross zero are clamped at 0 when sampled ("no oscillation").
   const auto [vmin, vmax] = std::minmax_element(v.begin(), v.end());
-  double lo = 0.5 * *vmin, hi = 1.25 * *vmax;
-  auto positiveFrom = [&](const Linear& x) {
-    if (x.slope > 0) lo = std::max(lo, -x.intercept / x.slope + 0.5);
-    if (x.slope < 0) hi = std::min(hi, -x.intercept / x.slope - 0.5);
-  };
-  positiveFrom(p.omega);
-  positiveFrom(p.rootAmplitude);
-  if (form == RunningForm::kSine)
-    for (int i = kUpperArm; i < kAngleCount; ++i) positiveFrom(p.amplitude[i]);
+  double lo = std::min(kSlowestRunKmh, 0.75 * *vmin), hi = std::max(kFastestRunKmh, 1.25 * *vmax);
+  if (p.omega.slope > 0) lo = std::max(lo, -p.omega.intercept / p.omega.slope + 0.5);
+  if (p.omega.slope < 0) hi = std::min(hi, -p.omega.intercept / p.omega.slope - 0.5);
   p.minSpeedKmh = lo;
   p.maxSpeedKmh = hi;
   return p;
+}
+
+Angles realVsRealRmse(const RunClipFit& model, const RunClipFit& other, int harmonics) {
+  const SharedFrequencyFit own = fitAtFrequency(model.time, model.angles, model.sine.omega, harmonics);
+  Angles sum{};
+  for (std::size_t s = 0; s < other.time.size(); ++s) {
+    const double phase = other.sine.omega * other.time[s];
+    for (int i = 0; i < kAngleCount; ++i) {
+      const double d = own.series[i](1.0, phase) - other.angles[i][s];
+      sum[i] += d * d;
+    }
+  }
+  for (auto& x : sum) x = std::sqrt(x / static_cast<double>(other.time.size()));
+  return sum;
 }
 
 Angles rmse(const RunningModel& model, const RunClipFit& clip) {

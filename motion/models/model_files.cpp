@@ -31,10 +31,11 @@ ordered_json provenanceJson(const ModelProvenance& p, const char* measure) {
   ordered_json clips = ordered_json::array();
   for (const auto& c : p.clips)
     clips.push_back({{"file", c.file},
+                     {"subject", c.subject},
                      {measure, tidy(c.measure)},
                      {"detail", c.detail},
                      {"rmse_deg", angleArray(c.rmseDeg)},
-                     {"leave_one_out_rmse_deg", angleArray(c.leaveOneOutRmseDeg)}});
+                     {"held_out_rmse_deg", angleArray(c.heldOutRmseDeg)}});
   return clips;
 }
 
@@ -116,7 +117,15 @@ std::string runningModelToJson(const RunningModelParameters& p, const ModelProve
                       {"offset", line(p.rootOffset)},
                       {"amplitude", line(p.rootAmplitude)},
                       {"phase0", line(p.rootPhase)}};
+  j["root_surge"] = {{"equation", "sin2 sin(2 phase) + cos2 cos(2 phase), leg lengths ahead of steady travel"},
+                     {"sin2", line(p.surgeSin)},
+                     {"cos2", line(p.surgeCos)}};
+  j["stance_fraction"] = line(p.stanceFraction);
+  ordered_json ranges = ordered_json::object();
+  for (int i = 0; i < kAngleCount; ++i) ranges[std::string(kAngleNames[i])] = {tidy(p.capturedRange[i].min), tidy(p.capturedRange[i].max)};
+  j["captured_range_deg"] = ranges;
   j["source"] = provenance.source;
+  j["held_out_mean_rmse_deg"] = tidy(provenance.heldOutMeanRmseDeg);
   j["clips"] = provenanceJson(provenance, "speed_kmh");
   return j.dump(1) + "\n";
 }
@@ -148,6 +157,7 @@ std::string jumpingModelToJson(const JumpingModelParameters& p, const ModelProve
   j["root_forward"] = fwd;
   j["root_height"] = height;
   j["source"] = provenance.source;
+  j["held_out_mean_rmse_deg"] = tidy(provenance.heldOutMeanRmseDeg);
   j["clips"] = provenanceJson(provenance, "distance_m");
   return j.dump(1) + "\n";
 }
@@ -187,7 +197,23 @@ RunningModelParameters runningModelFromJson(const std::string& text, const std::
   p.rootOffset = r.linear(r.at(root, "offset", "root_height"), "root_height.offset");
   p.rootAmplitude = r.linear(r.at(root, "amplitude", "root_height"), "root_height.amplitude");
   p.rootPhase = r.linear(r.at(root, "phase0", "root_height"), "root_height.phase0");
+  const auto& surge = r.at(d, "root_surge", "");
+  p.surgeSin = r.linear(r.at(surge, "sin2", "root_surge"), "root_surge.sin2");
+  p.surgeCos = r.linear(r.at(surge, "cos2", "root_surge"), "root_surge.cos2");
+  p.stanceFraction = r.linear(r.at(d, "stance_fraction", ""), "stance_fraction");
+  const auto& ranges = r.at(d, "captured_range_deg", "");
+  for (int i = 0; i < kAngleCount; ++i) {
+    const std::string name(kAngleNames[i]);
+    const Linear range = r.linear(r.at(ranges, name, "captured_range_deg"), "captured_range_deg." + name);  // [min, max]
+    if (!(range.slope < range.intercept)) r.fail("captured_range_deg." + name, "expected [min, max] with min < max");
+    p.capturedRange[i] = {range.slope, range.intercept};
+  }
   return p;
+}
+
+double heldOutMeanRmse(const std::string& text, const std::string& file) {
+  const Reader r(text, file);
+  return r.number(r.at(r.doc(), "held_out_mean_rmse_deg", ""), "held_out_mean_rmse_deg");
 }
 
 JumpingModelParameters jumpingModelFromJson(const std::string& text, const std::string& file) {

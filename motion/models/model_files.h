@@ -16,16 +16,23 @@ namespace hashire::motion {
 
 struct ClipReport {
   std::string file;      // as listed in the clip manifest
+  std::string subject;   // who was captured
   double measure = 0.0;  // speed (km/h) or distance (m)
   std::string detail;    // e.g. "1 stride, 0.80 s from the right foot strike at 0.42 s"
   Angles rmseDeg{};      // the model at this clip's speed/distance against the clip
-  Angles leaveOneOutRmseDeg{};  // the model fitted without this clip
+  Angles heldOutRmseDeg{};  // the model fitted without any clip of this subject
 };
 
 struct ModelProvenance {
   std::string source = "hashire fit";
   std::vector<ClipReport> clips;
+  // The mean over subjects of the held-out RMSE (mean over the eight angles and the subject's clips).
+  double heldOutMeanRmseDeg = 0.0;
 };
+
+// The held-out error a model file states (its "held_out_mean_rmse_deg"), so that the running form
+// with the lower one can be the default.
+double heldOutMeanRmse(const std::string& text, const std::string& file);
 
 std::string runningModelToJson(const RunningModelParameters& p, const ModelProvenance& provenance);
 std::string jumpingModelToJson(const JumpingModelParameters& p, const ModelProvenance& provenance);

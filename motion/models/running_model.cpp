@@ -15,7 +15,21 @@ RunningModel::RunningModel(RunningModelParameters p) : p_(std::move(p)) {
   if (!(p_.minSpeedKmh < p_.maxSpeedKmh)) throw std::invalid_argument("running model: empty valid speed range");
 }
 
+double saturate(double x, const AngleRange& r) {
+  if (!(r.min < r.max)) return x;  // no range recorded
+  const double m = std::min(kSaturationMarginDeg, 0.25 * (r.max - r.min));
+  if (x > r.max - m) return r.max - m + m * std::tanh((x - (r.max - m)) / m);
+  if (x < r.min + m) return r.min + m - m * std::tanh(((r.min + m) - x) / m);
+  return x;
+}
+
 double RunningModel::strideSeconds(double v) const { return 2.0 * 3.14159265358979323846 / omega(v); }
+
+double RunningModel::rootSurge(double v, double phase) const {
+  return p_.surgeSin(v) * std::sin(2.0 * phase) + p_.surgeCos(v) * std::cos(2.0 * phase);
+}
+
+double RunningModel::stanceFraction(double v) const { return std::clamp(p_.stanceFraction(v), 0.15, 0.6); }
 
 Angles RunningModel::angles(double v, double phase) const {
   Angles out{};
@@ -31,6 +45,7 @@ Angles RunningModel::angles(double v, double phase) const {
       }
       out[i] = x;
     }
+    out[i] = saturate(out[i], p_.capturedRange[i]);
   }
   return out;
 }

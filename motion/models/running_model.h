@@ -35,8 +35,21 @@ struct RunningModelParameters {
   // Root height above the ground in leg lengths (hip to ankle):
   // offset + amplitude·sin(2·phase − rootPhase): it bounces twice per stride.
   Linear rootOffset, rootAmplitude, rootPhase;
+  // The root's forward surge about steady travel, in leg lengths: surgeSin·sin(2·phase) +
+  // surgeCos·cos(2·phase) (each stance brakes, then pushes).
+  Linear surgeSin, surgeCos;
+  // One foot's ground contact as a fraction of the stride: the right foot touches down at phase 0
+  // and lifts at 2π·stanceFraction.
+  Linear stanceFraction;
+  // Every angle's extremes over the captures fitted: extrapolated speeds saturate into them.
+  std::array<AngleRange, kAngleCount> capturedRange{};
   double minSpeedKmh = 0.0, maxSpeedKmh = 0.0;  // where the model is valid (see docs/motion.md)
 };
+
+// Soft saturation of `x` into [range.min, range.max]: unchanged more than kSaturationMarginDeg inside
+// the range, then bending smoothly (C¹) towards the bound, which it never reaches.
+constexpr double kSaturationMarginDeg = 3.0;
+double saturate(double x, const AngleRange& range);
 
 class RunningModel {
  public:
@@ -46,9 +59,13 @@ class RunningModel {
   double omega(double speedKmh) const { return p_.omega(speedKmh); }
   double strideSeconds(double speedKmh) const;
 
-  // Right-side angles (degrees) at stride phase `phase` (radians; 0 = right foot strike).
+  // Right-side angles (degrees) at stride phase `phase` (radians; 0 = right foot strike), saturated
+  // into the captured ranges.
   Angles angles(double speedKmh, double phase) const;
-  double rootHeight(double speedKmh, double phase) const;  // leg lengths
+  double rootHeight(double speedKmh, double phase) const;  // leg lengths: the fitted sine
+  double rootMeanHeight(double speedKmh) const { return p_.rootOffset(speedKmh); }  // leg lengths
+  double rootSurge(double speedKmh, double phase) const;   // leg lengths, zero mean over a stride
+  double stanceFraction(double speedKmh) const;            // clamped to [0.15, 0.6]
 
   // Speed range within which every amplitude is positive and ω > 0, intersected with the range
   // stored when fitting.

@@ -79,7 +79,7 @@ const std::map<std::string, SettingReader, std::less<>>& settingReaders() {
       {"speed", number(&ScriptSettings::speedKmh, 1, 40, " km/h")},
       {"body_height", number(&ScriptSettings::bodyHeight, 0.5, 2.5, " m")},
       {"jump_distance", number(&ScriptSettings::jumpDistance, 0.05, 10, " m")},
-      {"model", choice(&ScriptSettings::model, {"sine", "fourier"})},
+      {"model", choice(&ScriptSettings::model, {"default", "sine", "fourier"})},
       {"camera", choice(&ScriptSettings::camera, {"tracking", "fixed"})},
       {"camera_azimuth", number(&ScriptSettings::cameraAzimuth, -360, 360, " degrees")},
       {"camera_elevation", number(&ScriptSettings::cameraElevation, -89, 89, " degrees")},

@@ -24,7 +24,7 @@ struct ScriptSettings {
   double speedKmh = 10.0;          // the speed 走れ starts at
   double bodyHeight = 1.70;
   double jumpDistance = 1.0;       // metres, for 跳躍 without a distance
-  std::string model = "sine";      // running model form: sine (the paper's) or fourier
+  std::string model = "default";   // running model form: default (the lower held-out error), sine (the paper's) or fourier
   std::string camera = "tracking"; // tracking or fixed
   double cameraAzimuth = -45.0, cameraElevation = 30.0, cameraViewHeight = 3.0;
   std::uint64_t seed = 0;

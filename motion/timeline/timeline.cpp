@@ -5,25 +5,54 @@
 #include <deque>
 
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 
 namespace hashire::motion {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kGravity = 9.81;
+constexpr double kTwoPi = 2.0 * kPi;
 
 double radians(double deg) { return deg * kPi / 180.0; }
-glm::dvec3 forwardOf(double heading) { return {std::cos(heading), 0.0, -std::sin(heading)}; }
 double lerp(double a, double b, double w) { return a + (b - a) * w; }
-Angles lerp(const Angles& a, const Angles& b, double w) {
-  Angles out{};
-  for (int i = 0; i < kAngleCount; ++i) out[i] = lerp(a[i], b[i], w);
-  return out;
+double approach(double value, double target, double maxStep) { return value + std::clamp(target - value, -maxStep, maxStep); }
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
 }
-double approach(double value, double target, double maxStep) {
-  return value + std::clamp(target - value, -maxStep, maxStep);
+double smootherstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * x * (x * (6.0 * x - 15.0) + 10.0);
 }
+double sideLateral(int side) { return side == 0 ? 1.0 : -1.0; }
+glm::dvec3 rightOf(double heading) { return {std::sin(heading), 0.0, std::cos(heading)}; }
+
+// The minimum-jerk path from p0 (velocity v0, acceleration a0) to rest at p1 after T seconds:
+// position, velocity and acceleration at time t from its start.
+struct Quintic {
+  glm::dvec3 c[6];
+  double T = 1.0;
+  Quintic(glm::dvec3 p0, glm::dvec3 v0, glm::dvec3 a0, glm::dvec3 p1, double seconds) : T(seconds) {
+    c[0] = p0, c[1] = v0 * T, c[2] = a0 * (T * T / 2.0);
+    const glm::dvec3 d = p1 - c[0] - c[1] - c[2], e = -c[1] - 2.0 * c[2], f = -2.0 * c[2];
+    c[3] = 10.0 * d - 4.0 * e + 0.5 * f;
+    c[4] = -15.0 * d + 7.0 * e - f;
+    c[5] = 6.0 * d - 3.0 * e + 0.5 * f;
+  }
+  glm::dvec3 position(double t) const {
+    const double u = std::clamp(t / T, 0.0, 1.0);
+    return c[0] + u * (c[1] + u * (c[2] + u * (c[3] + u * (c[4] + u * c[5]))));
+  }
+  glm::dvec3 velocity(double t) const {
+    const double u = std::clamp(t / T, 0.0, 1.0);
+    return (c[1] + u * (2.0 * c[2] + u * (3.0 * c[3] + u * (4.0 * c[4] + u * 5.0 * c[5])))) / T;
+  }
+  glm::dvec3 acceleration(double t) const {
+    const double u = std::clamp(t / T, 0.0, 1.0);
+    return (2.0 * c[2] + u * (6.0 * c[3] + u * (12.0 * c[4] + u * 20.0 * c[5]))) / (T * T);
+  }
+};
 
 }  // namespace
 
@@ -38,6 +67,16 @@ Timeline::Timeline(const Script& script, const RunningModel& running, const Jump
     targetSpeed_ = clamped;
   }
   simulate();
+  planRootDrop();
+}
+
+double Timeline::modelSpeed(double speedKmh) const { return std::clamp(speedKmh, running_.minSpeed(), running_.maxSpeed()); }
+
+double Timeline::stanceFraction(double speedKmh) const {
+  // Below the model's slowest run the stance lengthens towards a walk's (a start's first steps).
+  const double slowest = running_.minSpeed();
+  if (speedKmh >= slowest) return running_.stanceFraction(speedKmh);
+  return lerp(kWalkingStanceFraction, running_.stanceFraction(slowest), std::max(0.0, speedKmh) / slowest);
 }
 
 void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
@@ -54,14 +93,16 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
       case CommandKind::kRun:
         if (wantRunning_) warn("already running");
         wantRunning_ = true;
-        if (s.runWeight == 0.0) s.speedKmh = targetSpeed_;
         break;
       case CommandKind::kStop:
-        if (!wantRunning_ && s.runWeight == 0.0) warn("already standing");
+        if (!wantRunning_ && !s.stepping) warn("already standing");
         wantRunning_ = false;
         resumeAfterJump_ = false;
         break;
-      case CommandKind::kTurn: targetHeading_ += radians(c.degrees); break;
+      case CommandKind::kTurn:
+        if (!wantRunning_ && !s.stepping) warn(fmt::format("{} while standing turns at the next 走れ (the feet turn with the steps)", canonicalText(c)));
+        targetHeading_ += radians(c.degrees);
+        break;
       case CommandKind::kSpeed:
         if (!wantRunning_) warn(fmt::format("{} has no effect while standing", canonicalText(c)));
         else targetSpeed_ = clampSpeed(targetSpeed_ + c.deltaKmh);
@@ -83,26 +124,161 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
   }
 }
 
+Footstep& Timeline::plant(const MotionState& s, int side, const Footprint* given) {
+  const BodyPose model = modelPose(s);
+  const PelvisFrame pelvis = pelvisFrame(model);
+  const Angles& a = side == 0 ? model.right : model.left;
+  const LegPose leg = legFromAngles(a, pelvis, body_, side);
+  Footstep step;
+  step.side = side;
+  step.down = s.time;
+  if (given) {
+    step.print = *given;
+  } else {
+    // Where the model puts the foot now, turned to the heading it will have half-way through the
+    // stance (a footprint along the curve of a turn).
+    const double stance = stanceFraction(s.speedKmh) * running_.strideSeconds(modelSpeed(s.speedKmh));
+    step.print.yaw = s.heading + 0.5 * s.yawRate * stance;
+    step.print.ground = leg.ankle - rockerOffset(step.print.yaw, a[kFoot], body_);
+    step.print.ground.y = 0.0;
+  }
+  step.landCorrection = footOnPrint(step.print, a[kFoot], body_).ankle - leg.ankle;
+  footsteps_.push_back(step);
+  openStep_[side] = static_cast<int>(footsteps_.size()) - 1;
+  return footsteps_.back();
+}
+
+void Timeline::lift(const MotionState& s, Footstep& step) {
+  const BodyPose model = modelPose(s);
+  const Angles& a = step.side == 0 ? model.right : model.left;
+  const LegPose leg = legFromAngles(a, pelvisFrame(model), body_, step.side);
+  step.up = s.time;
+  double pitch = a[kFoot];
+  step.liftCorrection = plantedFoot(step, model, &pitch).ankle - leg.ankle;
+  step.liftPitchCorrection = pitch - a[kFoot];
+  openStep_[step.side] = -1;
+}
+
+// The feet follow the stride phase: each touches down as the phase enters its stance (right at 0,
+// left at π) and lifts when the stance fraction of the stride has passed. A stop's last two
+// footsteps stay.
+void Timeline::stepGait(MotionState& s) {
+  const double duty = stanceFraction(s.speedKmh);
+  for (int side = 0; side < 2; ++side) {
+    double u = (s.phase - side * kPi) / kTwoPi;
+    u -= std::floor(u);
+    const bool stance = u < duty;
+    const int open = openStep_[side];
+    const bool final = glide_.active && (open == glide_.planted || glide_.gathered);
+    if (open >= 0 && !final && (!stance || outOfReach(footsteps_[static_cast<std::size_t>(open)], modelPose(s)))) {
+      lift(s, footsteps_[static_cast<std::size_t>(open)]);
+      if (stance) liftedEarly_[side] = true;  // not planted again until its next stance
+    }
+    if (!stance) liftedEarly_[side] = false;
+    if (openStep_[side] >= 0 || !stance || liftedEarly_[side]) continue;
+    if (glide_.active) {
+      // The other foot lands beside the one that planted first, and the steps end.
+      const Footstep& first = footsteps_[static_cast<std::size_t>(glide_.planted)];
+      const Footprint beside{glide_.to + rightOf(first.print.yaw) * (sideLateral(side) * body_.hipHalfWidth), first.print.yaw};
+      plant(s, side, &beside);
+      glide_.gathered = true;
+      s.stepping = false;
+      continue;
+    }
+    if (!wantRunning_ && s.speedKmh / 3.6 <= kGatherSpeedMs) {
+      // The stop's last steps: plant this foot beside where the waist will come to rest, gliding
+      // there from its speed now over at least the time the other foot needs to land.
+      const double v0 = s.speedKmh / 3.6;
+      double toOther = (s.phase - (1 - side) * kPi) / kTwoPi;
+      toOther = (std::ceil(toOther) - toOther) * kTwoPi / running_.omega(modelSpeed(s.speedKmh));
+      glide_.active = true;
+      glide_.start = s.time;
+      glide_.seconds = std::max(v0 / kMaxBrakingMs2, toOther + 0.25);
+      glide_.from = s.position;
+      glide_.velocity = headingForward(s.heading) * v0;
+      glide_.acceleration = headingForward(s.heading) * s.forwardAcceleration;
+      glide_.to = s.position + headingForward(s.heading) * (0.5 * v0 * glide_.seconds);
+      glide_.fromWeight = s.runWeight;
+      glide_.gathered = false;
+      targetHeading_ = s.heading;
+      const Footprint print{glide_.to + rightOf(s.heading) * (sideLateral(side) * body_.hipHalfWidth), s.heading};
+      plant(s, side, &print);
+      glide_.planted = openStep_[side];
+      continue;
+    }
+    plant(s, side);
+  }
+}
+
+void Timeline::beginJump(MotionState& s) {
+  jumps_.push_back({s.time, pendingJump_, s.position, s.heading});
+  s.jump = static_cast<int>(jumps_.size()) - 1;
+  pendingJump_ = -1.0;
+  s.state = "jumping";
+}
+
+// A jump from standing: the fitted jump moves the root; both feet leave their footprints at take-off
+// and plant where the model lands them.
+void Timeline::stepJump(MotionState& s) {
+  const JumpInstance& j = jumps_[static_cast<std::size_t>(s.jump)];
+  const double tj = s.time - j.start, length = jumping_.durationSeconds(j.distance);
+  const JumpPose pose = jumping_.pose(j.distance, std::min(tj, length));
+  s.position = j.from + headingForward(j.heading) * pose.rootForward;
+  s.state = "jumping";
+  s.speedKmh = 0.0, s.runWeight = 0.0, s.yawRate = 0.0, s.lean = 0.0, s.forwardAcceleration = 0.0;
+  const double takeOff = jumping_.takeOffSeconds(j.distance), landing = takeOff + jumping_.phaseSeconds(kFlight, j.distance);
+  if (tj >= takeOff && tj < landing)
+    for (int side = 0; side < 2; ++side)
+      if (openStep_[side] >= 0) lift(s, footsteps_[static_cast<std::size_t>(openStep_[side])]);
+  if (tj >= landing)
+    for (int side = 0; side < 2; ++side)
+      if (openStep_[side] < 0) {
+        // Flat where the model lands it, facing the jump.
+        const BodyPose model = modelPose(s);
+        const Angles& a = side == 0 ? model.right : model.left;
+        const LegPose leg = legFromAngles(a, pelvisFrame(model), body_, side);
+        Footprint print{leg.ankle - rockerOffset(j.heading, a[kFoot], body_), j.heading};
+        print.ground.y = 0.0;
+        plant(s, side, &print);
+      }
+  if (tj >= length) {
+    s.jump = -1;
+    if (resumeAfterJump_) wantRunning_ = true, resumeAfterJump_ = false;
+  }
+}
+
 void Timeline::simulate() {
   const auto& events = script_.events;
   const double dt = 1.0 / kStepsPerSecond;
   const bool fixedEnd = script_.settings.duration.has_value();
   duration_ = fixedEnd ? *script_.settings.duration : (events.empty() ? 3.0 : events.back().time + 3.0);
   MotionState s;
-  std::deque<int> waiting;  // events that arrived during a jump
+  s.position = glm::dvec3(0.0);
+  // Standing at the start: both feet flat where the standing pose has them.
+  for (int side = 0; side < 2; ++side) {
+    const BodyPose model = modelPose(s);
+    const Angles& a = side == 0 ? model.right : model.left;
+    const LegPose leg = legFromAngles(a, pelvisFrame(model), body_, side);
+    Footprint print{leg.ankle - rockerOffset(s.heading, a[kFoot], body_), s.heading};
+    print.ground.y = 0.0;
+    plant(s, side, &print);
+  }
+  std::deque<int> waiting;  // events that arrived while busy
   std::size_t next = 0;
+  double acceleration = 0.0;  // m/s², the speed controller's
   // Step 0 applies the commands at t = 0 without moving anything; each later step integrates dt.
   for (int i = 0;; ++i) {
     const double t = i * dt;
     const double step = i == 0 ? 0.0 : dt;
     if (t > duration_ + 1e-9) {
       // Without a fixed end, a jump or stop under way at the end is allowed to finish.
-      if (fixedEnd || (s.jump < 0 && pendingJump_ < 0 && waiting.empty() && next >= events.size())) break;
+      const bool settled = s.jump < 0 && pendingJump_ < 0 && !glide_.active && !(s.stepping && !wantRunning_);
+      if (fixedEnd || (settled && waiting.empty() && next >= events.size())) break;
       duration_ = t;
     }
     s.time = t;
-    // While a jump is under way (or being prepared), commands wait for the landing, in order.
-    auto busy = [&] { return s.jump >= 0 || pendingJump_ > 0.0; };
+    // During a jump (or while stopping for one) and a stop's last steps, commands wait, in order.
+    auto busy = [&] { return s.jump >= 0 || pendingJump_ > 0.0 || glide_.active; };
     while (!waiting.empty() && !busy()) {
       apply(events[static_cast<std::size_t>(waiting.front())], s, waiting.front());
       waiting.pop_front();
@@ -113,46 +289,75 @@ void Timeline::simulate() {
       ++next;
     }
 
+    if (s.jump < 0 && pendingJump_ > 0.0 && !s.stepping && !glide_.active) beginJump(s);
     if (s.jump >= 0) {
-      const JumpInstance& j = jumps_[static_cast<std::size_t>(s.jump)];
-      const double tj = t - j.start, length = jumping_.durationSeconds(j.distance);
-      const JumpPose pose = jumping_.pose(j.distance, std::min(tj, length));
-      s.position = j.from + forwardOf(j.heading) * pose.rootForward;
-      s.state = "jumping";
-      if (tj >= length) {
-        s.jump = -1;
-        if (resumeAfterJump_) wantRunning_ = true, resumeAfterJump_ = false, s.speedKmh = targetSpeed_;
-      }
+      stepJump(s);
+      steps_.push_back(s);
+      continue;
     }
-    if (s.jump < 0) {
-      s.runWeight = approach(s.runWeight, wantRunning_ ? 1.0 : 0.0, step / kBlendSeconds);
-      if (pendingJump_ > 0.0 && s.runWeight == 0.0) {
-        jumps_.push_back({t, pendingJump_, s.position, s.heading});
-        s.jump = static_cast<int>(jumps_.size()) - 1;
-        pendingJump_ = -1.0;
-        s.state = "jumping";
+
+    const double v = s.speedKmh / 3.6;
+    const glm::dvec3 forward = headingForward(s.heading);
+    if (glide_.active) {
+      const double tg = t - glide_.start;
+      const Quintic path(glide_.from, glide_.velocity, glide_.acceleration, glide_.to, glide_.seconds);
+      s.position = path.position(tg);
+      s.speedKmh = glm::length(path.velocity(tg)) * 3.6;
+      s.forwardAcceleration = glm::dot(path.acceleration(tg), forward);
+      s.runWeight = glide_.fromWeight * (1.0 - smoothstep(tg / glide_.seconds));
+      if (s.stepping) s.phase += running_.omega(modelSpeed(s.speedKmh)) * step;
+      if (tg >= glide_.seconds && !s.stepping) {
+        glide_ = Glide{};
+        s.speedKmh = 0.0, s.forwardAcceleration = 0.0, s.runWeight = 0.0;
+        acceleration = 0.0;
       }
-    }
-    if (s.jump < 0) {
-      if (s.runWeight > 0.0) {
-        s.speedKmh = approach(s.speedKmh, targetSpeed_, kAccelerationKmhPerS * step);
-        s.phase += running_.omega(s.speedKmh) * step;
-      }
-      const double remaining = targetHeading_ - s.heading;
-      const double maxRate = radians(kMaxYawDegPerS);
-      // The yaw rate itself changes at a bounded rate: the body cannot start a turn at full rate, and
-      // the lean into the turn (∝ speed × yaw rate) would otherwise jump 25° between two frames.
-      const double wanted = std::clamp(kTurnResponsePerS * remaining, -maxRate, maxRate);
-      s.yawRate = approach(s.yawRate, wanted, radians(kMaxYawAccelerationDegPerS2) * step);
-      if (std::abs(remaining) < 1e-6) s.yawRate = 0.0, s.heading = targetHeading_;
-      s.heading += s.yawRate * step;
-      s.position += forwardOf(s.heading) * (s.speedKmh / 3.6 * s.runWeight * step);
-      if (s.runWeight == 0.0) s.state = "standing";
-      else if (!wantRunning_) s.state = "stopping";
-      else s.state = std::abs(s.yawRate) > radians(1.0) ? "turning" : "running";
     } else {
-      s.yawRate = 0.0;
+      if (!s.stepping && wantRunning_) {
+        // A start: from the right foot's mid-stance, so that the left steps off first.
+        s.stepping = true;
+        s.phase = kPi * stanceFraction(s.speedKmh);
+        startedAt_ = t;
+      }
+      // Speed: towards the target with bounded acceleration and jerk. Stopping brakes to just below
+      // the speed at which the last steps are planted.
+      // With jerk J, bringing an acceleration a back to 0 changes the speed by a²/2J: so the
+      // acceleration stays at its limit while more than that is left to go, and tapers after.
+      const double target = wantRunning_ ? targetSpeed_ / 3.6 : (s.stepping ? 0.9 * kGatherSpeedMs : 0.0);
+      const double error = target - v;
+      const double wanted = std::copysign(std::min(error > 0.0 ? kMaxAccelerationMs2 : kMaxBrakingMs2, std::sqrt(2.0 * kMaxJerkMs3 * std::abs(error))), error);
+      acceleration = approach(acceleration, wanted, kMaxJerkMs3 * step);
+      double nv = v + acceleration * step;
+      if (nv < 0.0) nv = 0.0, acceleration = 0.0;
+      s.speedKmh = nv * 3.6;
+      s.forwardAcceleration = acceleration;
+      if (s.stepping) {
+        s.phase += running_.omega(modelSpeed(s.speedKmh)) * step;
+        s.runWeight = smootherstep((t - startedAt_) / kStartBlendSeconds);
+      }
+      s.position += forward * (nv * step);
     }
+
+    // Heading: only while stepping (a standing turn waits for the feet to step).
+    {
+      const double vms = s.speedKmh / 3.6;
+      const double maxRate = std::min(radians(kMaxYawDegPerS), kMaxLateralAccelerationMs2 / std::max(vms, 0.1));
+      // The lean, tan⁻¹(v·ψ̇/g), changes at about v·ψ̈/g: bounding ψ̈ bounds the roll rate.
+      const double maxYawAcceleration = radians(kMaxRollDegPerS) * kGravity / std::max(vms, 0.5);
+      const double remaining = s.stepping && !glide_.active ? targetHeading_ - s.heading : 0.0;
+      // A turn slows its yaw at no more than kTurnEasingRadPerS2, so that it ends gently and a small
+      // turn never reaches the rate (and lean) of a large one.
+      const double magnitude = std::min(maxRate, std::sqrt(2.0 * std::min(kTurnEasingRadPerS2, maxYawAcceleration) * std::abs(remaining)));
+      s.yawRate = approach(s.yawRate, std::copysign(magnitude, remaining), maxYawAcceleration * step);
+      if (s.stepping && std::abs(remaining) < 1e-6 && std::abs(s.yawRate) < 1e-3) s.yawRate = 0.0, s.heading = targetHeading_;
+      s.heading += s.yawRate * step;
+      const double lean = std::atan(vms * s.yawRate / kGravity) * s.runWeight;
+      s.lean = approach(s.lean, lean, radians(kMaxRollDegPerS) * step);
+    }
+    if (s.stepping) stepGait(s);
+
+    if (glide_.active || (s.stepping && !wantRunning_)) s.state = "stopping";
+    else if (!s.stepping) s.state = "standing";
+    else s.state = std::abs(s.yawRate) > radians(1.0) ? "turning" : "running";
     steps_.push_back(s);
   }
 }
@@ -167,50 +372,13 @@ MotionState Timeline::stateAt(double t) const {
   s.time = std::clamp(t, 0.0, duration_);
   s.speedKmh = lerp(s.speedKmh, b.speedKmh, w);
   s.runWeight = lerp(s.runWeight, b.runWeight, w);
-  s.phase = lerp(s.phase, b.phase, w);
+  if (b.phase >= s.phase) s.phase = lerp(s.phase, b.phase, w);  // a start resets the phase: no blend across it
   s.heading = lerp(s.heading, b.heading, w);
   s.yawRate = lerp(s.yawRate, b.yawRate, w);
+  s.lean = lerp(s.lean, b.lean, w);
+  s.forwardAcceleration = lerp(s.forwardAcceleration, b.forwardAcceleration, w);
   s.position = s.position + (b.position - s.position) * w;
   return s;
-}
-
-BodyPose Timeline::poseAt(double t) const { return poseOf(stateAt(t)); }
-
-BodyPose Timeline::poseOf(const MotionState& s) const {
-  const BodyPose& stand = stand_;
-  BodyPose pose;
-  double forward = 0.0, height = stand.root.y;
-  glm::dvec3 base = s.position;
-  double heading = s.heading;
-  if (s.jump >= 0) {
-    const JumpInstance& j = jumps_[static_cast<std::size_t>(s.jump)];
-    const double tj = s.time - j.start, length = jumping_.durationSeconds(j.distance);
-    const BodyPose jp = jumpingPose(jumping_, body_, j.distance, tj);
-    const double w = std::clamp(std::min(tj, length - tj) / kJumpBlendSeconds, 0.0, 1.0);
-    pose.right = lerp(stand.right, jp.right, w);
-    pose.left = lerp(stand.left, jp.left, w);
-    height = lerp(stand.root.y, jp.root.y, w);
-    base = j.from;
-    heading = j.heading;
-    forward = jp.root.x;
-  } else if (s.runWeight > 0.0) {
-    const double v = std::clamp(s.speedKmh, running_.minSpeed(), running_.maxSpeed());
-    const BodyPose run = RunningStride(running_, body_, v).pose(s.phase);
-    pose.right = lerp(stand.right, run.right, s.runWeight);
-    pose.left = lerp(stand.left, run.left, s.runWeight);
-    height = lerp(stand.root.y, run.root.y, s.runWeight);
-    forward = run.root.x * s.runWeight;
-    // Lean into the turn: the angle whose tangent is the centripetal over gravitational acceleration.
-    const double lean = std::atan(s.speedKmh / 3.6 * s.yawRate / kGravity) * s.runWeight;
-    pose.lean = std::clamp(lean, -radians(kMaxLeanDeg), radians(kMaxLeanDeg));
-  } else {
-    pose.right = stand.right;
-    pose.left = stand.left;
-  }
-  pose.heading = heading;
-  pose.root = base + forwardOf(heading) * forward + glm::dvec3(0.0, height, 0.0);
-  placeOnGround(pose, body_);
-  return pose;
 }
 
 }  // namespace hashire::motion

@@ -1,35 +1,65 @@
 #pragma once
-// Turns a command script into motion: a state machine (standing, running, turning, stopping,
-// jumping) simulated at kStepsPerSecond, from which a pose can be taken at any time (the renderer
-// samples shutter open and close). Rules (docs/commands.md):
-// - speed moves towards its target at kAccelerationKmhPerS; the stride phase is ∫ω(v)dt, so the pose
-//   stays continuous when v changes;
-// - standing ↔ running blends over kBlendSeconds; a jump blends in and out of standing over
-//   kJumpBlendSeconds; a jump asked for while running first stops, then jumps, then runs on;
-// - heading turns towards its target at most kMaxYawDegPerS (a 999° turn takes a while and traces a
-//   curve), the body leaning into the turn;
-// - commands that arrive during a jump wait until it has landed; speeds and distances are clamped
-//   to the models' valid ranges with a warning; no-ops (減速 while standing) are warnings.
+// Turns a command script into motion, in the way film and game locomotion does: the root's path from
+// the commands and the captured dynamics, footprints planned along it, and the legs placed on them by
+// inverse kinematics, while the fitted models drive everything else (docs/motion.md, "Locomotion").
+//
+// A state machine (standing, running, turning, stopping, jumping) is simulated at kStepsPerSecond:
+// - speed follows its target as fast as bounded acceleration and jerk allow (kMaxAccelerationMs2,
+//   kMaxBrakingMs2, kMaxJerkMs3); the trunk leans by tan φ = a/g; the stride phase is ∫ω(v)dt, so
+//   cadence rises with speed as the model says;
+// - a start pushes off from standing: the left foot steps first from the right's mid-stance, with the
+//   double support the stance fraction's law gives at low speed; the posture blends from standing to
+//   running as the speed rises to the model's slowest;
+// - a stop brakes over several steps, then plants the next foot that lands and brings the other beside
+//   it while the waist glides to rest above them;
+// - heading turns at a rate that keeps the lateral acceleration within kMaxLateralAccelerationMs2 (a
+//   faster runner turns on a wider arc), the body leaning by tan φ = v·ψ̇/g with its roll rate at most
+//   kMaxRollDegPerS; a turn eases out (kTurnEasingRadPerS2), so a small one leans less;
+// - a jump from standing is the fitted standing jump; asked for while running, the runner stops,
+//   jumps and runs on; commands during a jump or a stop's last steps wait for them to finish.
+// Each foot touches down where the model puts it at that instant and stays there (a footprint) until
+// the model lifts it; between footprints it swings as the model swings it, corrected smoothly from
+// the last footprint to the next.
 // Conventions: heading 0 = +X, counter-clockwise seen from above; the body's right is +Z at heading 0.
 
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "motion/body/leg_ik.h"
 #include "motion/body/model_poses.h"
 #include "motion/script/script.h"
 
 namespace hashire::motion {
 
 constexpr double kStepsPerSecond = 240.0;
-constexpr double kAccelerationKmhPerS = 6.0;
-constexpr double kBlendSeconds = 0.6;
+constexpr double kGravity = 9.81;
+// Speed changes: the start of 104_06 reaches 9.5 km/h at 3.5 m/s² (hashire fit's report), leaning its
+// trunk up to 18° (tan⁻¹(3.5/9.81) = 19.6°).
+constexpr double kMaxAccelerationMs2 = 3.5;
+constexpr double kMaxBrakingMs2 = 3.0;
+constexpr double kMaxJerkMs3 = 10.0;  // the trunk's lean a/g then changes at most ≈ 58°/s
+// A stop plants the next foot that lands once the speed is below this, and gathers the other to it.
+constexpr double kGatherSpeedMs = 1.2;
 constexpr double kJumpBlendSeconds = 0.3;
+// Turning.
 constexpr double kMaxYawDegPerS = 120.0;
-constexpr double kTurnResponsePerS = 3.0;  // yaw rate = this × remaining angle, up to the maximum
-// Above kTurnResponsePerS × kMaxYawDegPerS, so that the rate can always slow down as fast as the
-// remaining angle asks it to (no overshoot).
-constexpr double kMaxYawAccelerationDegPerS2 = 480.0;
-constexpr double kMaxLeanDeg = 25.0;
+constexpr double kMaxLateralAccelerationMs2 = 4.5;
+constexpr double kMaxRollDegPerS = 60.0;
+constexpr double kTurnEasingRadPerS2 = 1.5;  // how fast a turn's yaw rate may slow towards its end
+// The swing foot's lowest point stays at least this far above the ground mid-swing, and clears 3 cm
+// within the first and last hundredth of the swing (kSwingClearanceMetres·sin(πu)^¼).
+constexpr double kSwingClearanceMetres = 0.08;
+// A walk's stance fraction (double support); a start's first steps take it from standing.
+constexpr double kWalkingStanceFraction = 0.6;
+// A start blends the posture from standing to running over this long: 104_06 takes 0.76 s from
+// setting off to steady running (hashire fit's report).
+constexpr double kStartBlendSeconds = 0.8;
+constexpr double kForever = std::numeric_limits<double>::infinity();
+// The deepest push-off the leg's reach may ask of a planted foot (sole pitch from flat); a foot the
+// leg cannot reach even so lifts off (the stance ends at full extension).
+constexpr double kDeepestPushOffDeg = -75.0;
+constexpr double kLiftReachFraction = 0.99;
 
 struct TimelineWarning {
   int line = 0;
@@ -40,12 +70,15 @@ struct TimelineWarning {
 struct MotionState {
   double time = 0.0;
   std::string state = "standing";  // standing, running, turning, stopping, jumping
-  double speedKmh = 0.0;           // current running speed (0 while standing or jumping)
-  double runWeight = 0.0;          // 0 standing … 1 running
-  double phase = 0.0;              // stride phase, radians since the first stride
+  double speedKmh = 0.0;           // the waist's speed along its path
+  double runWeight = 0.0;          // the posture: 0 standing … 1 running
+  double phase = 0.0;              // stride phase, radians (0 = right foot touch-down)
+  bool stepping = false;           // the feet follow the stride phase
   double heading = 0.0;            // radians
   double yawRate = 0.0;            // radians per second
-  glm::dvec3 position{0.0};        // the waist's ground point (y = 0)
+  double lean = 0.0;               // into the turn, radians (positive = to the left)
+  double forwardAcceleration = 0.0;  // m/s², along the heading
+  glm::dvec3 position{0.0};        // the path: the waist's ground point before the lean (y = 0)
   int jump = -1;                   // index into jumps() while jumping
   int event = -1;                  // the script event most recently applied
 };
@@ -56,6 +89,19 @@ struct JumpInstance {
   double heading = 0.0;
 };
 
+// One foot's contact with the ground: planted on `print` from `down` to `up` (seconds).
+struct Footstep {
+  int side = 0;  // 0 right, 1 left
+  double down = 0.0, up = kForever;
+  Footprint print;
+  // The planted ankle less the model's, at touch-down and at lift-off: how far the swings into and
+  // out of this footstep are corrected.
+  glm::dvec3 landCorrection{0.0}, liftCorrection{0.0};
+  // The planted foot's pitch less the model's at lift-off (push-off lifting the heel further for the
+  // leg's reach): the swing hands it back to the model.
+  double liftPitchCorrection = 0.0;
+};
+
 class Timeline {
  public:
   Timeline(const Script& script, const RunningModel& running, const JumpingModel& jumping);
@@ -64,16 +110,35 @@ class Timeline {
   const std::vector<TimelineWarning>& warnings() const { return warnings_; }
   const Script& script() const { return script_; }
   const BodyDimensions& body() const { return body_; }
+  // Every footstep, in order of touch-down.
+  const std::vector<Footstep>& footsteps() const { return footsteps_; }
 
   // The state at time t (clamped to [0, duration]), interpolated between simulation steps.
   MotionState stateAt(double t) const;
-  // The whole body at time t, in the world.
+  // The whole body at time t, in the world, legs on their footprints.
   BodyPose poseAt(double t) const;
+  // The body as the models alone put it (legs from their angles, no footprints, no root drop).
+  BodyPose modelPoseAt(double t) const { return modelPose(stateAt(t)); }
 
  private:
   void simulate();
   void apply(const ScriptEvent& event, MotionState& s, int index);
-  BodyPose poseOf(const MotionState& s) const;
+  void stepGait(MotionState& s);
+  void beginJump(MotionState& s);
+  void stepJump(MotionState& s);
+  void planRootDrop();
+  BodyPose modelPose(const MotionState& s) const;
+  Angles blendedAngles(const MotionState& s, int side) const;
+  double modelSpeed(double speedKmh) const;
+  double stanceFraction(double speedKmh) const;
+  Footstep& plant(const MotionState& s, int side, const Footprint* print = nullptr);
+  void lift(const MotionState& s, Footstep& step);
+  // The foot on its footprint at the model's pitch, or pitched further onto its ball where the leg
+  // could not reach it otherwise; `pitch` (optional) receives the pitch used.
+  LegPose plantedFoot(const Footstep& step, const BodyPose& model, double* pitch = nullptr) const;
+  bool outOfReach(const Footstep& step, const BodyPose& model) const;
+  LegPose swingingFoot(int side, double t, const BodyPose& model, const PelvisFrame& pelvis) const;
+  double rootDropAt(double t) const;
 
   const Script& script_;
   const RunningModel& running_;
@@ -83,11 +148,25 @@ class Timeline {
   double duration_ = 0.0;
   std::vector<MotionState> steps_;
   std::vector<JumpInstance> jumps_;
+  std::vector<Footstep> footsteps_;
+  std::array<int, 2> openStep_{-1, -1};  // each foot's footstep while it is planted
+  std::array<bool, 2> liftedEarly_{false, false};  // out of reach before its stance was over
+  std::vector<double> rootDrop_;         // per simulation step (m)
   std::vector<TimelineWarning> warnings_;
   // Targets the commands set.
   double targetSpeed_ = 0.0, targetHeading_ = 0.0;
   bool wantRunning_ = false, resumeAfterJump_ = false;
-  double pendingJump_ = -1.0;  // distance of a jump waiting for the stop blend to finish
+  double pendingJump_ = -1.0;  // distance of a jump waiting for the stop to finish
+  double startedAt_ = 0.0;     // when the current run began (its posture blend)
+  // A stop's last steps: the waist glides from where it was when the first foot planted to rest
+  // above both feet.
+  struct Glide {
+    bool active = false;
+    double start = 0.0, seconds = 0.0, fromWeight = 0.0;
+    glm::dvec3 from{0.0}, to{0.0}, velocity{0.0}, acceleration{0.0};
+    int planted = -1;  // the footstep that planted first
+    bool gathered = false;
+  } glide_;
 };
 
 }  // namespace hashire::motion

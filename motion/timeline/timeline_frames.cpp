@@ -11,7 +11,9 @@ Floor exactFloor(const BodyDimensions& body) {
   floor.exact = true;
   floor.ankleHeight = flat.ankle.y;
   floor.ballHeight = foot.toe.y;
-  floor.tipHeight = foot.tip.y;
+  // The tip is a point of the foot's surface (the front of its ball sphere): it is on the ground at
+  // height 0, which it reaches as the foot pushes off, not when it stands flat.
+  floor.tipHeight = 0.0;
   floor.soleRadius = body.footRadius;
   return floor;
 }

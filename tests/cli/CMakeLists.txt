@@ -110,7 +110,7 @@ script_error(script_camera_elevation_90 "hashire: error: bad/script_camera_eleva
              bad/script_camera_elevation_90.txt)
 script_error(script_unknown_camera "hashire: error: bad/script_unknown_camera.txt:1:10: camera: expected tracking or fixed (got 'orbit')"
              bad/script_unknown_camera.txt)
-script_error(script_unknown_model "hashire: error: bad/script_unknown_model.txt:1:9: model: expected sine or fourier (got 'cubic')"
+script_error(script_unknown_model "hashire: error: bad/script_unknown_model.txt:1:9: model: expected default or sine or fourier (got 'cubic')"
              bad/script_unknown_model.txt)
 script_error(script_seed_negative "hashire: error: bad/script_seed_negative.txt:1:8: seed: expected a whole number >= 0 (got '-1')"
              bad/script_seed_negative.txt)
@@ -166,7 +166,7 @@ if(FFMPEG)  # the movie's path is checked after ffmpeg is found
             render ${stop} -o "@DIR@/frame.####.png" --movie /proc/sys/run.mp4)
 endif()
 cli_error(render.burn_in_font_missing "hashire: error: no/such.ttf: burn-in font not found" ${seq} --burn-in --burn-in-font no/such.ttf)
-cli_error(render.models_missing "hashire: error: nowhere/running_sine.json: cannot open file" ${seq} --models nowhere)
+cli_error(render.models_missing "hashire: error: nowhere/running_fourier.json: cannot open file" ${seq} --models nowhere)
 # Output patterns and folders.
 cli_error(render.pattern_without_frame "hashire: error: @DIR@/no-frame.exr: the output pattern needs exactly one frame number field, like run.####.exr or run.%04d.exr"
           render ${stop} -o @DIR@/no-frame.exr)
@@ -193,7 +193,7 @@ cli_error(plan.command_four_digit_angle "hashire: error: --command: '1000右折'
           plan --command 1000右折 --json)
 cli_error(plan.command_big_turn "hashire: error: --command: '大きく右折': 大きく goes with 加速 or 減速 (did you mean 大きく加速, 大きく減速 or 右折?)"
           plan --command 大きく右折 --json)
-cli_error(plan.models_missing "hashire: error: nowhere/running_sine.json: cannot open file" plan ${stop} --models nowhere --json)
+cli_error(plan.models_missing "hashire: error: nowhere/running_fourier.json: cannot open file" plan ${stop} --models nowhere --json)
 
 # ---- export: options -----------------------------------------------------------------------------------
 cli_error(export.no_output "hashire: error: give --geometry OUT.json, --bvh OUT.bvh or both" export ${demo})
@@ -208,7 +208,7 @@ cli_error(export.time_beyond_script "hashire: error: --time: the script ends at 
 # Two outputs, the second unwritable: neither is written.
 cli_error(export.geometry_ok_bvh_not "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
           export ${demo} --geometry @DIR@/pose.json --bvh no-such-folder/x.bvh)
-cli_error(export.models_missing "hashire: error: nowhere/running_sine.json: cannot open file" export ${stop} --bvh @DIR@/motion.bvh --models nowhere)
+cli_error(export.models_missing "hashire: error: nowhere/running_fourier.json: cannot open file" export ${stop} --bvh @DIR@/motion.bvh --models nowhere)
 
 # ---- render-geometry: scene JSON (docs/geometry.md) ---------------------------------------------------
 function(geometry_error name expect file)
@@ -329,9 +329,9 @@ cli_error(sample.zero_fps "hashire: error: --fps: must be in (0, 1000] (got 0)" 
 cli_error(sample.fps_2000 "hashire: error: --fps: must be in (0, 1000] (got 2000)" sample --run 13 --fps 2000)
 cli_error(sample.seconds_zero "hashire: error: --seconds: must be in (0, 3600] (got 0)" sample --run 13 --seconds 0)
 cli_error(sample.seconds_huge "hashire: error: --seconds: must be in (0, 3600] (got 1000000000)" sample --run 13 --seconds 1e9)
-cli_error(sample.unknown_form "hashire: error: --form: expected sine (the paper's model) or fourier, got 'cubic'" sample --run 13 --form cubic)
-cli_error(sample.form_capitalised "hashire: error: --form: expected sine (the paper's model) or fourier, got 'Fourier'" sample --run 13 --form Fourier)
-cli_error(sample.missing_models "hashire: error: nowhere/running_sine.json: cannot open file" sample --run 13 --models nowhere)
+cli_error(sample.unknown_form "hashire: error: --form: expected default, sine (the paper's model) or fourier, got 'cubic'" sample --run 13 --form cubic)
+cli_error(sample.form_capitalised "hashire: error: --form: expected default, sine (the paper's model) or fourier, got 'Fourier'" sample --run 13 --form Fourier)
+cli_error(sample.missing_models "hashire: error: nowhere/running_fourier.json: cannot open file" sample --run 13 --models nowhere)
 cli_error(sample.body_height "hashire: error: body_height: must be between 0.5 and 2.5 m (got 3)" sample --jump 1 --body-height 3)
 cli_error(sample.body_height_nan "hashire: error: body_height: must be between 0.5 and 2.5 m (got nan)" sample --jump 1 --body-height nan)
 
@@ -376,7 +376,7 @@ cli_error(main.no_subcommand "hashire: error: A subcommand is required")
 cli_error(main.unknown_option "hashire: error: unknown option '--frobnicate' (before a subcommand, only --help and --version; a subcommand's options come after it)" --frobnicate)
 cli_error(main.option_before_subcommand "hashire: error: unknown option '--threads' (before a subcommand, only --help and --version; a subcommand's options come after it)"
           --threads=2 render ${stop} -o "@DIR@/f.####.exr")
-cli_error(main.unknown_subcommand "hashire: error: unknown subcommand 'paint' (known: render-geometry, bench, fit, sample, plan, render, export, sweep)" paint)
+cli_error(main.unknown_subcommand "hashire: error: unknown subcommand 'paint' (known: render-geometry, bench, fit, sample, plan, render, export, sweep, analyze)" paint)
 
 # Files and folders in the wrong place.
 script_error(script_is_folder "hashire: error: bad: is a folder, not a file" bad)

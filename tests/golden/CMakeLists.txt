@@ -7,10 +7,10 @@ set(cases
     "run_stride     commands/run.txt                  36     0"
     "turn_right     commands/turn_right.txt           54     0"
     "jump_flight    commands/jump.txt                 34     0"
-    "stop_standing  commands/stop.txt                 100    0"
+    "stop_standing  commands/stop.txt                 125    0"
     "accelerate     commands/accelerate.txt           130    0"
     "run_blurred    commands/run.txt                  36     180"
-    "demo_jump      demo.txt                          150    180")
+    "demo_jump      demo.txt                          195    180")
 foreach(row IN LISTS cases)
   string(REGEX REPLACE " +" ";" fields "${row}")
   list(GET fields 0 name)

@@ -84,24 +84,6 @@ TEST(Body, FeetNeverGoThroughTheGround) {
       EXPECT_GE(lowestFootPoint(markers(jumpingPose(jump, body, d, jump.durationSeconds(d) * k / 100), body), body), -0.01) << d;
 }
 
-TEST(Body, FootLockPlantsTheStanceFootAndKeepsTheMeanSpeed) {
-  const auto run = runningModel("sine");
-  const auto body = BodyDimensions::fromHeight(1.7);
-  for (double v : {10.0, 13.0, 16.0}) {
-    const auto raw = stanceSliding(run, body, v, false);
-    const auto locked = stanceSliding(run, body, v, true);
-    ASSERT_GE(locked.stances, 2) << v;
-    EXPECT_LT(locked.maxMetres, 0.01) << v;  // under a centimetre per stance
-    EXPECT_LT(locked.meanMetres, raw.meanMetres) << v;
-    // The offset is periodic with zero mean: the runner still covers v·T per stride.
-    const RunningStride stride(run, body, v);
-    EXPECT_NEAR(stride.forwardOffset(0.0), stride.forwardOffset(2 * M_PI), 1e-9);
-    double mean = 0.0;
-    for (int k = 0; k < 1000; ++k) mean += stride.forwardOffset(2 * M_PI * k / 1000) / 1000;
-    EXPECT_NEAR(mean, 0.0, 1e-3);
-  }
-}
-
 TEST(Body, HeadingZeroFacesPlusXWithTheRightSideOnPlusZ) {
   const auto body = BodyDimensions::fromHeight(1.7);
   BodyPose pose;

@@ -198,8 +198,12 @@ TEST(BvhExport, OffsetsAreTheBodysBones) {
     EXPECT_LE(glm::length(offset(j.hipJoint) - glm::dvec3(0, 0, lateral * b.hipHalfWidth)), 1e-12);
     EXPECT_LE(glm::length(offset(j.knee) - glm::dvec3(0, -b.thigh, 0)), 1e-12);
     EXPECT_LE(glm::length(offset(j.ankle) - glm::dvec3(0, -b.shank, 0)), 1e-12);
-    EXPECT_LE(glm::length(offset(j.toe) - glm::dvec3(b.ankleToToe, 0, 0)), 1e-12);
-    EXPECT_NEAR(offset(j.heel).x, -b.heelBehindAnkle, 1e-12);
+    // The rest foot is flat: heel and ball at the same height, the ankle → ball line tilted down.
+    const double flat = flatFootDeg(b) * M_PI / 180.0;
+    EXPECT_LT(flat, 0.0);
+    EXPECT_LE(glm::length(offset(j.toe) - b.ankleToToe * glm::dvec3(std::cos(flat), std::sin(flat), 0)), 1e-12);
+    EXPECT_NEAR(offset(j.heel).y, offset(j.toe).y, 1e-12);
+    EXPECT_LE(glm::length(offset(j.tip) - b.footRadius * glm::dvec3(std::cos(flat), std::sin(flat), 0)), 1e-12);
     EXPECT_LE(glm::length(offset(j.spine)), 0.0);
     EXPECT_LE(glm::length(offset(j.shoulderCentre) - glm::dvec3(0, b.trunk, 0)), 1e-12);
     EXPECT_LE(glm::length(offset(j.headJoint) - glm::dvec3(0, b.neck, 0)), 1e-12);

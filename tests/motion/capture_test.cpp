@@ -89,7 +89,9 @@ TEST(CaptureAnalysis, TravelDirectionAndSpeedAreMeasured) {
   EXPECT_NEAR(clip.forward.x, 1.0, 1e-9);
   EXPECT_NEAR(clip.speedKmh, 0.5 * 3.6, 1e-6);
   EXPECT_NEAR(clip.frames[100].angles[kThigh], 10 * std::sin(6 * clip.frames[100].time), 1e-6);
-  EXPECT_NEAR(clip.frames[100].angles[kFoot], -20, 1e-6);
+  // The foot is stored as its pitch from flat: this capture's foot never moves, so flat is −20°.
+  EXPECT_NEAR(clip.footFlatDeg, -20, 1e-6);
+  EXPECT_NEAR(clip.frames[100].angles[kFoot], 0, 1e-6);
 }
 
 TEST(JumpEvents, AClipWithoutFlightIsRefused) {

@@ -1,5 +1,6 @@
-// Gait metrics from the committed models: internal consistency (a stride is two contacts plus two
-// flights), the direction of every trend a running coach knows, and plausible magnitudes.
+// Gait metrics of the committed models' motion as the renderer draws it (a steady run, a standing
+// jump): internal consistency (a stride is two contacts plus two flights), the direction of every
+// trend a running coach knows, and plausible magnitudes.
 
 #include <gtest/gtest.h>
 
@@ -11,39 +12,35 @@
 namespace hashire::motion {
 namespace {
 
-const RunningModel& sineModel() { return committedModels().running; }
+const RunningModel& runModel() { return committedModels().running; }
 const JumpingModel& jumpModel() { return committedModels().jumping; }
+RunningMetrics runAt(double v) { return runningMetrics(runModel(), jumpModel(), 1.70, v); }
 
 TEST(GaitMetrics, CadenceAndStrideFollowFromTheStridePeriod) {
-  const RunningModel model = sineModel();
-  const BodyDimensions body = BodyDimensions::fromHeight(1.70);
   for (double v : {10.0, 13.0, 16.0, 19.0}) {
-    const RunningMetrics m = runningMetrics(model, body, v);
-    EXPECT_NEAR(m.strideSeconds, model.strideSeconds(v), 1e-12);
+    const RunningMetrics m = runAt(v);
+    // Measured from the drawn feet at 240 fps: within a frame of the model's stride.
+    EXPECT_NEAR(m.strideSeconds, runModel().strideSeconds(v), 2.0 / 240.0) << v;
     EXPECT_NEAR(m.cadenceStepsPerMinute, 120.0 / m.strideSeconds, 1e-9) << v;
-    EXPECT_NEAR(m.strideLengthM, v / 3.6 * m.strideSeconds, 1e-9) << v;
+    EXPECT_NEAR(m.strideLengthM, v / 3.6 * m.strideSeconds, 0.02 * m.strideLengthM) << v;
     EXPECT_NEAR(m.stepLengthM * 2.0, m.strideLengthM, 1e-12);
   }
 }
 
 TEST(GaitMetrics, AStrideIsTwoContactsAndTwoFlights) {
-  const RunningModel model = sineModel();
-  const BodyDimensions body = BodyDimensions::fromHeight(1.70);
   for (double v : {10.0, 13.0, 16.0, 19.0}) {
-    const RunningMetrics m = runningMetrics(model, body, v);
-    // Running has no double support, so the parts add up to the cycle (within the 1 ms sampling, and
-    // the few samples where both feet are near the ground at a changeover).
+    const RunningMetrics m = runAt(v);
+    // Running has no double support, so the parts add up to the cycle (within two frames at each
+    // changeover).
     EXPECT_NEAR(2.0 * m.contactSecondsPerStep + m.flightSecondsPerStride, m.strideSeconds, 0.02) << v;
     EXPECT_GT(m.flightSecondsPerStride, 0.0) << v << " km/h: running must have a flight phase";
   }
 }
 
 TEST(GaitMetrics, FasterRunningMeansHigherCadenceLongerStridesShorterContacts) {
-  const RunningModel model = sineModel();
-  const BodyDimensions body = BodyDimensions::fromHeight(1.70);
-  RunningMetrics previous = runningMetrics(model, body, 10.0);
+  RunningMetrics previous = runAt(10.0);
   for (double v = 12.0; v <= 20.0; v += 2.0) {
-    const RunningMetrics m = runningMetrics(model, body, v);
+    const RunningMetrics m = runAt(v);
     EXPECT_GT(m.cadenceStepsPerMinute, previous.cadenceStepsPerMinute) << v;
     EXPECT_GT(m.strideLengthM, previous.strideLengthM) << v;
     EXPECT_LT(m.contactSecondsPerStep, previous.contactSecondsPerStep) << v;
@@ -58,10 +55,8 @@ TEST(GaitMetrics, FasterRunningMeansHigherCadenceLongerStridesShorterContacts) {
 TEST(GaitMetrics, MagnitudesAreThoseOfHumanRunners) {
   // Recreational runners at 10-20 km/h: 150-200 steps/min, contact 0.15-0.35 s (e.g. Cavanagh &
   // Kram 1989; Weyand et al. 2000).
-  const RunningModel model = sineModel();
-  const BodyDimensions body = BodyDimensions::fromHeight(1.70);
   for (double v : {10.0, 15.0, 20.0}) {
-    const RunningMetrics m = runningMetrics(model, body, v);
+    const RunningMetrics m = runAt(v);
     EXPECT_GT(m.cadenceStepsPerMinute, 150.0) << v;
     EXPECT_LT(m.cadenceStepsPerMinute, 200.0) << v;
     EXPECT_GT(m.contactSecondsPerStep, 0.15) << v;
@@ -70,12 +65,10 @@ TEST(GaitMetrics, MagnitudesAreThoseOfHumanRunners) {
 }
 
 TEST(GaitMetrics, LongerJumpsFlyLongerAndRiseHigher) {
-  const JumpingModel model = jumpModel();
-  const BodyDimensions body = BodyDimensions::fromHeight(1.70);
-  JumpMetrics previous = jumpMetrics(model, body, 0.5);
+  JumpMetrics previous = jumpMetrics(runModel(), jumpModel(), 1.70, 0.5);
   EXPECT_GT(previous.flightSeconds, 0.05);
   for (double d = 1.0; d <= 2.0; d += 0.5) {
-    const JumpMetrics m = jumpMetrics(model, body, d);
+    const JumpMetrics m = jumpMetrics(runModel(), jumpModel(), 1.70, d);
     EXPECT_GT(m.flightSeconds, previous.flightSeconds) << d;
     EXPECT_GT(m.peakWaistRiseM, previous.peakWaistRiseM) << d;
     EXPECT_LT(m.flightSeconds, m.durationSeconds);

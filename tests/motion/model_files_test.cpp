@@ -35,7 +35,8 @@ TEST(ModelFiles, JumpingModelRoundTripsThroughJson) {
 TEST(ModelFiles, CommittedModelsRecordTheirClipsAndErrors) {
   const std::string text = committed("running_sine.json");
   for (const char* clip : {"16_35.bvh", "09_07.bvh", "09_01.bvh", "102_10.bvh"}) EXPECT_NE(text.find(clip), std::string::npos) << clip;
-  EXPECT_NE(text.find("leave_one_out_rmse_deg"), std::string::npos);
+  EXPECT_NE(text.find("held_out_rmse_deg"), std::string::npos);
+  EXPECT_NE(text.find("held_out_mean_rmse_deg"), std::string::npos);
   EXPECT_NE(committed("jumping.json").find("105_41.bvh"), std::string::npos);
 }
 

@@ -37,7 +37,7 @@ TEST(Script, DefaultsAreDocumented) {
   EXPECT_EQ(s.settings.speedKmh, 10.0);
   EXPECT_EQ(s.settings.bodyHeight, 1.70);
   EXPECT_EQ(s.settings.jumpDistance, 1.0);
-  EXPECT_EQ(s.settings.model, "sine");
+  EXPECT_EQ(s.settings.model, "default");
 }
 
 TEST(Script, MistakesAreNamedByLineAndColumn) {
@@ -45,7 +45,7 @@ TEST(Script, MistakesAreNamedByLineAndColumn) {
   EXPECT_EQ(errorOf("fps = 24\n fps = 30\n"), "s.txt:2:2: 'fps' is already set on line 1");
   EXPECT_EQ(errorOf("fps = fast\n"), "s.txt:1:7: fps: expected a number from 1 to 240 frames per second (got 'fast')");
   EXPECT_EQ(errorOf("speed = nan\n"), "s.txt:1:9: speed: expected a number from 1 to 40 km/h (got 'nan')");
-  EXPECT_EQ(errorOf("model = cubic\n"), "s.txt:1:9: model: expected sine or fourier (got 'cubic')");
+  EXPECT_EQ(errorOf("model = cubic\n"), "s.txt:1:9: model: expected default or sine or fourier (got 'cubic')");
   EXPECT_EQ(errorOf("fps =\n"), "s.txt:1:5: 'fps' needs a value");
   EXPECT_EQ(errorOf("0 走れ\n2 停止\n1 走れ\n"), "s.txt:3:1: time 1 is not after the previous command's 2");
   EXPECT_EQ(errorOf("0 走れ\n0 停止\n"), "s.txt:2:1: time 0 is not after the previous command's 0");

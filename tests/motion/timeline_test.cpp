@@ -1,18 +1,33 @@
-// The timeline against its rules: no pops, bounded turns that trace curves, commands waiting for a
-// landing, clamping and no-ops as warnings, and the heading conventions.
+// The timeline against its rules — no pops, bounded turns that trace curves, commands waiting for a
+// landing, clamping and no-ops as warnings, the heading conventions — and the motion it makes against
+// what a person does, measured by `hashire analyze` (motion/analysis/motion_analysis.h) exactly as it
+// measures the captures: planted feet, a waist that bounces and surges as a runner's, leans that build
+// smoothly, starts and stops that take steps.
 
 #include <cmath>
 
+#include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "motion/analysis/motion_analysis.h"
 #include "motion/timeline/timeline.h"
+#include "motion/timeline/timeline_frames.h"
 #include "tests/motion/committed_models.h"
 
 namespace hashire::motion {
 namespace {
 
 const CommittedModels& models() { return committedModels(); }
+
+// A script's timeline (it refers to its script, which therefore lives beside it).
+struct Motion {
+  Script script;
+  Timeline timeline;
+  explicit Motion(const std::string& text, const RunningModel& running = models().running)
+      : script(parseScript(text, "test.txt")), timeline(script, running, models().jumping) {}
+  MotionReport analysed(double fps = 120.0) const { return analyseMotion(framesFromTimeline(timeline, fps)); }
+};
 
 // The largest change of any angle (either side) between consecutive frames at `fps`.
 double largestStep(const Timeline& t, double fps, double from, double to) {
@@ -38,80 +53,215 @@ double largestStepAnyAlignment(const Timeline& t, double fps, double from, doubl
 // own (its push-off plantarflexes the foot faster than any running step). Transitions must add no
 // step larger than these.
 TEST(Timeline, TransitionsChangeNoAngleFasterThanTheMotionsThemselves) {
-  const Timeline steady(parseScript("speed = 20\n0 走れ\n", "steady.txt"), models().running, models().jumping);
-  const double runningStep = largestStepAnyAlignment(steady, 24.0, 1.5, 3.0);
-  const Timeline jumpAlone(parseScript("0 1.5跳躍\n", "jump.txt"), models().running, models().jumping);
-  const double jumpingStep = largestStepAnyAlignment(jumpAlone, 24.0, 0.0, jumpAlone.duration());
+  const Motion steady("speed = 20\n0 走れ\n");
+  const double runningStep = largestStepAnyAlignment(steady.timeline, 24.0, 2.5, 3.0);
+  const Motion jumpAlone("0 1.5跳躍\n");
+  const double jumpingStep = largestStepAnyAlignment(jumpAlone.timeline, 24.0, 0.0, jumpAlone.timeline.duration());
   ASSERT_GT(runningStep, 5.0);  // the references are real motion
   // Every transition: start, accelerate hard, turn a lot, jump from a run, slow, stop, jump standing.
-  const Timeline busy(parseScript("0 走れ\n1 大きく加速\n1.5 大きく加速\n2 180左折\n4 1.5跳躍\n6.5 小さく減速\n7 大きく減速\n8 停止\n9 1.5跳躍\n",
-                                  "busy.txt"),
-                      models().running, models().jumping);
-  EXPECT_LE(largestStep(busy, 24.0, 0.0, busy.duration()), std::max(runningStep, jumpingStep));
+  const Motion busy("0 走れ\n1 大きく加速\n1.5 大きく加速\n2 180左折\n4 1.5跳躍\n6.5 小さく減速\n7 大きく減速\n8 停止\n9 1.5跳躍\n");
+  EXPECT_LE(largestStep(busy.timeline, 24.0, 0.0, busy.timeline.duration()), std::max(runningStep, jumpingStep));
   // Outside the jumps, nothing moves faster than running: start, speed changes, turn, stop.
-  const Timeline noJumps(parseScript("0 走れ\n1 大きく加速\n1.5 大きく加速\n2 180左折\n5 小さく減速\n6 大きく減速\n7 停止\n9 走れ\n", "run.txt"),
-                         models().running, models().jumping);
-  EXPECT_LE(largestStep(noJumps, 24.0, 0.0, noJumps.duration()), runningStep);
+  const Motion noJumps("0 走れ\n1 大きく加速\n1.5 大きく加速\n2 180左折\n5 小さく減速\n6 大きく減速\n7 停止\n9 走れ\n");
+  EXPECT_LE(largestStep(noJumps.timeline, 24.0, 0.0, noJumps.timeline.duration()), runningStep);
 }
 
 TEST(Timeline, ALongTurnTakesTimeAndTracesACurve) {
-  const Script s = parseScript("0 走れ\n1 999左折\n", "turn.txt");
-  const Timeline t(s, models().running, models().jumping);
+  const Motion r("0 走れ\n1 999左折\n");
+  const Timeline& t = r.timeline;
   EXPECT_GE(t.duration(), 4.0);
   // At most 120°/s: after 2 s of turning the heading has not reached 999°.
   EXPECT_LT(t.stateAt(3.0).heading, (999.0 - 100.0) * M_PI / 180.0);
-  // Still turning at the end of the default duration, and the path is curved, not straight.
-  const double h1 = t.stateAt(1.0).heading, h2 = t.stateAt(2.0).heading;
-  EXPECT_GT(h2 - h1, 1.5);
+  const double h1 = t.stateAt(1.5).heading, h2 = t.stateAt(2.5).heading;
+  EXPECT_GT(h2 - h1, 1.0);
   const glm::dvec3 a = t.stateAt(1.5).position, b = t.stateAt(2.0).position, c = t.stateAt(2.5).position;
   const glm::dvec3 chord = c - a, mid = b - a;
   EXPECT_GT(std::abs(chord.x * mid.z - chord.z * mid.x), 0.05);
   // Leaning into the (left) turn.
-  EXPECT_GT(t.poseAt(2.0).lean, 0.05);
+  EXPECT_GT(t.poseAt(2.5).lean, 0.05);
 }
 
 TEST(Timeline, LeftIncreasesHeadingAndPointsTheRunnerToMinusZ) {
-  const Timeline t(parseScript("0 走れ\n1 左折\nduration = 6\n", "left.txt"), models().running, models().jumping);
-  EXPECT_NEAR(t.stateAt(6.0).heading, M_PI / 2, 1e-3);
-  EXPECT_LT(t.stateAt(6.0).position.z - t.stateAt(5.0).position.z, -2.0);  // moving along −Z
+  const Motion r("0 走れ\n1 左折\nduration = 6\n");
+  EXPECT_NEAR(r.timeline.stateAt(6.0).heading, M_PI / 2, 1e-3);
+  EXPECT_LT(r.timeline.stateAt(6.0).position.z - r.timeline.stateAt(5.0).position.z, -2.0);  // moving along −Z
 }
 
 TEST(Timeline, CommandsDuringAJumpWaitForTheLanding) {
-  const Timeline t(parseScript("0 跳躍\n0.5 左折\n", "jump.txt"), models().running, models().jumping);
+  const Motion r("0 跳躍\n0.5 走れ\n");
   const double length = models().jumping.durationSeconds(1.0);
-  EXPECT_EQ(t.stateAt(0.4).state, "jumping");
-  EXPECT_NEAR(t.stateAt(length - 0.05).heading, 0.0, 1e-9);  // not yet
-  EXPECT_GT(t.stateAt(length + 0.5).heading, 0.3);           // after landing
+  EXPECT_EQ(r.timeline.stateAt(0.4).state, "jumping");
+  EXPECT_EQ(r.timeline.stateAt(length - 0.05).speedKmh, 0.0);  // not yet
+  EXPECT_GT(r.timeline.stateAt(length + 1.0).speedKmh, 3.0);   // after landing
 }
 
 TEST(Timeline, ClampingAndNoOpsAreWarningsWithTheirLines) {
-  const Timeline t(
-      parseScript("0 減速\n1 走れ\n2 大きく加速\n2.5 大きく加速\n3 大きく加速\n3.5 大きく加速\n5 9.9跳躍\n6 走れ\n", "warn.txt"),
-      models().running, models().jumping);
+  const Motion r("0 減速\n0.5 右折\n1 走れ\n2 大きく加速\n2.5 大きく加速\n3 大きく加速\n3.5 大きく加速\n5 9.9跳躍\n6 走れ\n");
   std::vector<std::string> lines;
-  for (const auto& w : t.warnings()) lines.push_back(std::to_string(w.line) + ": " + w.message);
-  ASSERT_EQ(lines.size(), 4u) << ::testing::PrintToString(lines);
+  for (const auto& w : r.timeline.warnings()) lines.push_back(std::to_string(w.line) + ": " + w.message);
+  ASSERT_EQ(lines.size(), 5u) << ::testing::PrintToString(lines);
   EXPECT_EQ(lines[0], "1: 減速 has no effect while standing");
-  EXPECT_EQ(lines[1], "6: speed 22.0 km/h is outside the running model's valid range [8.6, 20.1]; using 20.1");
-  EXPECT_EQ(lines[2].rfind("7: jump distance 9.90 m is outside the jumping model's valid range [", 0), 0u) << lines[2];
+  EXPECT_EQ(lines[1], "2: 右折 while standing turns at the next 走れ (the feet turn with the steps)");
+  EXPECT_EQ(lines[2], fmt::format("7: speed 22.0 km/h is outside the running model's valid range [{:.1f}, {:.1f}]; using {:.1f}",
+                                  models().running.minSpeed(), models().running.maxSpeed(), models().running.maxSpeed()));
+  EXPECT_EQ(lines[3].rfind("8: jump distance 9.90 m is outside the jumping model's valid range [", 0), 0u) << lines[3];
   // 走れ during a jump out of a run waits for the landing, when the runner is running again.
-  EXPECT_EQ(lines[3], "8: already running");
+  EXPECT_EQ(lines[4], "9: already running");
 }
 
 TEST(Timeline, RunningSpeedFollowsTheCommandsSmoothly) {
-  const Timeline t(parseScript("speed = 12\n0 走れ\n2 加速\n", "speed.txt"), models().running, models().jumping);
-  EXPECT_NEAR(t.stateAt(1.9).speedKmh, 12.0, 1e-9);
-  EXPECT_NEAR(t.stateAt(2.1).speedKmh, 12.0 + 0.1 * kAccelerationKmhPerS, 0.05);  // ramping, not jumping
-  EXPECT_NEAR(t.stateAt(3.0).speedKmh, 13.0, 1e-9);
+  const Motion r("speed = 12\n0 走れ\n3 加速\n");
+  const Timeline& t = r.timeline;
+  EXPECT_NEAR(t.stateAt(2.9).speedKmh, 12.0, 1e-3);
+  EXPECT_GT(t.stateAt(3.1).speedKmh, 12.0);  // ramping, not jumping
+  EXPECT_LT(t.stateAt(3.1).speedKmh, 13.0);
+  EXPECT_NEAR(t.stateAt(4.0).speedKmh, 13.0, 1e-3);
   // The distance covered matches the speed once running steadily.
-  const double d = glm::length(t.stateAt(4.0).position - t.stateAt(3.0).position);
-  EXPECT_NEAR(d, 13.0 / 3.6, 0.01);
+  EXPECT_NEAR(glm::length(t.stateAt(5.0).position - t.stateAt(4.0).position), 13.0 / 3.6, 0.01);
+  // Acceleration and jerk stay within their limits.
+  double previous = 0.0;
+  for (double s = 0.0; s < 5.0; s += 1.0 / kStepsPerSecond) {
+    const double a = t.stateAt(s).forwardAcceleration;
+    EXPECT_LE(a, kMaxAccelerationMs2 + 1e-9);
+    EXPECT_LE(std::abs(a - previous) * kStepsPerSecond, kMaxJerkMs3 + 1e-6) << s;
+    previous = a;
+  }
 }
 
 TEST(Timeline, BonesAndGroundHoldThroughAWholeScript) {
-  const Timeline t(parseScript("0 走れ\n1 090右折\n3 跳躍\n6 停止\n", "s.txt"), models().running, models().jumping);
-  for (double s = 0.0; s <= t.duration(); s += 0.05)
-    EXPECT_GE(lowestFootPoint(markers(t.poseAt(s), t.body()), t.body()), -0.01) << s;
+  const Motion r("0 走れ\n1 090右折\n3 跳躍\n6 停止\n");
+  const BodyDimensions& b = r.timeline.body();
+  for (double s = 0.0; s <= r.timeline.duration(); s += 0.01) {
+    const BodyMarkers m = markers(r.timeline.poseAt(s), b);
+    EXPECT_GE(lowestFootPoint(m, b), -1e-6) << s;
+    for (const SideMarkers* x : {&m.right, &m.left}) {
+      EXPECT_NEAR(glm::length(x->p[kKnee] - x->hipJoint), b.thigh, 1e-9) << s;
+      EXPECT_NEAR(glm::length(x->ankle - x->p[kKnee]), b.shank, 1e-9) << s;
+    }
+  }
+}
+
+// --- The motion against what people do (docs/motion.md, "Acceptance") -----------------------------
+
+// Every stance of a script: the mean and largest slide, penetration, and that each planned footprint
+// is touched (its foot's ball or heel on the ground half-way through it).
+void expectPlantedFeet(const Motion& r, const std::string& what, double meanLimit = 0.02, double maxLimit = 0.05) {
+  const MotionReport m = r.analysed();
+  ASSERT_GE(m.stances.size(), 2u) << what;
+  EXPECT_LE(m.slideMean, meanLimit) << what;
+  EXPECT_LE(m.slideMax, maxLimit) << what;
+  ASSERT_TRUE(m.penetration.has_value());
+  EXPECT_LT(*m.penetration, 0.005) << what;
+  EXPECT_EQ(m.unplantedStances, 0) << what;
+  const BodyDimensions& b = r.timeline.body();
+  for (const Footstep& f : r.timeline.footsteps()) {
+    const double mid = std::min(0.5 * (f.down + std::min(f.up, r.timeline.duration())), r.timeline.duration());
+    const BodyMarkers mk = markers(r.timeline.poseAt(mid), b);
+    const SideMarkers& side = f.side == 0 ? mk.right : mk.left;
+    EXPECT_LT(std::min(side.p[kHeel].y, side.p[kToe].y) - b.footRadius, 1e-6) << what << ": footprint at " << f.down << " s not touched";
+  }
+}
+
+TEST(Acceptance, FeetStayPlantedRunningTurningStartingStoppingAndJumping) {
+  expectPlantedFeet(Motion("speed = 13\nduration = 6\n0 走れ\n"), "straight running");
+  for (int angle : {45, 90, 135, 180})
+    expectPlantedFeet(Motion(fmt::format("speed = 13\nduration = 7\n0 走れ\n2 {:03d}右折\n", angle)), fmt::format("a {}° turn", angle));
+  expectPlantedFeet(Motion("speed = 16\nduration = 7\n0 走れ\n2 大きく加速\n3 停止\n"), "start and stop from 16 km/h");
+  expectPlantedFeet(Motion("0 1.5跳躍\n"), "a standing jump");
+}
+
+TEST(Acceptance, TheSkatingRatioOfAScriptWithRunsTurnsAJumpAndAStopIsLow) {
+  const MotionReport m = Motion("speed = 13\n0 走れ\n2 右折\n4.5 045左折\n6 停止\n9 跳躍\n").analysed();
+  EXPECT_LE(m.skatingRatio, 0.08);
+}
+
+TEST(Acceptance, TheWaistBouncesAndSurgesAsARunnersDoes) {
+  for (double v : {9.0, 13.0, 16.0, 20.0}) {
+    const MotionReport m = Motion(fmt::format("speed = {}\nduration = 7\n0 走れ\n", v)).analysed();
+    int steady = 0;
+    for (const auto& s : m.strides) {
+      if (s.start < 2.5) continue;  // the start is not steady
+      ++steady;
+      EXPECT_LE(s.maxSpeed / s.meanSpeed - 1.0, 0.20) << v << " km/h";
+      EXPECT_LE(1.0 - s.minSpeed / s.meanSpeed, 0.20) << v << " km/h";
+    }
+    EXPECT_GE(steady, 4) << v;
+    // Highest in flight: a flight phase at every step.
+    EXPECT_EQ(m.stepsWithFlight, static_cast<int>(m.steps.size())) << v << " km/h";
+    ASSERT_TRUE(m.waistFlightMinusStance.has_value());
+    if (v == 13.0) EXPECT_GE(*m.waistFlightMinusStance, 0.02);
+    EXPECT_GT(*m.waistFlightMinusStance, 0.0) << v;
+    EXPECT_GE(m.waistVerticalAccelerationMin, -12.0) << v;
+    EXPECT_LE(m.waistVerticalAccelerationMax, 25.0) << v;
+  }
+}
+
+TEST(Acceptance, TheWaistNeverAcceleratesBeyondWhatLegsAndGravityDo) {
+  for (const char* text : {"speed = 13\n0 走れ\n2 180右折\n5 停止\n", "speed = 20\n0 走れ\n3 停止\n", "speed = 7\n0 走れ\n2 090左折\n4 停止\n"}) {
+    const MotionReport m = Motion(text).analysed();
+    EXPECT_GE(m.waistVerticalAccelerationMin, -12.0) << text;
+    EXPECT_LE(m.waistVerticalAccelerationMax, 25.0) << text;
+  }
+}
+
+TEST(Acceptance, StandingHeelsAreOnTheGround) {
+  const Motion r("duration = 2\n1 停止\n");
+  const BodyDimensions& b = r.timeline.body();
+  for (double s : {0.0, 1.0, 2.0}) {
+    const BodyMarkers m = markers(r.timeline.poseAt(s), b);
+    for (const SideMarkers* x : {&m.right, &m.left}) {
+      EXPECT_LT(x->p[kHeel].y - b.footRadius, 0.01) << s;
+      EXPECT_LT(x->p[kToe].y - b.footRadius, 0.01) << s;
+    }
+  }
+}
+
+TEST(Acceptance, TurnsLeanAsFastAsDocumentedAndSmallOnesLess) {
+  double lean90 = 0.0, lean20 = 0.0;
+  for (int angle : {20, 90}) {
+    const Motion r(fmt::format("speed = 13\nduration = 7\n0 走れ\n2 {:03d}左折\n", angle));
+    double largest = 0.0, previous = 0.0;
+    for (double s = 0.0; s <= r.timeline.duration(); s += 1.0 / kStepsPerSecond) {
+      const double lean = r.timeline.stateAt(s).lean;
+      largest = std::max(largest, std::abs(lean));
+      EXPECT_LE(std::abs(lean - previous) * kStepsPerSecond, kMaxRollDegPerS * M_PI / 180.0 + 1e-6) << angle << "° at " << s;
+      previous = lean;
+    }
+    (angle == 20 ? lean20 : lean90) = largest;
+    // Physics: tan φ = v·ψ̇/g within the lateral acceleration runners manage.
+    EXPECT_LE(std::tan(largest), kMaxLateralAccelerationMs2 / kGravity + 1e-6) << angle;
+  }
+  EXPECT_GT(lean90, 15.0 * M_PI / 180.0);
+  EXPECT_LT(lean20, 0.7 * lean90);
+}
+
+TEST(Acceptance, StopsTakeStepsAndEndOnBothFeet) {
+  for (double v : {10.0, 13.0, 16.0, 20.0}) {
+    const Motion r(fmt::format("speed = {}\n0 走れ\n3 停止\n", v));
+    int after = 0;
+    for (const Footstep& f : r.timeline.footsteps()) after += f.down > 3.0 ? 1 : 0;
+    EXPECT_GE(after, 2) << v << " km/h";
+    // Both feet planted at the end, each on its own footprint, and no glide: the last two footprints
+    // stay until the end and their feet do not move.
+    const auto& steps = r.timeline.footsteps();
+    ASSERT_GE(steps.size(), 2u);
+    EXPECT_EQ(steps[steps.size() - 1].up, kForever);
+    EXPECT_EQ(steps[steps.size() - 2].up, kForever);
+    EXPECT_NE(steps[steps.size() - 1].side, steps[steps.size() - 2].side);
+    EXPECT_EQ(r.timeline.stateAt(r.timeline.duration()).state, "standing");
+    const MotionReport m = r.analysed();
+    EXPECT_LE(m.slideMax, 0.05) << v;
+  }
+}
+
+TEST(Acceptance, AStartSpeedsUpLeaningForwardWithCadenceRising) {
+  const Motion r("speed = 14\nduration = 5\n0 走れ\n");
+  double lean = 0.0;
+  for (double s = 0.0; s < 1.5; s += 0.01) lean = std::max(lean, r.timeline.poseAt(s).right[kTrunk]);
+  EXPECT_GT(lean, 15.0);
+  const MotionReport m = r.analysed();
+  ASSERT_GE(m.steps.size(), 6u);
+  EXPECT_GT(m.steps.front().seconds, m.steps.back().seconds);  // steps quicken as it speeds up
 }
 
 }  // namespace

@@ -1,0 +1,20 @@
+#pragma once
+// The waist's vertical motion within one running step, as a spring–mass runner makes it: ballistic in
+// flight (falling at exactly g), and in contact pushed up by a ground force that rises and falls as a
+// half sine, as force plates show. The step's contact and flight times set everything: the take-off
+// speed g·T_f/2 and the peak force π·g·(T_f + T_c)/(2·T_c). The waist is highest mid-flight and lowest
+// mid-stance, and its acceleration stays within [−g, π·g·(T_f + T_c)/(2·T_c) − g].
+//
+// A sine at twice the stride frequency fitted to a capture has the same phase and a similar range, but
+// it accelerates the falling waist faster than gravity at the top of every flight.
+
+namespace hashire::motion {
+
+// The vertical offset (m, zero mean over the step) a fraction `stepFraction` ∈ [0, 1) into a step
+// that touches down at 0, with contact lasting `contactSeconds` of its `stepSeconds` (a contact as
+// long as the step or longer has no flight).
+double bounceOffset(double stepFraction, double contactSeconds, double stepSeconds);
+// Its second derivative in time (m/s²).
+double bounceAcceleration(double stepFraction, double contactSeconds, double stepSeconds);
+
+}  // namespace hashire::motion

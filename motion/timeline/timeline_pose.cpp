@@ -1,0 +1,229 @@
+// The body at an instant: the models' pose for the simulated state (timeline.cpp), then the legs on
+// their footprints by inverse kinematics, the waist lowered wherever a planted foot would be out of
+// the leg's reach.
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "motion/timeline/timeline.h"
+
+namespace hashire::motion {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// The waist's drop (for reach) is widened by this much either side, then smoothed over it, so that
+// it is always at least what the feet need and its acceleration stays small.
+constexpr double kDropSmoothingSeconds = 0.08;
+// How long after lift-off the swing takes to hand the foot's pitch back to the model.
+constexpr double kPitchHandBackSeconds = 0.12;
+
+double lerp(double a, double b, double w) { return a + (b - a) * w; }
+Angles lerp(const Angles& a, const Angles& b, double w) {
+  Angles out{};
+  for (int i = 0; i < kAngleCount; ++i) out[i] = lerp(a[i], b[i], w);
+  return out;
+}
+double smootherstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * x * (x * (6.0 * x - 15.0) + 10.0);
+}
+double angleLerp(double a, double b, double w) {
+  double d = std::fmod(b - a, 2.0 * kPi);
+  if (d > kPi) d -= 2.0 * kPi;
+  if (d < -kPi) d += 2.0 * kPi;
+  return a + d * w;
+}
+
+}  // namespace
+
+BodyPose Timeline::modelPose(const MotionState& s) const {
+  const BodyPose& stand = stand_;
+  BodyPose pose;
+  double forward = 0.0, height = stand.root.y;
+  glm::dvec3 base = s.position;
+  double heading = s.heading;
+  if (s.jump >= 0) {
+    const JumpInstance& j = jumps_[static_cast<std::size_t>(s.jump)];
+    const double tj = s.time - j.start, length = jumping_.durationSeconds(j.distance);
+    const JumpPose jp = jumping_.pose(j.distance, tj);
+    const double w = std::clamp(std::min(tj, length - tj) / kJumpBlendSeconds, 0.0, 1.0);
+    pose.right = lerp(stand.right, jp.angles, w);
+    pose.left = lerp(stand.left, jp.angles, w);
+    // The captured root height, shifted as the standing pose was to stand on the ground (the feet are
+    // placed by their footprints, not by lifting the body).
+    const double lift = stand.root.y - jumping_.pose(j.distance, 0.0).rootHeight * body_.legLength();
+    height = lerp(stand.root.y, jp.rootHeight * body_.legLength() + lift, w);
+    base = j.from;
+    heading = j.heading;
+    forward = jp.rootForward;
+  } else if (s.runWeight > 0.0) {
+    const double v = modelSpeed(s.speedKmh);
+    const double w = s.runWeight;
+    pose.right = lerp(stand.right, running_.angles(v, s.phase), w);
+    pose.left = lerp(stand.left, running_.angles(v, s.phase + kPi), w);
+    // A spring–mass bounce from the stance and flight times (running_bounce.h): highest mid-flight,
+    // falling at g; its mean puts the model's foot on the ground as it touches down.
+    height = lerp(stand.root.y, runningWaistHeight(running_, body_, v, stanceFraction(s.speedKmh), s.phase), w);
+    // The captured surge about steady travel: braking in each stance, pushing off after.
+    forward = running_.rootSurge(v, s.phase) * body_.legLength() * w;
+  } else {
+    pose.right = stand.right;
+    pose.left = stand.left;
+  }
+  // Speeding up and braking lean the trunk by tan φ = a/g; the neck and head keep their own angles
+  // from the vertical, so the gaze stays level.
+  const double trunkLean = std::atan(s.forwardAcceleration / kGravity) * 180.0 / kPi;
+  pose.right[kTrunk] += trunkLean;
+  pose.left[kTrunk] += trunkLean;
+  pose.heading = heading;
+  pose.lean = s.lean;
+  pose.root = base + headingForward(heading) * forward + glm::dvec3(0.0, height, 0.0);
+  return pose;
+}
+
+LegPose Timeline::plantedFoot(const Footstep& step, const BodyPose& model, double* pitchUsed) const {
+  const Angles& a = step.side == 0 ? model.right : model.left;
+  double pitch = a[kFoot];
+  LegPose foot = footOnPrint(step.print, pitch, body_);
+  const glm::dvec3 hip = hipJoint(pelvisFrame(model), body_, step.side);
+  // Pushing off behind the hip, a leg that cannot reach lifts its heel further (the ankle turns up
+  // and forward about the ball), down to kDeepestPushOffDeg; what is still out of reach the waist
+  // comes down for (planRootDrop).
+  const bool behind = glm::dot(foot.ankle - hip, headingForward(step.print.yaw)) < 0.0;
+  if (behind && pitch > kDeepestPushOffDeg && dropToReach(hip, foot.ankle, body_) > 0.0) {
+    double lo = kDeepestPushOffDeg, hi = std::min(pitch, 0.0);  // reachable at lo (if at all), not at hi
+    if (dropToReach(hip, footOnPrint(step.print, hi, body_).ankle, body_) > 0.0) {
+      for (int i = 0; i < 30; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (dropToReach(hip, footOnPrint(step.print, mid, body_).ankle, body_) > 0.0 ? hi : lo) = mid;
+      }
+      pitch = lo;
+    } else {
+      pitch = hi;
+    }
+    foot = footOnPrint(step.print, pitch, body_);
+  }
+  if (pitchUsed) *pitchUsed = pitch;
+  return foot;
+}
+
+// Between two footsteps the foot follows the model's swing, corrected from where it lifted off to
+// where it will land (a minimum-jerk blend of the two corrections), turning from one footprint's yaw
+// to the next's, and kept clear of the ground.
+LegPose Timeline::swingingFoot(int side, double t, const BodyPose& model, const PelvisFrame& pelvis) const {
+  const Angles& a = side == 0 ? model.right : model.left;
+  const LegPose free = legFromAngles(a, pelvis, body_, side);
+  const Footstep* before = nullptr;
+  const Footstep* after = nullptr;
+  for (const Footstep& f : footsteps_) {
+    if (f.side != side) continue;
+    if (f.up <= t) before = &f;
+    if (f.down > t) {
+      after = &f;
+      break;
+    }
+  }
+  glm::dvec3 correction(0.0);
+  double yaw = model.heading, u = 0.5;
+  if (before && after) {
+    u = (t - before->up) / (after->down - before->up);
+    const double w = smootherstep(u);
+    correction = before->liftCorrection * (1.0 - w) + after->landCorrection * w;
+    yaw = angleLerp(before->print.yaw, after->print.yaw, w);
+  } else if (before) {
+    // No landing planned (the motion ends in the air): the correction fades out.
+    const double w = smootherstep((t - before->up) / 0.3);
+    correction = before->liftCorrection * (1.0 - w);
+    yaw = angleLerp(before->print.yaw, model.heading, w);
+    u = 0.5;
+  }
+  double pitch = a[kFoot];
+  if (before) pitch += before->liftPitchCorrection * (1.0 - smootherstep((t - before->up) / kPitchHandBackSeconds));
+  LegPose foot = footAt(free.ankle + correction, yaw, pitch, body_);
+  // Clearance: the sole's lowest point at least kSwingClearanceMetres·sin(πu)^¼ above the ground: a
+  // foot that leaves the ground leaves it at once, as a runner's toes flick off.
+  const FootMarkers m = footMarkers(foot, body_);
+  const double lowest = std::min(m.heel.y, m.toe.y) - body_.footRadius;
+  const double wanted = kSwingClearanceMetres * std::pow(std::sin(kPi * std::clamp(u, 0.0, 1.0)), 0.25);
+  if (lowest < wanted) foot.ankle.y += wanted - lowest;
+  return foot;
+}
+
+void Timeline::planRootDrop() {
+  // What each planted foot needs, step by step.
+  std::vector<double> need(steps_.size(), 0.0);
+  std::size_t first = 0;  // footsteps before this one have lifted before the current step
+  for (std::size_t k = 0; k < steps_.size(); ++k) {
+    const double t = steps_[k].time;
+    const BodyPose model = modelPose(steps_[k]);
+    const PelvisFrame pelvis = pelvisFrame(model);
+    while (first < footsteps_.size() && footsteps_[first].up < t && footsteps_[first].down < t - 5.0) ++first;
+    for (std::size_t f = first; f < footsteps_.size() && footsteps_[f].down <= t; ++f) {
+      const Footstep& step = footsteps_[f];
+      if (step.up <= t) continue;
+      const LegPose foot = plantedFoot(step, model);
+      need[k] = std::max(need[k], dropToReach(hipJoint(pelvis, body_, step.side), foot.ankle, body_));
+    }
+  }
+  // Widen, then smooth with a triangle no wider: the result is at least the need everywhere.
+  const int r = std::max(1, static_cast<int>(std::lround(kDropSmoothingSeconds * kStepsPerSecond)));
+  const int n = static_cast<int>(need.size());
+  std::vector<double> wide(need.size(), 0.0);
+  for (int k = 0; k < n; ++k)
+    for (int d = -r; d <= r; ++d)
+      if (k + d >= 0 && k + d < n) wide[static_cast<std::size_t>(k)] = std::max(wide[static_cast<std::size_t>(k)], need[static_cast<std::size_t>(k + d)]);
+  rootDrop_.assign(need.size(), 0.0);
+  for (int k = 0; k < n; ++k) {
+    double sum = 0.0, weights = 0.0;
+    for (int d = -r; d <= r; ++d) {
+      const double w = 1.0 - std::abs(d) / (r + 1.0);
+      const int at = std::clamp(k + d, 0, n - 1);
+      sum += w * wide[static_cast<std::size_t>(at)], weights += w;
+    }
+    rootDrop_[static_cast<std::size_t>(k)] = sum / weights;
+  }
+}
+
+bool Timeline::outOfReach(const Footstep& step, const BodyPose& model) const {
+  double pitch = 0.0;
+  const LegPose foot = plantedFoot(step, model, &pitch);
+  // A little short of the reach the waist would come down for, so that it need not.
+  return pitch <= kDeepestPushOffDeg + 1e-9 && dropToReach(hipJoint(pelvisFrame(model), body_, step.side), foot.ankle, body_, kLiftReachFraction) > 0.0;
+}
+
+double Timeline::rootDropAt(double t) const {
+  if (rootDrop_.empty()) return 0.0;
+  const double x = std::clamp(t, 0.0, duration_) * kStepsPerSecond;
+  const std::size_t i = std::min(static_cast<std::size_t>(x), rootDrop_.size() - 1);
+  const std::size_t j = std::min(i + 1, rootDrop_.size() - 1);
+  return lerp(rootDrop_[i], rootDrop_[j], std::clamp(x - static_cast<double>(i), 0.0, 1.0));
+}
+
+BodyPose Timeline::poseAt(double t) const {
+  const MotionState s = stateAt(t);
+  const BodyPose model = modelPose(s);
+  const PelvisFrame modelPelvis = pelvisFrame(model);
+  BodyPose pose = model;
+  pose.root.y -= rootDropAt(s.time);
+  const PelvisFrame pelvis = pelvisFrame(pose);
+  std::array<LegPose, 2> legs;
+  for (int side = 0; side < 2; ++side) {
+    const Footstep* planted = nullptr;
+    for (const Footstep& f : footsteps_)
+      if (f.side == side && f.down <= s.time && s.time <= f.up) planted = &f;
+    LegPose foot = planted ? plantedFoot(*planted, model) : swingingFoot(side, s.time, model, modelPelvis);
+    // The knee points between where the foot and the body face. The foot's facing is its heading
+    // (up × its lateral axis, which stays horizontal), whatever its pitch.
+    const glm::dvec3 facing = glm::normalize(glm::cross(glm::dvec3(0.0, 1.0, 0.0), glm::cross(foot.footForward, foot.footUp)));
+    const glm::dvec3 pole = facing + pelvis.forward;
+    solveLeg(hipJoint(pelvis, body_, side), pole, body_, foot);
+    legs[static_cast<std::size_t>(side)] = foot;
+  }
+  pose.legs = legs;
+  return pose;
+}
+
+}  // namespace hashire::motion

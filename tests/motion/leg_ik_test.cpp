@@ -1,0 +1,94 @@
+// The pieces that put the legs on their footprints: the two-bone solver, the stance foot's rocker,
+// the flat foot, and the waist's spring–mass bounce (motion/body/leg_ik.h, running_bounce.h).
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "motion/body/leg_ik.h"
+#include "motion/body/running_bounce.h"
+
+namespace hashire::motion {
+namespace {
+
+const BodyDimensions& body() {
+  static const BodyDimensions b = BodyDimensions::fromHeight(1.70);
+  return b;
+}
+
+TEST(LegIk, TheAnkleLandsWhereAskedWithTheBonesWhole) {
+  const glm::dvec3 hip(0.1, 0.9, 0.09);
+  for (glm::dvec3 ankle : {glm::dvec3(0.3, 0.1, 0.09), glm::dvec3(-0.3, 0.2, 0.12), glm::dvec3(0.1, 0.3, 0.0), glm::dvec3(0.0, 0.5, 0.2)}) {
+    LegPose leg = footAt(ankle, 0.0, 0.0, body());
+    EXPECT_EQ(solveLeg(hip, glm::dvec3(1, 0, 0), body(), leg), 0.0);
+    EXPECT_LT(glm::length(leg.ankle - ankle), 1e-12);
+    EXPECT_NEAR(glm::length(leg.knee - hip), body().thigh, 1e-9);
+    EXPECT_NEAR(glm::length(leg.ankle - leg.knee), body().shank, 1e-9);
+    // The knee bends towards the pole (forward, +X), and the hinge is normal to the leg's plane.
+    const glm::dvec3 mid = 0.5 * (hip + leg.ankle);
+    EXPECT_GT(leg.knee.x - mid.x, 0.0);
+    EXPECT_NEAR(glm::dot(leg.kneeAxis, leg.knee - hip), 0.0, 1e-9);
+    EXPECT_NEAR(glm::dot(leg.kneeAxis, leg.ankle - leg.knee), 0.0, 1e-9);
+  }
+}
+
+TEST(LegIk, AnAnkleOutOfReachIsPulledInAndSaysHowFar) {
+  const glm::dvec3 hip(0.0, 0.9, 0.0);
+  LegPose leg = footAt(glm::dvec3(0.0, -0.2, 0.0), 0.0, 0.0, body());
+  const double pulled = solveLeg(hip, glm::dvec3(1, 0, 0), body(), leg);
+  EXPECT_NEAR(pulled, 1.1 - (body().thigh + body().shank), 1e-6);
+  EXPECT_NEAR(glm::length(leg.ankle - hip), body().thigh + body().shank, 1e-6);
+  EXPECT_GT(dropToReach(hip, glm::dvec3(0.0, -0.2, 0.0), body()), 0.2);
+  EXPECT_EQ(dropToReach(hip, glm::dvec3(0.0, 0.3, 0.0), body()), 0.0);
+}
+
+TEST(Rocker, TheEndOnTheGroundNeverMovesNorSinks) {
+  const Footprint print{glm::dvec3(1.0, 0.0, 2.0), 0.7};
+  const FootMarkers flat = footMarkers(footOnPrint(print, 0.0, body()), body());
+  EXPECT_NEAR(flat.heel.y, body().footRadius, 1e-12);  // flat: both ends on the ground
+  EXPECT_NEAR(flat.toe.y, body().footRadius, 1e-12);
+  for (double pitch = -75.0; pitch <= 30.0; pitch += 5.0) {
+    const FootMarkers m = footMarkers(footOnPrint(print, pitch, body()), body());
+    const glm::dvec3& pivot = pitch >= 0.0 ? flat.heel : flat.toe;
+    EXPECT_LT(glm::length((pitch >= 0.0 ? m.heel : m.toe) - pivot), 1e-12) << pitch;
+    EXPECT_GE(std::min(m.heel.y, m.toe.y) - body().footRadius, -1e-12) << pitch;
+    // The ankle's offset from the footprint is the same wherever the footprint is.
+    EXPECT_LT(glm::length(footOnPrint(print, pitch, body()).ankle - print.ground - rockerOffset(print.yaw, pitch, body())), 1e-12);
+  }
+  // Toe up lifts the toe, toe down lifts the heel.
+  EXPECT_GT(footMarkers(footOnPrint(print, 20.0, body()), body()).toe.y, flat.toe.y + 0.05);
+  EXPECT_GT(footMarkers(footOnPrint(print, -40.0, body()), body()).heel.y, flat.heel.y + 0.1);
+}
+
+TEST(Bounce, FallsAtGravityInFlightAndAveragesZero) {
+  const double step = 0.37, contact = 0.26;  // 10 km/h: a tenth of a second of flight
+  double sum = 0.0, high = -1.0, highAt = 0.0, low = 1.0, lowAt = 0.0;
+  const int n = 2000;
+  for (int k = 0; k < n; ++k) {
+    const double q = (k + 0.5) / n, z = bounceOffset(q, contact, step);
+    sum += z / n;
+    if (z > high) high = z, highAt = q;
+    if (z < low) low = z, lowAt = q;
+    const double a = bounceAcceleration(q, contact, step);
+    if (q * step > contact) {
+      EXPECT_DOUBLE_EQ(a, -9.81);
+    } else {
+      EXPECT_GE(a, -9.81 - 1e-9);
+      EXPECT_LE(a, 25.0);
+    }
+    // Its second difference agrees with the acceleration away from the touch-down.
+    const double h = 1e-4;
+    if (q > 0.01 && q < 0.99)
+      EXPECT_NEAR((bounceOffset(q + h / step, contact, step) - 2 * z + bounceOffset(q - h / step, contact, step)) / (h * h), a, 0.05);
+  }
+  EXPECT_NEAR(sum, 0.0, 1e-6);
+  EXPECT_GT(highAt * step, contact);                 // highest in the air
+  EXPECT_NEAR(lowAt * step, contact / 2, 0.01);      // lowest mid-stance
+  EXPECT_NEAR(bounceOffset(0.0, contact, step), bounceOffset(1.0 - 1e-12, contact, step), 1e-9);  // periodic
+  EXPECT_GT(high - low, 0.03);
+  EXPECT_LT(high - low, 0.12);
+}
+
+}  // namespace
+}  // namespace hashire::motion
