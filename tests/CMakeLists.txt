@@ -74,6 +74,10 @@ add_test(NAME committed_models_are_reproducible
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/refit -P ${CMAKE_CURRENT_SOURCE_DIR}/refit_models.cmake)
 
+add_test(NAME analyze_measures_captures_and_scripts
+         COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/analyze -P ${CMAKE_CURRENT_SOURCE_DIR}/analyze.cmake)
+
 add_test(NAME render_frame_ranges_are_bit_identical
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/commands/stop.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/chunks -P ${CMAKE_CURRENT_SOURCE_DIR}/render_chunks.cmake)

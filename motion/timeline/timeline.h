@@ -42,11 +42,14 @@ constexpr double kMaxJerkMs3 = 10.0;  // the trunk's lean a/g then changes at mo
 // A stop plants the next foot that lands once the speed is below this, and gathers the other to it.
 constexpr double kGatherSpeedMs = 1.2;
 constexpr double kJumpBlendSeconds = 0.3;
+// A jump's waist meets its parabola over this long before take-off, and after landing (which the
+// legs absorb over a longer time than they push).
+constexpr double kJumpTakeOffMatchSeconds = 0.3, kJumpLandingMatchSeconds = 0.45;
 // Turning.
 constexpr double kMaxYawDegPerS = 120.0;
 constexpr double kMaxLateralAccelerationMs2 = 4.5;
 constexpr double kMaxRollDegPerS = 60.0;
-constexpr double kTurnEasingRadPerS2 = 1.5;  // how fast a turn's yaw rate may slow towards its end
+constexpr double kTurnEasingRadPerS2 = 1.0;  // how fast a turn's yaw rate may slow towards its end
 // The swing foot's lowest point stays at least this far above the ground mid-swing, and clears 3 cm
 // within the first and last hundredth of the swing (kSwingClearanceMetres·sin(πu)^¼).
 constexpr double kSwingClearanceMetres = 0.08;
@@ -131,6 +134,7 @@ class Timeline {
   Angles blendedAngles(const MotionState& s, int side) const;
   double modelSpeed(double speedKmh) const;
   double stanceFraction(double speedKmh) const;
+  double jumpHeight(double distance, double secondsIntoJump) const;
   Footstep& plant(const MotionState& s, int side, const Footprint* print = nullptr);
   void lift(const MotionState& s, Footstep& step);
   // The foot on its footprint at the model's pitch, or pitched further onto its ball where the leg

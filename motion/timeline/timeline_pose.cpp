@@ -19,6 +19,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDropSmoothingSeconds = 0.08;
 // How long after lift-off the swing takes to hand the foot's pitch back to the model.
 constexpr double kPitchHandBackSeconds = 0.12;
+constexpr double kLiftHandBack = 0.5;  // of the swing
 
 double lerp(double a, double b, double w) { return a + (b - a) * w; }
 Angles lerp(const Angles& a, const Angles& b, double w) {
@@ -39,6 +40,35 @@ double angleLerp(double a, double b, double w) {
 
 }  // namespace
 
+// The waist's height `tj` seconds into a standing jump of `d` metres: the captured height (shifted
+// as the standing pose was to stand on the ground, and blended from and back to standing), except in
+// the air, where it follows the parabola gravity gives between its take-off and landing heights. Its
+// speed is matched to the parabola's over kJumpTakeOffMatchSeconds before take-off and
+// kJumpLandingMatchSeconds after landing.
+double Timeline::jumpHeight(double d, double tj) const {
+  const double length = jumping_.durationSeconds(d);
+  const double lift = stand_.root.y - jumping_.pose(d, 0.0).rootHeight * body_.legLength();
+  auto captured = [&](double t) {
+    const double w = std::clamp(std::min(t, length - t) / kJumpBlendSeconds, 0.0, 1.0);
+    return lerp(stand_.root.y, jumping_.pose(d, t).rootHeight * body_.legLength() + lift, w);
+  };
+  auto slope = [&](double t) { return (captured(t + 1e-3) - captured(t - 1e-3)) / 2e-3; };
+  const double takeOff = jumping_.takeOffSeconds(d), air = jumping_.phaseSeconds(kFlight, d), landing = takeOff + air;
+  const double y0 = captured(takeOff), y1 = captured(landing);
+  const double v0 = (y1 - y0) / air + 0.5 * kGravity * air;  // up at take-off
+  if (tj >= takeOff && tj <= landing) {
+    const double t = tj - takeOff;
+    return y0 + v0 * t - 0.5 * kGravity * t * t;
+  }
+  // c(0) = 0 and c'(0) = Δv at the take-off (or landing) end; c and c' are 0 a span T away.
+  auto match = [&](double u, double dv, double T) { return dv * T * u * (1.0 - u) * (1.0 - u); };
+  if (tj < takeOff && tj > takeOff - kJumpTakeOffMatchSeconds)
+    return captured(tj) - match((takeOff - tj) / kJumpTakeOffMatchSeconds, v0 - slope(takeOff - 2e-3), kJumpTakeOffMatchSeconds);
+  if (tj > landing && tj < landing + kJumpLandingMatchSeconds)
+    return captured(tj) + match((tj - landing) / kJumpLandingMatchSeconds, (v0 - kGravity * air) - slope(landing + 2e-3), kJumpLandingMatchSeconds);
+  return captured(tj);
+}
+
 BodyPose Timeline::modelPose(const MotionState& s) const {
   const BodyPose& stand = stand_;
   BodyPose pose;
@@ -52,10 +82,7 @@ BodyPose Timeline::modelPose(const MotionState& s) const {
     const double w = std::clamp(std::min(tj, length - tj) / kJumpBlendSeconds, 0.0, 1.0);
     pose.right = lerp(stand.right, jp.angles, w);
     pose.left = lerp(stand.left, jp.angles, w);
-    // The captured root height, shifted as the standing pose was to stand on the ground (the feet are
-    // placed by their footprints, not by lifting the body).
-    const double lift = stand.root.y - jumping_.pose(j.distance, 0.0).rootHeight * body_.legLength();
-    height = lerp(stand.root.y, jp.rootHeight * body_.legLength() + lift, w);
+    height = jumpHeight(j.distance, tj);
     base = j.from;
     heading = j.heading;
     forward = jp.rootForward;
@@ -131,7 +158,10 @@ LegPose Timeline::swingingFoot(int side, double t, const BodyPose& model, const 
   if (before && after) {
     u = (t - before->up) / (after->down - before->up);
     const double w = smootherstep(u);
-    correction = before->liftCorrection * (1.0 - w) + after->landCorrection * w;
+    // The lift-off correction is handed back within the first kLiftHandBack of the swing, so that
+    // the foot swings through as the model swings it (forward, towards the landing), whatever was
+    // needed to hold it where it stood.
+    correction = before->liftCorrection * (1.0 - smootherstep(u / kLiftHandBack)) + after->landCorrection * w;
     yaw = angleLerp(before->print.yaw, after->print.yaw, w);
   } else if (before) {
     // No landing planned (the motion ends in the air): the correction fades out.

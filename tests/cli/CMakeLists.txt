@@ -48,6 +48,7 @@ function(script_error name expect)
   cli_error(plan.${name} "${expect}" plan ${ARGN} --json)
   cli_error(render.${name} "${expect}" render ${ARGN} -o "@DIR@/frame.####.exr")
   cli_error(export.${name} "${expect}" export ${ARGN} --bvh @DIR@/motion.bvh)
+  cli_error(analyze.${name} "${expect}" analyze ${ARGN} --plot @DIR@)
 endfunction()
 
 set(pose ${PROJECT_SOURCE_DIR}/scenes/bench/pose.json)
@@ -315,6 +316,20 @@ bvh_error(long_frame "run.bvh:14:7: frame 1 has more than 3 values; every frame 
 cli_error(fit.missing_folder "hashire: error: nowhere: not a folder" fit nowhere -o @DIR@)
 cli_error(fit.output_missing "hashire: error: nowhere: output folder does not exist" fit ${cmu} -o nowhere)
 cli_error(fit.no_output "hashire: error: --output is required" fit ${cmu})
+
+# ---- analyze ---------------------------------------------------------------------------------------------
+cli_error(analyze.missing_bvh "hashire: error: nowhere.bvh: cannot open file" analyze nowhere.bvh)
+cli_error(analyze.missing_script "hashire: error: nowhere.txt: cannot open file" analyze nowhere.txt)
+cli_error(analyze.no_input "hashire: error: input is required" analyze)
+cli_error(analyze.fps_zero "hashire: error: --fps: must be in (0, 1000] (got 0)" analyze ${stop} --fps 0)
+cli_error(analyze.units_for_a_script "hashire: error: --metres-per-unit: applies only to a BVH file" analyze ${stop} --metres-per-unit 2)
+cli_error(analyze.units_zero "hashire: error: --metres-per-unit: must be a number > 0 (got 0)" analyze bad/analyze_no_legs.bvh --metres-per-unit 0)
+cli_error(analyze.frame_time_nan "hashire: error: --frame-time: must be a number of seconds > 0 (got nan)" analyze bad/analyze_no_legs.bvh --frame-time nan)
+cli_error(analyze.skip_negative "hashire: error: --skip-frames: must be >= 0 (got -1)" analyze bad/analyze_no_legs.bvh --skip-frames -1)
+cli_error(analyze.plot_not_a_folder "hashire: error: nowhere: --plot: not a folder" analyze ${stop} --plot nowhere)
+cli_error(analyze.no_legs "hashire: error: bad/analyze_no_legs.bvh: missing joint 'RightUpLeg'" analyze bad/analyze_no_legs.bvh)
+cli_error(analyze.no_toe_tip "hashire: error: bad/analyze_no_toe_tip.bvh: joint 'RightToeBase' has no End Site (the toe tip)"
+          analyze bad/analyze_no_toe_tip.bvh)
 
 # ---- sample ----------------------------------------------------------------------------------------------
 cli_error(sample.run_negative "hashire: error: --run: a speed cannot be negative (got -5)" sample --run -5)

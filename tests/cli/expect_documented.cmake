@@ -1,11 +1,11 @@
 # Checks that every bad-input case is listed in docs/bad-input.md: `GROUP.CASE` for most, and
-# `script_…` once for the script cases that run through plan, render and export alike.
+# `script_…` once for the script cases that run through plan, render, export and analyze alike.
 # -DCASES="plan.script_x;render.spp_70000;..." -DDOC=docs/bad-input.md
 file(READ "${DOC}" doc)
 set(missing "")
 foreach(name IN LISTS CASES)
   string(REGEX REPLACE "^[a-z_]+\\." "" case "${name}")
-  if(name MATCHES "^(plan|render|export)\\.script_")
+  if(name MATCHES "^(plan|render|export|analyze)\\.script_")
     set(wanted "`${case}`")
   else()
     set(wanted "`${name}`")

@@ -197,7 +197,9 @@ TEST(Acceptance, TheWaistBouncesAndSurgesAsARunnersDoes) {
 }
 
 TEST(Acceptance, TheWaistNeverAcceleratesBeyondWhatLegsAndGravityDo) {
-  for (const char* text : {"speed = 13\n0 走れ\n2 180右折\n5 停止\n", "speed = 20\n0 走れ\n3 停止\n", "speed = 7\n0 走れ\n2 090左折\n4 停止\n"}) {
+  // Running, turning, starting and stopping, and standing jumps as long as the captures' (≤ 1.6 m).
+  for (const char* text : {"speed = 13\n0 走れ\n2 180右折\n5 停止\n", "speed = 20\n0 走れ\n3 停止\n", "speed = 7\n0 走れ\n2 090左折\n4 停止\n",
+                           "0 0.5跳躍\n", "0 1.0跳躍\n", "0 1.5跳躍\n", "speed = 13\n0 走れ\n2 右折\n4.5 045左折\n6 停止\n9 跳躍\n"}) {
     const MotionReport m = Motion(text).analysed();
     EXPECT_GE(m.waistVerticalAccelerationMin, -12.0) << text;
     EXPECT_LE(m.waistVerticalAccelerationMax, 25.0) << text;
