@@ -47,3 +47,40 @@ double bounceAcceleration(double q, double contactSeconds, double stepSeconds) {
 }
 
 }  // namespace hashire::motion
+
+namespace hashire::motion {
+
+namespace {
+
+// a(τ) = c·sin(πτ/T) + e·sin(2πτ/T) − g: ∫a = vIn + vOut fixes c, the net displacement fixes e.
+struct Contact {
+  double T, vIn, c, e;
+  Contact(double seconds, double in, double out, double rise) : T(std::max(seconds, 1e-3)), vIn(in) {
+    c = kPi * (in + out + kG * T) / (2.0 * T);
+    e = 2.0 * kPi * (in * T - c * T * T / kPi + 0.5 * kG * T * T + rise) / (T * T);
+  }
+  double height(double tau) const {
+    const double k1 = T / kPi, k2 = T / (2.0 * kPi);
+    return -vIn * tau + c * k1 * (tau - k1 * std::sin(tau / k1)) + e * k2 * (tau - k2 * std::sin(tau / k2)) - 0.5 * kG * tau * tau;
+  }
+  double acceleration(double tau) const { return c * std::sin(kPi * tau / T) + e * std::sin(2.0 * kPi * tau / T) - kG; }
+};
+
+}  // namespace
+
+double contactHeight(double tau, double contactSeconds, double vIn, double vOut, double rise) {
+  return Contact(contactSeconds, vIn, vOut, rise).height(std::clamp(tau, 0.0, contactSeconds));
+}
+
+double contactAcceleration(double tau, double contactSeconds, double vIn, double vOut, double rise) {
+  return Contact(contactSeconds, vIn, vOut, rise).acceleration(std::clamp(tau, 0.0, contactSeconds));
+}
+
+double peakContactAcceleration(double contactSeconds, double vIn, double vOut, double rise) {
+  const Contact contact(contactSeconds, vIn, vOut, rise);
+  double peak = -kG;
+  for (int k = 0; k <= 200; ++k) peak = std::max(peak, contact.acceleration(contactSeconds * k / 200.0));
+  return peak;
+}
+
+}  // namespace hashire::motion

@@ -18,3 +18,16 @@ double bounceOffset(double stepFraction, double contactSeconds, double stepSecon
 double bounceAcceleration(double stepFraction, double contactSeconds, double stepSeconds);
 
 }  // namespace hashire::motion
+
+namespace hashire::motion {
+
+// One contact that lands at −vIn (m/s, vIn ≥ 0 downwards) and takes off at +vOut after
+// `contactSeconds`, `rise` metres above the height it landed at: the ground force a half sine with a
+// skew (sin 2πτ/T) that makes the displacement come out right. Symmetric (vIn = vOut, rise 0) it is
+// the bounce above. Height relative to the touch-down (m) and acceleration (m/s²) τ seconds in.
+double contactHeight(double tau, double contactSeconds, double vIn, double vOut, double rise = 0.0);
+double contactAcceleration(double tau, double contactSeconds, double vIn, double vOut, double rise = 0.0);
+// The largest acceleration of such a contact.
+double peakContactAcceleration(double contactSeconds, double vIn, double vOut, double rise = 0.0);
+
+}  // namespace hashire::motion

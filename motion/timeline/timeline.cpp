@@ -1,5 +1,7 @@
 #include "motion/timeline/timeline.h"
 
+#include "motion/body/running_bounce.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -110,12 +112,19 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
       case CommandKind::kSetSpeed: targetSpeed_ = clampSpeed(c.speedKmh); break;
       case CommandKind::kJump: {
         double d = c.distanceM > 0.0 ? c.distanceM : script_.settings.jumpDistance;
+        if (wantRunning_ && s.stepping && !glide_.active && s.speedKmh >= running_.minSpeed()) {
+          // Out of a run: a leap from the next foot that lands (its distance is checked then, against
+          // what a flight at that speed can cover).
+          pendingLeap_ = c.distanceM > 0.0 ? c.distanceM : script_.settings.jumpDistance;
+          pendingLeapLine_ = event.line;
+          break;
+        }
         const double clamped = std::clamp(d, jumping_.minDistance(), jumping_.maxDistance());
         if (clamped != d)
           warn(fmt::format("jump distance {:.2f} m is outside the jumping model's valid range [{:.2f}, {:.2f}]; using {:.2f}", d,
                            jumping_.minDistance(), jumping_.maxDistance(), clamped));
         d = clamped;
-        // From a run: stop first, jump from the stand, then run on at the same speed.
+        // Not running (yet, or any more): a standing jump, then running on if it was wanted.
         if (wantRunning_) wantRunning_ = false, resumeAfterJump_ = true;
         pendingJump_ = d;
         break;
@@ -207,7 +216,58 @@ void Timeline::stepGait(MotionState& s) {
       continue;
     }
     plant(s, side);
+    if (pendingLeap_ > 0.0 && s.leap < 0) beginLeap(s, side);
   }
+  // A leap ends when its landing foot lifts off.
+  if (s.leap >= 0) {
+    const LeapInstance& l = leaps_[static_cast<std::size_t>(s.leap)];
+    if (s.time > l.takeOff + l.contact + l.flight + l.landingContact - 1e-9) s.leap = -1;
+  }
+}
+
+// The take-off: the stance that has just begun launches the waist so that it stays in the air for
+// the distance asked (at the run's speed), within what a leap can fly; the take-off and landing
+// stances lengthen until the legs' thrust stays within kMaxLegThrustMs2.
+void Timeline::beginLeap(MotionState& s, int side) {
+  const double v = std::max(s.speedKmh / 3.6, 0.5), vm = modelSpeed(s.speedKmh);
+  LeapInstance l;
+  l.side = side;
+  l.takeOff = s.time;
+  l.phase = s.phase;
+  l.speedKmh = s.speedKmh;
+  l.stanceFraction = stanceFraction(s.speedKmh);
+  const double stride = running_.strideSeconds(vm), step = 0.5 * stride;
+  l.runContact = std::min(l.stanceFraction * stride, step);
+  const double runFlight = step - l.runContact;
+  l.vIn = 0.5 * kGravity * runFlight;
+  const double shortest = std::max(kMinLeapFlightFactor * runFlight, 0.15), longest = kMaxLeapFlightSeconds;
+  l.flight = std::clamp(pendingLeap_ / v, shortest, longest);
+  if (std::abs(l.flight * v - pendingLeap_) > 1e-6)
+    warnings_.push_back({pendingLeapLine_, fmt::format("a running jump of {:.2f} m at {:.1f} km/h is outside what its flight can cover "
+                                                       "[{:.2f}, {:.2f}]; using {:.2f}",
+                                                       pendingLeap_, s.speedKmh, shortest * v, longest * v, l.flight * v)});
+  // The parabola from take-off, kLeapTakeOffRiseMetres up, to the run's touch-down height.
+  l.vOut = 0.5 * kGravity * l.flight - kLeapTakeOffRiseMetres / l.flight;
+  l.vLand = kGravity * l.flight - l.vOut;
+  l.contact = l.landingContact = l.runContact;
+  while (peakContactAcceleration(l.contact, l.vIn, l.vOut, kLeapTakeOffRiseMetres) > kMaxLegThrustMs2 && l.contact < 2.0 * l.runContact)
+    l.contact += 0.005;
+  while (peakContactAcceleration(l.landingContact, l.vLand, l.vIn) > kMaxLegThrustMs2 && l.landingContact < 2.0 * l.runContact)
+    l.landingContact += 0.005;
+  leaps_.push_back(l);
+  s.leap = static_cast<int>(leaps_.size()) - 1;
+  pendingLeap_ = -1.0;
+}
+
+// The stride phase's rate during a leap: the stances slowed to their lengthened durations, the
+// flight to carry the swinging leg from one stance to the next in the leap's time.
+double Timeline::leapPhaseRate(const MotionState& s, double runRate) const {
+  if (s.leap < 0) return runRate;
+  const LeapInstance& l = leaps_[static_cast<std::size_t>(s.leap)];
+  const double t = s.time - l.takeOff;
+  if (t < l.contact) return runRate * l.runContact / l.contact;
+  if (t < l.contact + l.flight) return (kPi - kTwoPi * l.stanceFraction) / l.flight;
+  return runRate * l.runContact / l.landingContact;
 }
 
 void Timeline::beginJump(MotionState& s) {
@@ -272,13 +332,13 @@ void Timeline::simulate() {
     const double step = i == 0 ? 0.0 : dt;
     if (t > duration_ + 1e-9) {
       // Without a fixed end, a jump or stop under way at the end is allowed to finish.
-      const bool settled = s.jump < 0 && pendingJump_ < 0 && !glide_.active && !(s.stepping && !wantRunning_);
+      const bool settled = s.jump < 0 && pendingJump_ < 0 && s.leap < 0 && pendingLeap_ < 0 && !glide_.active && !(s.stepping && !wantRunning_);
       if (fixedEnd || (settled && waiting.empty() && next >= events.size())) break;
       duration_ = t;
     }
     s.time = t;
     // During a jump (or while stopping for one) and a stop's last steps, commands wait, in order.
-    auto busy = [&] { return s.jump >= 0 || pendingJump_ > 0.0 || glide_.active; };
+    auto busy = [&] { return s.jump >= 0 || pendingJump_ > 0.0 || glide_.active || s.leap >= 0 || pendingLeap_ > 0.0; };
     while (!waiting.empty() && !busy()) {
       apply(events[static_cast<std::size_t>(waiting.front())], s, waiting.front());
       waiting.pop_front();
@@ -322,7 +382,7 @@ void Timeline::simulate() {
       // the speed at which the last steps are planted.
       // With jerk J, bringing an acceleration a back to 0 changes the speed by a²/2J: so the
       // acceleration stays at its limit while more than that is left to go, and tapers after.
-      const double target = wantRunning_ ? targetSpeed_ / 3.6 : (s.stepping ? 0.9 * kGatherSpeedMs : 0.0);
+      const double target = s.leap >= 0 ? v : wantRunning_ ? targetSpeed_ / 3.6 : (s.stepping ? 0.9 * kGatherSpeedMs : 0.0);
       const double error = target - v;
       const double wanted = std::copysign(std::min(error > 0.0 ? kMaxAccelerationMs2 : kMaxBrakingMs2, std::sqrt(2.0 * kMaxJerkMs3 * std::abs(error))), error);
       acceleration = approach(acceleration, wanted, kMaxJerkMs3 * step);
@@ -331,7 +391,7 @@ void Timeline::simulate() {
       s.speedKmh = nv * 3.6;
       s.forwardAcceleration = acceleration;
       if (s.stepping) {
-        s.phase += running_.omega(modelSpeed(s.speedKmh)) * step;
+        s.phase += leapPhaseRate(s, running_.omega(modelSpeed(s.speedKmh))) * step;
         s.runWeight = smootherstep((t - startedAt_) / kStartBlendSeconds);
       }
       s.position += forward * (nv * step);
@@ -343,7 +403,7 @@ void Timeline::simulate() {
       const double maxRate = std::min(radians(kMaxYawDegPerS), kMaxLateralAccelerationMs2 / std::max(vms, 0.1));
       // The lean, tan⁻¹(v·ψ̇/g), changes at about v·ψ̈/g: bounding ψ̈ bounds the roll rate.
       const double maxYawAcceleration = radians(kMaxRollDegPerS) * kGravity / std::max(vms, 0.5);
-      const double remaining = s.stepping && !glide_.active ? targetHeading_ - s.heading : 0.0;
+      const double remaining = s.stepping && !glide_.active && s.leap < 0 ? targetHeading_ - s.heading : 0.0;
       // A turn slows its yaw at no more than kTurnEasingRadPerS2, so that it ends gently and a small
       // turn never reaches the rate (and lean) of a large one.
       const double magnitude = std::min(maxRate, std::sqrt(2.0 * std::min(kTurnEasingRadPerS2, maxYawAcceleration) * std::abs(remaining)));
@@ -355,7 +415,8 @@ void Timeline::simulate() {
     }
     if (s.stepping) stepGait(s);
 
-    if (glide_.active || (s.stepping && !wantRunning_)) s.state = "stopping";
+    if (s.leap >= 0) s.state = "jumping";
+    else if (glide_.active || (s.stepping && !wantRunning_)) s.state = "stopping";
     else if (!s.stepping) s.state = "standing";
     else s.state = std::abs(s.yawRate) > radians(1.0) ? "turning" : "running";
     steps_.push_back(s);

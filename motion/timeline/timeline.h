@@ -42,6 +42,14 @@ constexpr double kMaxJerkMs3 = 10.0;  // the trunk's lean a/g then changes at mo
 // A stop plants the next foot that lands once the speed is below this, and gathers the other to it.
 constexpr double kGatherSpeedMs = 1.2;
 constexpr double kJumpBlendSeconds = 0.3;
+// A jump out of a run (a leap): its distance is the waist's travel in the air, its flight between
+// kMinLeapFlightFactor × the run's own and kMaxLeapFlightSeconds; the take-off and landing stances
+// last as long as the legs need to keep the waist's acceleration within kMaxLegThrustMs2.
+constexpr double kMinLeapFlightFactor = 1.5, kMaxLeapFlightSeconds = 0.6;
+constexpr double kMaxLegThrustMs2 = 25.0;
+// The take-off leg leaves the ground extended: the waist takes off this much higher than it landed
+// on that stance, and lands at the run's height.
+constexpr double kLeapTakeOffRiseMetres = 0.06;
 // A jump's waist meets its parabola over this long before take-off, and after landing (which the
 // legs absorb over a longer time than they push).
 constexpr double kJumpTakeOffMatchSeconds = 0.3, kJumpLandingMatchSeconds = 0.45;
@@ -50,8 +58,8 @@ constexpr double kMaxYawDegPerS = 120.0;
 constexpr double kMaxLateralAccelerationMs2 = 4.5;
 constexpr double kMaxRollDegPerS = 60.0;
 constexpr double kTurnEasingRadPerS2 = 1.0;  // how fast a turn's yaw rate may slow towards its end
-// The swing foot's lowest point stays at least this far above the ground mid-swing, and clears 3 cm
-// within the first and last hundredth of the swing (kSwingClearanceMetres·sin(πu)^¼).
+// The swing foot's lowest point stays at least this far above the ground through the middle of the
+// swing, rising to it over the first eighth (and coming down over the last) at about 2.5 m/s.
 constexpr double kSwingClearanceMetres = 0.08;
 // A walk's stance fraction (double support); a start's first steps take it from standing.
 constexpr double kWalkingStanceFraction = 0.6;
@@ -82,7 +90,8 @@ struct MotionState {
   double lean = 0.0;               // into the turn, radians (positive = to the left)
   double forwardAcceleration = 0.0;  // m/s², along the heading
   glm::dvec3 position{0.0};        // the path: the waist's ground point before the lean (y = 0)
-  int jump = -1;                   // index into jumps() while jumping
+  int jump = -1;                   // index into jumps() while jumping from standing
+  int leap = -1;                   // index into leaps while jumping out of a run
   int event = -1;                  // the script event most recently applied
 };
 
@@ -90,6 +99,20 @@ struct JumpInstance {
   double start = 0.0, distance = 1.0;
   glm::dvec3 from{0.0};
   double heading = 0.0;
+};
+
+// A jump out of a run: the take-off stance (the run's stance, lengthened for the launch), a flight
+// in which the stride phase slows so that the swinging leg reaches forward for the landing, and the
+// landing stance; the waist's height follows contactHeight / the parabola over them.
+struct LeapInstance {
+  int side = -1;               // the take-off foot
+  double takeOff = 0.0;        // its touch-down (s)
+  double phase = 0.0;          // the stride phase then
+  double stanceFraction = 0.0, runContact = 0.0;  // the run's
+  double contact = 0.0, flight = 0.0, landingContact = 0.0;  // s
+  double vIn = 0.0, vOut = 0.0;  // vertical speeds (m/s) into the take-off and out of it
+  double vLand = 0.0;            // downwards, into the landing
+  double speedKmh = 0.0;
 };
 
 // One foot's contact with the ground: planted on `print` from `down` to `up` (seconds).
@@ -135,6 +158,9 @@ class Timeline {
   double modelSpeed(double speedKmh) const;
   double stanceFraction(double speedKmh) const;
   double jumpHeight(double distance, double secondsIntoJump) const;
+  void beginLeap(MotionState& s, int side);
+  double leapPhaseRate(const MotionState& s, double runRate) const;
+  double leapHeight(const LeapInstance& leap, double t, double touchDownHeight) const;
   Footstep& plant(const MotionState& s, int side, const Footprint* print = nullptr);
   void lift(const MotionState& s, Footstep& step);
   // The foot on its footprint at the model's pitch, or pitched further onto its ball where the leg
@@ -152,6 +178,7 @@ class Timeline {
   double duration_ = 0.0;
   std::vector<MotionState> steps_;
   std::vector<JumpInstance> jumps_;
+  std::vector<LeapInstance> leaps_;
   std::vector<Footstep> footsteps_;
   std::array<int, 2> openStep_{-1, -1};  // each foot's footstep while it is planted
   std::array<bool, 2> liftedEarly_{false, false};  // out of reach before its stance was over
@@ -161,6 +188,8 @@ class Timeline {
   double targetSpeed_ = 0.0, targetHeading_ = 0.0;
   bool wantRunning_ = false, resumeAfterJump_ = false;
   double pendingJump_ = -1.0;  // distance of a jump waiting for the stop to finish
+  double pendingLeap_ = -1.0;  // distance of a jump out of a run waiting for the next touch-down
+  int pendingLeapLine_ = 0;
   double startedAt_ = 0.0;     // when the current run began (its posture blend)
   // A stop's last steps: the waist glides from where it was when the first foot planted to rest
   // above both feet.

@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "motion/body/running_bounce.h"
 #include "motion/timeline/timeline.h"
 
 namespace hashire::motion {
@@ -20,6 +21,8 @@ constexpr double kDropSmoothingSeconds = 0.08;
 // How long after lift-off the swing takes to hand the foot's pitch back to the model.
 constexpr double kPitchHandBackSeconds = 0.12;
 constexpr double kLiftHandBack = 0.5;  // of the swing
+constexpr double kClearanceRise = 0.12;  // of the swing
+constexpr double kOpenSwingSeconds = 0.45;
 
 double lerp(double a, double b, double w) { return a + (b - a) * w; }
 Angles lerp(const Angles& a, const Angles& b, double w) {
@@ -69,6 +72,19 @@ double Timeline::jumpHeight(double d, double tj) const {
   return captured(tj);
 }
 
+// A leap's waist: the take-off contact from the run's landing speed to the launch, ending
+// kLeapTakeOffRiseMetres higher; the parabola down to the run's touch-down height; the landing
+// contact back to the run's take-off speed.
+double Timeline::leapHeight(const LeapInstance& l, double t, double touchDown) const {
+  const double tau = t - l.takeOff, rise = kLeapTakeOffRiseMetres;
+  if (tau < l.contact) return touchDown + contactHeight(tau, l.contact, l.vIn, l.vOut, rise);
+  if (tau < l.contact + l.flight) {
+    const double a = tau - l.contact;
+    return touchDown + rise + l.vOut * a - 0.5 * kGravity * a * a;
+  }
+  return touchDown + contactHeight(tau - l.contact - l.flight, l.landingContact, l.vLand, l.vIn);
+}
+
 BodyPose Timeline::modelPose(const MotionState& s) const {
   const BodyPose& stand = stand_;
   BodyPose pose;
@@ -93,7 +109,10 @@ BodyPose Timeline::modelPose(const MotionState& s) const {
     pose.left = lerp(stand.left, running_.angles(v, s.phase + kPi), w);
     // A spring–mass bounce from the stance and flight times (running_bounce.h): highest mid-flight,
     // falling at g; its mean puts the model's foot on the ground as it touches down.
-    height = lerp(stand.root.y, runningWaistHeight(running_, body_, v, stanceFraction(s.speedKmh), s.phase), w);
+    const double duty = stanceFraction(s.speedKmh);
+    const double run = s.leap >= 0 ? leapHeight(leaps_[static_cast<std::size_t>(s.leap)], s.time, runningWaistHeight(running_, body_, v, duty, 0.0))
+                                   : runningWaistHeight(running_, body_, v, duty, s.phase);
+    height = lerp(stand.root.y, run, w);
     // The captured surge about steady travel: braking in each stance, pushing off after.
     forward = running_.rootSurge(v, s.phase) * body_.legLength() * w;
   } else {
@@ -164,20 +183,23 @@ LegPose Timeline::swingingFoot(int side, double t, const BodyPose& model, const 
     correction = before->liftCorrection * (1.0 - smootherstep(u / kLiftHandBack)) + after->landCorrection * w;
     yaw = angleLerp(before->print.yaw, after->print.yaw, w);
   } else if (before) {
-    // No landing planned (the motion ends in the air): the correction fades out.
+    // No landing planned (the motion ends in the air): the correction fades out, and the swing is
+    // taken to last as long as a run's (its clearance rising as any swing's).
     const double w = smootherstep((t - before->up) / 0.3);
     correction = before->liftCorrection * (1.0 - w);
     yaw = angleLerp(before->print.yaw, model.heading, w);
-    u = 0.5;
+    u = std::min(0.5, (t - before->up) / kOpenSwingSeconds);
   }
   double pitch = a[kFoot];
   if (before) pitch += before->liftPitchCorrection * (1.0 - smootherstep((t - before->up) / kPitchHandBackSeconds));
   LegPose foot = footAt(free.ankle + correction, yaw, pitch, body_);
-  // Clearance: the sole's lowest point at least kSwingClearanceMetres·sin(πu)^¼ above the ground: a
-  // foot that leaves the ground leaves it at once, as a runner's toes flick off.
+  // Clearance: the sole's lowest point at least kSwingClearanceMetres·q(2 − q) above the ground,
+  // q = min(1, u / kClearanceRise) from either end of the swing: the foot leaves and meets the ground
+  // briskly (about 2.5 m/s, as the captures' toes do), not skimming it, and without a jolt.
   const FootMarkers m = footMarkers(foot, body_);
   const double lowest = std::min(m.heel.y, m.toe.y) - body_.footRadius;
-  const double wanted = kSwingClearanceMetres * std::pow(std::sin(kPi * std::clamp(u, 0.0, 1.0)), 0.25);
+  const double q = std::min(1.0, std::min(std::clamp(u, 0.0, 1.0), 1.0 - std::clamp(u, 0.0, 1.0)) / kClearanceRise);
+  const double wanted = kSwingClearanceMetres * q * (2.0 - q);
   if (lowest < wanted) foot.ankle.y += wanted - lowest;
   return foot;
 }

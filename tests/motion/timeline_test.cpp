@@ -104,7 +104,8 @@ TEST(Timeline, ClampingAndNoOpsAreWarningsWithTheirLines) {
   EXPECT_EQ(lines[1], "2: 右折 while standing turns at the next 走れ (the feet turn with the steps)");
   EXPECT_EQ(lines[2], fmt::format("7: speed 22.0 km/h is outside the running model's valid range [{:.1f}, {:.1f}]; using {:.1f}",
                                   models().running.minSpeed(), models().running.maxSpeed(), models().running.maxSpeed()));
-  EXPECT_EQ(lines[3].rfind("8: jump distance 9.90 m is outside the jumping model's valid range [", 0), 0u) << lines[3];
+  // Out of a run, 跳躍 is a running jump: what its flight can cover at the speed bounds it.
+  EXPECT_EQ(lines[3].rfind("8: a running jump of 9.90 m at 20.2 km/h is outside what its flight can cover [", 0), 0u) << lines[3];
   // 走れ during a jump out of a run waits for the landing, when the runner is running again.
   EXPECT_EQ(lines[4], "9: already running");
 }
@@ -186,8 +187,9 @@ TEST(Acceptance, TheWaistBouncesAndSurgesAsARunnersDoes) {
       EXPECT_LE(1.0 - s.minSpeed / s.meanSpeed, 0.20) << v << " km/h";
     }
     EXPECT_GE(steady, 4) << v;
-    // Highest in flight: a flight phase at every step.
-    EXPECT_EQ(m.stepsWithFlight, static_cast<int>(m.steps.size())) << v << " km/h";
+    // A flight phase at every steady step (a start's first steps have double support, as a walk's).
+    for (const auto& s : m.steps)
+      if (s.start >= 2.5) EXPECT_GT(s.flightSeconds, 0.0) << v << " km/h, the step at " << s.start << " s";
     ASSERT_TRUE(m.waistFlightMinusStance.has_value());
     if (v == 13.0) EXPECT_GE(*m.waistFlightMinusStance, 0.02);
     EXPECT_GT(*m.waistFlightMinusStance, 0.0) << v;
@@ -253,6 +255,40 @@ TEST(Acceptance, StopsTakeStepsAndEndOnBothFeet) {
     EXPECT_EQ(r.timeline.stateAt(r.timeline.duration()).state, "standing");
     const MotionReport m = r.analysed();
     EXPECT_LE(m.slideMax, 0.05) << v;
+  }
+}
+
+TEST(Acceptance, AJumpOutOfARunLeapsFromOneFootAndRunsOn) {
+  for (double v : {10.0, 13.0, 16.0}) {
+    const Motion r(fmt::format("speed = {}\nduration = 7\n0 走れ\n3 1.5跳躍\n", v));
+    const Timeline& t = r.timeline;
+    // Never slower than the run: it runs on without stopping.
+    for (double s = 2.5; s <= t.duration(); s += 0.01) EXPECT_NEAR(t.stateAt(s).speedKmh, v, 1e-3) << v << " at " << s;
+    // The flight: the longest time both feet are off the ground covers the distance in the air (a
+    // frame either side), taking off from one foot and landing on the other.
+    const auto& steps = t.footsteps();
+    double longest = 0.0;
+    int takeOff = -1;
+    for (std::size_t i = 0; i + 1 < steps.size(); ++i) {
+      if (steps[i].up == kForever) continue;
+      // The next touch-down of either foot.
+      double next = kForever;
+      int landing = -1;
+      for (std::size_t j = i + 1; j < steps.size(); ++j)
+        if (steps[j].down > steps[i].up && steps[j].down < next) next = steps[j].down, landing = static_cast<int>(j);
+      if (landing >= 0 && next - steps[i].up > longest) longest = next - steps[i].up, takeOff = static_cast<int>(i);
+    }
+    ASSERT_GE(takeOff, 0);
+    // (A take-off foot the leg can no longer reach lifts a little before its stance is over.)
+    EXPECT_NEAR(longest, 1.5 / (v / 3.6), 0.05) << v;
+    const MotionReport m = r.analysed();
+    EXPECT_LE(m.slideMean, 0.02) << v;
+    EXPECT_LE(m.slideMax, 0.05) << v;
+    EXPECT_LE(m.waistVerticalAccelerationMax, kMaxLegThrustMs2 + 0.5) << v;
+    // Not yet the −12 m/s² of running: the waist drops after the landing as the run takes over
+    // (docs/motion.md, "Not met yet").
+    EXPECT_GE(m.waistVerticalAccelerationMin, -14.0) << v;
+    EXPECT_EQ(t.stateAt(3.0 + 1.5 / (v / 3.6)).state, "jumping") << v;
   }
 }
 
