@@ -11,19 +11,14 @@ namespace {
 
 constexpr double kRadians = 3.14159265358979323846 / 180.0;
 
-glm::dvec3 rotate(glm::dvec3 v, glm::dvec3 axis, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return v * c + glm::cross(axis, v) * s + axis * glm::dot(axis, v) * (1.0 - c);
-}
-
 // The foot frame pitched by `pitchDeg` from flat, for a flat foot `flat`.
 LegPose pitched(const LegPose& flat, glm::dvec3 forward, double pitchDeg, glm::dvec3 pivot) {
   const glm::dvec3 lateral = glm::cross(forward, glm::dvec3(0.0, 1.0, 0.0));  // the foot's right
   const double a = pitchDeg * kRadians;  // toe up turns forward towards up: positive about the right
   LegPose leg = flat;
-  leg.ankle = pivot + rotate(flat.ankle - pivot, lateral, a);
-  leg.footForward = rotate(flat.footForward, lateral, a);
-  leg.footUp = rotate(flat.footUp, lateral, a);
+  leg.ankle = pivot + rotateAbout(flat.ankle - pivot, lateral, a);
+  leg.footForward = rotateAbout(flat.footForward, lateral, a);
+  leg.footUp = rotateAbout(flat.footUp, lateral, a);
   leg.kneeAxis = lateral;
   return leg;
 }

@@ -11,12 +11,6 @@ namespace {
 
 constexpr double kRadians = 3.14159265358979323846 / 180.0;
 
-// Rolls v about the unit axis by angle (right-handed).
-glm::dvec3 rotate(glm::dvec3 v, glm::dvec3 axis, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return v * c + glm::cross(axis, v) * s + axis * glm::dot(axis, v) * (1.0 - c);
-}
-
 double sideSign(int side) { return side == 0 ? 1.0 : -1.0; }
 
 SideMarkers upperSide(const Angles& a, const PelvisFrame& f, const BodyDimensions& b, int side) {
@@ -53,6 +47,11 @@ void placeLeg(SideMarkers& m, const LegPose& leg, const BodyDimensions& b) {
 
 }  // namespace
 
+glm::dvec3 rotateAbout(glm::dvec3 v, glm::dvec3 axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return v * c + glm::cross(axis, v) * s + axis * glm::dot(axis, v) * (1.0 - c);
+}
+
 glm::dvec3 PelvisFrame::fromUp(double deg) const { return forward * std::sin(deg * kRadians) + up * std::cos(deg * kRadians); }
 glm::dvec3 PelvisFrame::fromDown(double deg) const { return forward * std::sin(deg * kRadians) - up * std::cos(deg * kRadians); }
 glm::dvec3 PelvisFrame::fromForward(double deg) const { return forward * std::cos(deg * kRadians) + up * std::sin(deg * kRadians); }
@@ -63,8 +62,8 @@ PelvisFrame pelvisFrame(const BodyPose& pose) {
   f.right = {std::sin(pose.heading), 0.0, std::cos(pose.heading)};
   // About +forward, a positive rotation tips up towards +right (forward × up = right); a lean to the
   // left is the negative rotation.
-  f.up = rotate(glm::dvec3(0.0, 1.0, 0.0), f.forward, -pose.lean);
-  f.right = rotate(f.right, f.forward, -pose.lean);
+  f.up = rotateAbout(glm::dvec3(0.0, 1.0, 0.0), f.forward, -pose.lean);
+  f.right = rotateAbout(f.right, f.forward, -pose.lean);
   f.waist = glm::dvec3(pose.root.x, 0.0, pose.root.z) + f.up * pose.root.y;
   return f;
 }

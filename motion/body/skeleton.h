@@ -37,6 +37,9 @@ struct BodyPose {
   std::optional<std::array<LegPose, 2>> legs;
 };
 
+// Rotates v about the unit axis by `radians` (right-handed).
+glm::dvec3 rotateAbout(glm::dvec3 v, glm::dvec3 axis, double radians);
+
 // The pelvis in the world: the body frame after heading and lean, and the waist (hip centre) rolled
 // with it about the ground point below it.
 struct PelvisFrame {

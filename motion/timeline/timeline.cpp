@@ -133,6 +133,15 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
   }
 }
 
+Footprint Timeline::modelFootprint(const MotionState& s, int side, double yaw) const {
+  const BodyPose model = modelPose(s);
+  const Angles& a = side == 0 ? model.right : model.left;
+  const LegPose leg = legFromAngles(a, pelvisFrame(model), body_, side);
+  Footprint print{leg.ankle - rockerOffset(yaw, a[kFoot], body_), yaw};
+  print.ground.y = 0.0;
+  return print;
+}
+
 Footstep& Timeline::plant(const MotionState& s, int side, const Footprint* given) {
   const BodyPose model = modelPose(s);
   const PelvisFrame pelvis = pelvisFrame(model);
@@ -147,9 +156,7 @@ Footstep& Timeline::plant(const MotionState& s, int side, const Footprint* given
     // Where the model puts the foot now, turned to the heading it will have half-way through the
     // stance (a footprint along the curve of a turn).
     const double stance = stanceFraction(s.speedKmh) * running_.strideSeconds(modelSpeed(s.speedKmh));
-    step.print.yaw = s.heading + 0.5 * s.yawRate * stance;
-    step.print.ground = leg.ankle - rockerOffset(step.print.yaw, a[kFoot], body_);
-    step.print.ground.y = 0.0;
+    step.print = modelFootprint(s, side, s.heading + 0.5 * s.yawRate * stance);
   }
   step.landCorrection = footOnPrint(step.print, a[kFoot], body_).ankle - leg.ankle;
   footsteps_.push_back(step);
@@ -293,12 +300,7 @@ void Timeline::stepJump(MotionState& s) {
   if (tj >= landing)
     for (int side = 0; side < 2; ++side)
       if (openStep_[side] < 0) {
-        // Flat where the model lands it, facing the jump.
-        const BodyPose model = modelPose(s);
-        const Angles& a = side == 0 ? model.right : model.left;
-        const LegPose leg = legFromAngles(a, pelvisFrame(model), body_, side);
-        Footprint print{leg.ankle - rockerOffset(j.heading, a[kFoot], body_), j.heading};
-        print.ground.y = 0.0;
+        const Footprint print = modelFootprint(s, side, j.heading);  // where the model lands it, facing the jump
         plant(s, side, &print);
       }
   if (tj >= length) {
@@ -316,11 +318,7 @@ void Timeline::simulate() {
   s.position = glm::dvec3(0.0);
   // Standing at the start: both feet flat where the standing pose has them.
   for (int side = 0; side < 2; ++side) {
-    const BodyPose model = modelPose(s);
-    const Angles& a = side == 0 ? model.right : model.left;
-    const LegPose leg = legFromAngles(a, pelvisFrame(model), body_, side);
-    Footprint print{leg.ankle - rockerOffset(s.heading, a[kFoot], body_), s.heading};
-    print.ground.y = 0.0;
+    const Footprint print = modelFootprint(s, side, s.heading);
     plant(s, side, &print);
   }
   std::deque<int> waiting;  // events that arrived while busy

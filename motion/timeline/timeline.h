@@ -161,6 +161,9 @@ class Timeline {
   void beginLeap(MotionState& s, int side);
   double leapPhaseRate(const MotionState& s, double runRate) const;
   double leapHeight(const LeapInstance& leap, double t, double touchDownHeight) const;
+  // Where the model puts a foot at this state, as a footprint facing `yaw` (the rocker's pitch taken
+  // off, so that the planted foot is where the model's is).
+  Footprint modelFootprint(const MotionState& s, int side, double yaw) const;
   Footstep& plant(const MotionState& s, int side, const Footprint* print = nullptr);
   void lift(const MotionState& s, Footstep& step);
   // The foot on its footprint at the model's pitch, or pitched further onto its ball where the leg

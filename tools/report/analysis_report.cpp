@@ -21,6 +21,8 @@ double rounded(double x, int digits) {
   return std::round(x * s) / s;
 }
 
+ordered_json optionalJson(const std::optional<double>& x, int digits) { return x ? ordered_json(rounded(*x, digits)) : ordered_json(nullptr); }
+
 std::string optionalCm(const std::optional<double>& x) { return x ? fmt::format("{:+.1f} cm", *x * 100.0) : std::string("n/a"); }
 
 }  // namespace
@@ -65,14 +67,14 @@ std::string analysisJson(const MotionReport& r) {
   j["slide_max_m"] = rounded(r.slideMax, 5);
   j["unplanted_stances"] = r.unplantedStances;
   j["gmd_skating_ratio"] = rounded(r.skatingRatio, 5);
-  j["penetration_m"] = r.penetration ? ordered_json(rounded(*r.penetration, 5)) : ordered_json(nullptr);
+  j["penetration_m"] = optionalJson(r.penetration, 5);
   j["cadence_steps_per_min"] = rounded(r.cadence, 3);
   j["stride_length_m"] = rounded(r.strideLength, 4);
   j["contact_s"] = rounded(r.contactSeconds, 4);
   j["flight_s"] = rounded(r.flightSeconds, 4);
   j["steps_with_flight"] = r.stepsWithFlight;
   j["waist_range_m"] = rounded(r.waistRange, 4);
-  j["waist_flight_minus_stance_m"] = r.waistFlightMinusStance ? ordered_json(rounded(*r.waistFlightMinusStance, 4)) : ordered_json(nullptr);
+  j["waist_flight_minus_stance_m"] = optionalJson(r.waistFlightMinusStance, 4);
   j["waist_highest_at_step_fraction"] = rounded(r.waistHighestAt, 3);
   j["waist_speed_deviation"] = rounded(r.waistSpeedDeviation, 4);
   j["waist_vertical_acceleration_m_s2"] = {rounded(r.waistVerticalAccelerationMin, 3), rounded(r.waistVerticalAccelerationMax, 3)};
@@ -89,7 +91,7 @@ std::string analysisJson(const MotionReport& r) {
   for (const auto& s : r.steps)
     j["steps"].push_back({{"start_s", rounded(s.start, 4)}, {"seconds", rounded(s.seconds, 4)}, {"flight_s", rounded(s.flightSeconds, 4)},
                           {"waist_range_m", rounded(s.waistRange, 4)},
-                          {"waist_flight_minus_stance_m", s.waistFlightMinusStance ? ordered_json(rounded(*s.waistFlightMinusStance, 4)) : ordered_json(nullptr)},
+                          {"waist_flight_minus_stance_m", optionalJson(s.waistFlightMinusStance, 4)},
                           {"highest_at", rounded(s.highestAt, 3)}});
   j["strides"] = ordered_json::array();
   for (const auto& s : r.strides)
