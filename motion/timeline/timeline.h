@@ -7,19 +7,20 @@
 // - speed follows its target as fast as bounded acceleration and jerk allow (kMaxAccelerationMs2,
 //   kMaxBrakingMs2, kMaxJerkMs3); the trunk leans by tan φ = a/g; the stride phase is ∫ω(v)dt, so
 //   cadence rises with speed as the model says;
-// - a start pushes off from standing: the left foot steps first from the right's mid-stance, with the
-//   double support the stance fraction's law gives at low speed; the posture blends from standing to
-//   running as the speed rises to the model's slowest;
+// - a start pushes off from standing: the left foot steps first from the right's mid-stance, with a
+//   walk's double support at low speed (kWalkingStanceFraction); the posture blends from standing to
+//   running over kStartBlendSeconds;
 // - a stop brakes over several steps, then plants the next foot that lands and brings the other beside
 //   it while the waist glides to rest above them;
 // - heading turns at a rate that keeps the lateral acceleration within kMaxLateralAccelerationMs2 (a
 //   faster runner turns on a wider arc), the body leaning by tan φ = v·ψ̇/g with its roll rate at most
 //   kMaxRollDegPerS; a turn eases out (kTurnEasingRadPerS2), so a small one leans less;
-// - a jump from standing is the fitted standing jump; asked for while running, the runner stops,
-//   jumps and runs on; commands during a jump or a stop's last steps wait for them to finish.
+// - a jump from standing is the fitted standing jump; asked for while running, it is a leap out of
+//   the run (LeapInstance), and the runner runs on; commands during a jump or a stop's last steps
+//   wait for them to finish.
 // Each foot touches down where the model puts it at that instant and stays there (a footprint) until
-// the model lifts it; between footprints it swings as the model swings it, corrected smoothly from
-// the last footprint to the next.
+// the model lifts it, or the leg can no longer reach it; between footprints it swings as the model
+// swings it, corrected smoothly from the last footprint to the next.
 // Conventions: heading 0 = +X, counter-clockwise seen from above; the body's right is +Z at heading 0.
 
 #include <limits>
