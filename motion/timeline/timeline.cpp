@@ -323,7 +323,6 @@ void Timeline::simulate() {
   }
   std::deque<int> waiting;  // events that arrived while busy
   std::size_t next = 0;
-  double acceleration = 0.0;  // m/s², the speed controller's
   // Step 0 applies the commands at t = 0 without moving anything; each later step integrates dt.
   for (int i = 0;; ++i) {
     const double t = i * dt;
@@ -367,7 +366,6 @@ void Timeline::simulate() {
       if (tg >= glide_.seconds && !s.stepping) {
         glide_ = Glide{};
         s.speedKmh = 0.0, s.forwardAcceleration = 0.0, s.runWeight = 0.0;
-        acceleration = 0.0;
       }
     } else {
       if (!s.stepping && wantRunning_) {
@@ -383,11 +381,11 @@ void Timeline::simulate() {
       const double target = s.leap >= 0 ? v : wantRunning_ ? targetSpeed_ / 3.6 : (s.stepping ? 0.9 * kGatherSpeedMs : 0.0);
       const double error = target - v;
       const double wanted = std::copysign(std::min(error > 0.0 ? kMaxAccelerationMs2 : kMaxBrakingMs2, std::sqrt(2.0 * kMaxJerkMs3 * std::abs(error))), error);
+      double& acceleration = s.forwardAcceleration;  // the controller's state is the state's
       acceleration = approach(acceleration, wanted, kMaxJerkMs3 * step);
       double nv = v + acceleration * step;
       if (nv < 0.0) nv = 0.0, acceleration = 0.0;
       s.speedKmh = nv * 3.6;
-      s.forwardAcceleration = acceleration;
       if (s.stepping) {
         s.phase += leapPhaseRate(s, running_.omega(modelSpeed(s.speedKmh))) * step;
         s.runWeight = smootherstep((t - startedAt_) / kStartBlendSeconds);

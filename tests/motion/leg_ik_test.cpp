@@ -90,5 +90,25 @@ TEST(Bounce, FallsAtGravityInFlightAndAveragesZero) {
   EXPECT_LT(high - low, 0.12);
 }
 
+// A leap's take-off: landing at the run's 0.5 m/s down, leaving at 2 m/s up and 6 cm higher.
+TEST(Bounce, AContactTurnsTheWaistRoundToTheSpeedAndHeightAsked) {
+  const double T = 0.27, in = 0.5, out = 2.0, rise = 0.06, h = 1e-5;
+  EXPECT_NEAR(contactHeight(0.0, T, in, out, rise), 0.0, 1e-12);
+  EXPECT_NEAR(contactHeight(T, T, in, out, rise), rise, 1e-9);
+  EXPECT_NEAR((contactHeight(h, T, in, out, rise) - contactHeight(0.0, T, in, out, rise)) / h, -in, 1e-3);
+  EXPECT_NEAR((contactHeight(T, T, in, out, rise) - contactHeight(T - h, T, in, out, rise)) / h, out, 1e-3);
+  double peak = -1e30;
+  for (int k = 1; k < 100; ++k) {
+    const double t = T * k / 100.0, hh = 1e-4;
+    const double a = contactAcceleration(t, T, in, out, rise);
+    peak = std::max(peak, a);
+    EXPECT_NEAR((contactHeight(t + hh, T, in, out, rise) - 2 * contactHeight(t, T, in, out, rise) + contactHeight(t - hh, T, in, out, rise)) / (hh * hh), a, 0.05);
+  }
+  EXPECT_NEAR(peakContactAcceleration(T, in, out, rise), peak, 0.5);
+  // The force starts and ends at zero: the waist accelerates at −g at both ends, as in the air.
+  EXPECT_NEAR(contactAcceleration(0.0, T, in, out, rise), -9.81, 1e-9);
+  EXPECT_NEAR(contactAcceleration(T, T, in, out, rise), -9.81, 1e-9);
+}
+
 }  // namespace
 }  // namespace hashire::motion
