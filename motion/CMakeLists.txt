@@ -25,6 +25,7 @@ add_library(hashire_motion
   script/script.cpp
   timeline/timeline.cpp
   timeline/timeline_pose.cpp
+  timeline/timeline_flights.cpp
   timeline/timeline_bvh.cpp
   timeline/timeline_frames.cpp
   models/jumping_model.cpp

@@ -77,4 +77,15 @@ double dropToReach(glm::dvec3 hip, glm::dvec3 ankle, const BodyDimensions& b, do
   return d.y - std::sqrt(r * r - horizontal2);
 }
 
+double softReach(glm::dvec3 hip, const BodyDimensions& b, LegPose& leg) {
+  const double reach = b.thigh + b.shank, start = kSoftReachStart * reach, end = kSoftReachEnd * reach;
+  const glm::dvec3 d = leg.ankle - hip;
+  const double length = glm::length(d);
+  if (length <= start) return 0.0;
+  // Continuous in value and slope at `start`, approaching `end` and never passing it.
+  const double eased = start + (end - start) * std::tanh((length - start) / (end - start));
+  leg.ankle = hip + d * (eased / length);
+  return length - eased;
+}
+
 }  // namespace hashire::motion

@@ -38,6 +38,12 @@ glm::dvec3 rockerOffset(double yaw, double pitchDeg, const BodyDimensions& body)
 // is pulled in along the hip–ankle line (the foot with it); returns how far (m, 0 when reached).
 double solveLeg(glm::dvec3 hip, glm::dvec3 pole, const BodyDimensions& body, LegPose& foot);
 
+// A swinging foot the leg could only reach straight (or not at all) is eased towards the hip along
+// the hip–ankle line: from kSoftReachStart of the leg's length it approaches kSoftReachEnd smoothly,
+// so that the knee never locks straight and then snaps. Returns how far it moved (m).
+constexpr double kSoftReachStart = 0.93, kSoftReachEnd = 0.99;
+double softReach(glm::dvec3 hip, const BodyDimensions& body, LegPose& foot);
+
 // How far the hip must come down (m, ≥ 0) for the leg to reach `ankle` with `fraction` of its
 // length; 0 when it already does.
 constexpr double kReachFraction = 0.995;

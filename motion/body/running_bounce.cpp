@@ -76,6 +76,14 @@ double contactAcceleration(double tau, double contactSeconds, double vIn, double
   return Contact(contactSeconds, vIn, vOut, rise).acceleration(std::clamp(tau, 0.0, contactSeconds));
 }
 
+double nearestPushingRise(double contactSeconds, double vIn, double vOut, double rise) {
+  // e = 2π(vIn·T − c·T²/π + g·T²/2 + rise)/T² is linear in the rise; |e| ≤ c/2 bounds it.
+  const Contact contact(contactSeconds, vIn, vOut, 0.0);
+  const double T = contact.T, e0 = contact.e, slope = 2.0 * kPi / (T * T), limit = 0.5 * contact.c;
+  const double e = std::clamp(e0 + slope * rise, -limit, limit);
+  return (e - e0) / slope;
+}
+
 double peakContactAcceleration(double contactSeconds, double vIn, double vOut, double rise) {
   const Contact contact(contactSeconds, vIn, vOut, rise);
   double peak = -kG;

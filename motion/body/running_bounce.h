@@ -27,6 +27,9 @@ namespace hashire::motion {
 // the bounce above. Height relative to the touch-down (m) and acceleration (m/s²) τ seconds in.
 double contactHeight(double tau, double contactSeconds, double vIn, double vOut, double rise = 0.0);
 double contactAcceleration(double tau, double contactSeconds, double vIn, double vOut, double rise = 0.0);
+// The rise nearest `rise` for which the ground only pushes (the force c·sin πs + e·sin 2πs ≥ 0
+// throughout: |e| ≤ c/2): a contact that lands fast and leaves slowly cannot also end where it began.
+double nearestPushingRise(double contactSeconds, double vIn, double vOut, double rise);
 // The largest acceleration of such a contact.
 double peakContactAcceleration(double contactSeconds, double vIn, double vOut, double rise = 0.0);
 

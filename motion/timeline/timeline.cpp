@@ -70,6 +70,7 @@ Timeline::Timeline(const Script& script, const RunningModel& running, const Jump
   }
   simulate();
   planRootDrop();
+  planFlights();
 }
 
 double Timeline::modelSpeed(double speedKmh) const { return std::clamp(speedKmh, running_.minSpeed(), running_.maxSpeed()); }
@@ -202,22 +203,24 @@ void Timeline::stepGait(MotionState& s) {
       continue;
     }
     if (!wantRunning_ && s.speedKmh / 3.6 <= kGatherSpeedMs) {
-      // The stop's last steps: plant this foot beside where the waist will come to rest, gliding
-      // there from its speed now over at least the time the other foot needs to land.
+      // The stop's last steps: this foot lands where the model puts it (as every touch-down does, so
+      // that the leg reaches it as the model's would), and the waist glides from its speed now to
+      // rest level with it, over at least the time the other foot needs to land beside it.
       const double v0 = s.speedKmh / 3.6;
+      const glm::dvec3 forward = headingForward(s.heading);
       double toOther = (s.phase - (1 - side) * kPi) / kTwoPi;
       toOther = (std::ceil(toOther) - toOther) * kTwoPi / running_.omega(modelSpeed(s.speedKmh));
+      const Footprint print = modelFootprint(s, side, s.heading);
       glide_.active = true;
       glide_.start = s.time;
       glide_.seconds = std::max(v0 / kMaxBrakingMs2, toOther + 0.25);
       glide_.from = s.position;
-      glide_.velocity = headingForward(s.heading) * v0;
-      glide_.acceleration = headingForward(s.heading) * s.forwardAcceleration;
-      glide_.to = s.position + headingForward(s.heading) * (0.5 * v0 * glide_.seconds);
+      glide_.velocity = forward * v0;
+      glide_.acceleration = forward * s.forwardAcceleration;
+      glide_.to = s.position + forward * glm::dot(print.ground - s.position, forward);
       glide_.fromWeight = s.runWeight;
       glide_.gathered = false;
       targetHeading_ = s.heading;
-      const Footprint print{glide_.to + rightOf(s.heading) * (sideLateral(side) * body_.hipHalfWidth), s.heading};
       plant(s, side, &print);
       glide_.planted = openStep_[side];
       continue;
@@ -225,10 +228,17 @@ void Timeline::stepGait(MotionState& s) {
     plant(s, side);
     if (pendingLeap_ > 0.0 && s.leap < 0) beginLeap(s, side);
   }
-  // A leap ends when its landing foot lifts off.
+  // A leap ends when its landing stance is over and the landing foot has lifted off, so that its
+  // waist curve hands over to the run's in the air, where planFlights joins them.
   if (s.leap >= 0) {
     const LeapInstance& l = leaps_[static_cast<std::size_t>(s.leap)];
-    if (s.time > l.takeOff + l.contact + l.flight + l.landingContact - 1e-9) s.leap = -1;
+    const int landing = 1 - l.side;
+    if (s.time > l.takeOff + l.contact + l.flight + l.landingContact - 1e-9)
+      for (auto f = footsteps_.rbegin(); f != footsteps_.rend(); ++f)
+        if (f->side == landing) {
+          if (f->down > l.takeOff && f->up <= s.time) s.leap = -1;
+          break;
+        }
   }
 }
 
@@ -247,20 +257,35 @@ void Timeline::beginLeap(MotionState& s, int side) {
   l.runContact = std::min(l.stanceFraction * stride, step);
   const double runFlight = step - l.runContact;
   l.vIn = 0.5 * kGravity * runFlight;
-  const double shortest = std::max(kMinLeapFlightFactor * runFlight, 0.15), longest = kMaxLeapFlightSeconds;
-  l.flight = std::clamp(pendingLeap_ / v, shortest, longest);
+  // The longest flight the legs can launch and catch within kMaxLegThrustMs2, their stances at most
+  // kMaxLeapStanceFactor × the run's, and covering at most kMaxLeapStanceTravel × the ground a stance
+  // covers at the model's fastest (where it already ends at the leg's full reach): the runner may
+  // crouch into a leap, but a faster one cannot stand much longer.
+  const double fastest = running_.maxSpeed();
+  const double reachTravel = fastest / 3.6 * running_.stanceFraction(fastest) * running_.strideSeconds(fastest);
+  const double shortest = std::max(kMinLeapFlightFactor * runFlight, 0.15);
+  const double longestStance = std::clamp(kMaxLeapStanceTravel * reachTravel / v, l.runContact, kMaxLeapStanceFactor * l.runContact);
+  auto launch = [&](double flight) {
+    l.flight = flight;
+    // The parabola from take-off, kLeapTakeOffRiseMetres up, to the run's touch-down height.
+    l.vOut = 0.5 * kGravity * l.flight - kLeapTakeOffRiseMetres / l.flight;
+    l.vLand = kGravity * l.flight - l.vOut;
+    l.contact = l.landingContact = l.runContact;
+    while (peakContactAcceleration(l.contact, l.vIn, l.vOut, kLeapTakeOffRiseMetres) > kMaxLegThrustMs2 && l.contact < longestStance) l.contact += 0.005;
+    while (peakContactAcceleration(l.landingContact, l.vLand, l.vIn) > kMaxLegThrustMs2 && l.landingContact < longestStance) l.landingContact += 0.005;
+    return l.contact < longestStance && l.landingContact < longestStance;
+  };
+  double longest = kMaxLeapFlightSeconds;
+  while (longest > shortest && !launch(longest)) longest -= 0.005;
+  longest = std::max(longest, shortest);
+  launch(std::clamp(pendingLeap_ / v, shortest, longest));
+  // Landing fast and leaving at the run's speed, the waist may not end its landing stance at the
+  // height it landed: the ground cannot pull (the next flight, planFlights, takes it back to the run).
+  l.landingRise = nearestPushingRise(l.landingContact, l.vLand, l.vIn, 0.0);
   if (std::abs(l.flight * v - pendingLeap_) > 1e-6)
     warnings_.push_back({pendingLeapLine_, fmt::format("a running jump of {:.2f} m at {:.1f} km/h is outside what its flight can cover "
                                                        "[{:.2f}, {:.2f}]; using {:.2f}",
                                                        pendingLeap_, s.speedKmh, shortest * v, longest * v, l.flight * v)});
-  // The parabola from take-off, kLeapTakeOffRiseMetres up, to the run's touch-down height.
-  l.vOut = 0.5 * kGravity * l.flight - kLeapTakeOffRiseMetres / l.flight;
-  l.vLand = kGravity * l.flight - l.vOut;
-  l.contact = l.landingContact = l.runContact;
-  while (peakContactAcceleration(l.contact, l.vIn, l.vOut, kLeapTakeOffRiseMetres) > kMaxLegThrustMs2 && l.contact < 2.0 * l.runContact)
-    l.contact += 0.005;
-  while (peakContactAcceleration(l.landingContact, l.vLand, l.vIn) > kMaxLegThrustMs2 && l.landingContact < 2.0 * l.runContact)
-    l.landingContact += 0.005;
   leaps_.push_back(l);
   s.leap = static_cast<int>(leaps_.size()) - 1;
   pendingLeap_ = -1.0;
@@ -369,9 +394,10 @@ void Timeline::simulate() {
       }
     } else {
       if (!s.stepping && wantRunning_) {
-        // A start: from the right foot's mid-stance, so that the left steps off first.
+        // A start: the left foot steps off first, as its stance ends, while the right stays planted
+        // until the left has landed (104_06 does the same).
         s.stepping = true;
-        s.phase = kPi * stanceFraction(s.speedKmh);
+        s.phase = kTwoPi * stanceFraction(s.speedKmh) - kPi;
         startedAt_ = t;
       }
       // Speed: towards the target with bounded acceleration and jerk. Stopping brakes to just below
@@ -399,12 +425,14 @@ void Timeline::simulate() {
       const double maxRate = std::min(radians(kMaxYawDegPerS), kMaxLateralAccelerationMs2 / std::max(vms, 0.1));
       // The lean, tan⁻¹(v·ψ̇/g), changes at about v·ψ̈/g: bounding ψ̈ bounds the roll rate.
       const double maxYawAcceleration = radians(kMaxRollDegPerS) * kGravity / std::max(vms, 0.5);
-      const double remaining = s.stepping && !glide_.active && s.leap < 0 ? targetHeading_ - s.heading : 0.0;
+      // Turning waits while the feet do not step, through a stop's last steps and in a leap.
+      const double toGo = targetHeading_ - s.heading;
+      const double remaining = s.stepping && !glide_.active && s.leap < 0 ? toGo : 0.0;
       // A turn slows its yaw at no more than kTurnEasingRadPerS2, so that it ends gently and a small
       // turn never reaches the rate (and lean) of a large one.
       const double magnitude = std::min(maxRate, std::sqrt(2.0 * std::min(kTurnEasingRadPerS2, maxYawAcceleration) * std::abs(remaining)));
       s.yawRate = approach(s.yawRate, std::copysign(magnitude, remaining), maxYawAcceleration * step);
-      if (s.stepping && std::abs(remaining) < 1e-6 && std::abs(s.yawRate) < 1e-3) s.yawRate = 0.0, s.heading = targetHeading_;
+      if (s.stepping && std::abs(toGo) < 1e-6 && std::abs(s.yawRate) < 1e-3) s.yawRate = 0.0, s.heading = targetHeading_;
       s.heading += s.yawRate * step;
       const double lean = std::atan(vms * s.yawRate / kGravity) * s.runWeight;
       s.lean = approach(s.lean, lean, radians(kMaxRollDegPerS) * step);

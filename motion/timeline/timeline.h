@@ -45,9 +45,11 @@ constexpr double kGatherSpeedMs = 1.2;
 constexpr double kJumpBlendSeconds = 0.3;
 // A jump out of a run (a leap): its distance is the waist's travel in the air, its flight between
 // kMinLeapFlightFactor × the run's own and kMaxLeapFlightSeconds; the take-off and landing stances
-// last as long as the legs need to keep the waist's acceleration within kMaxLegThrustMs2.
+// last as long as the legs need to keep the waist's acceleration within kMaxLegThrustMs2, up to
+// kMaxLeapStanceFactor × the run's, which bounds the flight a slower run can launch.
 constexpr double kMinLeapFlightFactor = 1.5, kMaxLeapFlightSeconds = 0.6;
 constexpr double kMaxLegThrustMs2 = 25.0;
+constexpr double kMaxLeapStanceFactor = 2.0, kMaxLeapStanceTravel = 1.5;
 // The take-off leg leaves the ground extended: the waist takes off this much higher than it landed
 // on that stance, and lands at the run's height.
 constexpr double kLeapTakeOffRiseMetres = 0.06;
@@ -113,6 +115,7 @@ struct LeapInstance {
   double contact = 0.0, flight = 0.0, landingContact = 0.0;  // s
   double vIn = 0.0, vOut = 0.0;  // vertical speeds (m/s) into the take-off and out of it
   double vLand = 0.0;            // downwards, into the landing
+  double landingRise = 0.0;      // the waist's lift-off above its touch-down on the landing stance
   double speedKmh = 0.0;
 };
 
@@ -153,6 +156,7 @@ class Timeline {
   void stepGait(MotionState& s);
   void beginJump(MotionState& s);
   void stepJump(MotionState& s);
+  void planFlights();  // timeline_flights.cpp: every flight of the feet ballistic
   void planRootDrop();
   BodyPose modelPose(const MotionState& s) const;
   Angles blendedAngles(const MotionState& s, int side) const;
@@ -186,7 +190,8 @@ class Timeline {
   std::vector<Footstep> footsteps_;
   std::array<int, 2> openStep_{-1, -1};  // each foot's footstep while it is planted
   std::array<bool, 2> liftedEarly_{false, false};  // out of reach before its stance was over
-  std::vector<double> rootDrop_;         // per simulation step (m)
+  std::vector<double> flightCorrection_;  // per simulation step (m), added
+  std::vector<double> rootDrop_;         // per simulation step (m), taken off
   std::vector<TimelineWarning> warnings_;
   // Targets the commands set.
   double targetSpeed_ = 0.0, targetHeading_ = 0.0;

@@ -74,7 +74,7 @@ double Timeline::jumpHeight(double d, double tj) const {
 
 // A leap's waist: the take-off contact from the run's landing speed to the launch, ending
 // kLeapTakeOffRiseMetres higher; the parabola down to the run's touch-down height; the landing
-// contact back to the run's take-off speed.
+// contact back to the run's take-off speed, ending as high as a contact that only pushes can.
 double Timeline::leapHeight(const LeapInstance& l, double t, double touchDown) const {
   const double tau = t - l.takeOff, rise = kLeapTakeOffRiseMetres;
   if (tau < l.contact) return touchDown + contactHeight(tau, l.contact, l.vIn, l.vOut, rise);
@@ -82,7 +82,10 @@ double Timeline::leapHeight(const LeapInstance& l, double t, double touchDown) c
     const double a = tau - l.contact;
     return touchDown + rise + l.vOut * a - 0.5 * kGravity * a * a;
   }
-  return touchDown + contactHeight(tau - l.contact - l.flight, l.landingContact, l.vLand, l.vIn);
+  const double landed = tau - l.contact - l.flight;
+  if (landed <= l.landingContact) return touchDown + contactHeight(landed, l.landingContact, l.vLand, l.vIn, l.landingRise);
+  const double a = landed - l.landingContact;  // the foot still down: carried on as it took off
+  return touchDown + l.landingRise + l.vIn * a - 0.5 * kGravity * a * a;
 }
 
 BodyPose Timeline::modelPose(const MotionState& s) const {
@@ -105,11 +108,19 @@ BodyPose Timeline::modelPose(const MotionState& s) const {
   } else if (s.runWeight > 0.0) {
     const double v = modelSpeed(s.speedKmh);
     const double w = s.runWeight;
-    pose.right = lerp(stand.right, running_.angles(v, s.phase), w);
-    pose.left = lerp(stand.left, running_.angles(v, s.phase + kPi), w);
+    // Slower than the model runs (a start's first steps, a stop's last), the stance lengthens towards
+    // a walk's: each side's stride is warped so that the model's stance lasts as long as the feet's,
+    // its foot lifting as the planted one does.
+    const double duty = stanceFraction(s.speedKmh), modelDuty = running_.stanceFraction(v);
+    auto legPhase = [&](double phase) {
+      const double turns = std::floor(phase / (2.0 * kPi)), u = phase / (2.0 * kPi) - turns;
+      const double warped = u < duty ? u * modelDuty / duty : modelDuty + (u - duty) * (1.0 - modelDuty) / (1.0 - duty);
+      return 2.0 * kPi * (turns + warped);
+    };
+    pose.right = lerp(stand.right, running_.angles(v, legPhase(s.phase)), w);
+    pose.left = lerp(stand.left, running_.angles(v, legPhase(s.phase + kPi)), w);
     // A spring–mass bounce from the stance and flight times (running_bounce.h): highest mid-flight,
     // falling at g; its mean puts the model's foot on the ground as it touches down.
-    const double duty = stanceFraction(s.speedKmh);
     const double run = s.leap >= 0 ? leapHeight(leaps_[static_cast<std::size_t>(s.leap)], s.time, runningWaistHeight(running_, body_, v, duty, 0.0))
                                    : runningWaistHeight(running_, body_, v, duty, s.phase);
     height = lerp(stand.root.y, run, w);
@@ -194,12 +205,25 @@ LegPose Timeline::swingingFoot(int side, double t, const BodyPose& model, const 
   if (before) pitch += before->liftPitchCorrection * (1.0 - smootherstep((t - before->up) / kPitchHandBackSeconds));
   LegPose foot = footAt(free.ankle + correction, yaw, pitch, body_);
   // Clearance: the sole's lowest point at least kSwingClearanceMetres·q(2 − q) above the ground,
-  // q = min(1, u / kClearanceRise) from either end of the swing: the foot leaves and meets the ground
-  // briskly (about 2.5 m/s, as the captures' toes do), not skimming it, and without a jolt.
+  // q = min(1, x / kClearanceRise), x the fraction of the swing from its nearer end: a running foot
+  // leaves and meets the ground briskly (about 2.5 m/s, as the captures' toes do), not skimming it,
+  // and without a jolt. A foot that steps from standing or into it (a start's first step, a stop's
+  // last) was at rest, so it rises and comes down from rest (a smootherstep over the half swing, no
+  // higher than half the step is long), blended by the posture weight at that end.
   const FootMarkers m = footMarkers(foot, body_);
   const double lowest = std::min(m.heel.y, m.toe.y) - body_.footRadius;
-  const double q = std::min(1.0, std::min(std::clamp(u, 0.0, 1.0), 1.0 - std::clamp(u, 0.0, 1.0)) / kClearanceRise);
-  const double wanted = kSwingClearanceMetres * q * (2.0 - q);
+  const double x = std::min(std::clamp(u, 0.0, 1.0), 1.0 - std::clamp(u, 0.0, 1.0));
+  const double q = std::min(1.0, x / kClearanceRise);
+  const Footstep* nearer = u < 0.5 ? before : after;
+  const MotionState end = stateAt(nearer ? (u < 0.5 ? nearer->up : nearer->down) : t);
+  const double running = end.jump >= 0 ? 1.0 : end.runWeight;  // a jump's feet leave and land moving
+  double gentle = kSwingClearanceMetres;
+  if (before && after) {
+    glm::dvec3 step = after->print.ground - before->print.ground;
+    step.y = 0.0;
+    gentle = std::min(gentle, 0.5 * glm::length(step));
+  }
+  const double wanted = lerp(gentle * smootherstep(2.0 * x), kSwingClearanceMetres * q * (2.0 - q), running);
   if (lowest < wanted) foot.ankle.y += wanted - lowest;
   return foot;
 }
@@ -246,20 +270,28 @@ bool Timeline::outOfReach(const Footstep& step, const BodyPose& model) const {
   return pitch <= kDeepestPushOffDeg + 1e-9 && dropToReach(hipJoint(pelvisFrame(model), body_, step.side), foot.ankle, body_, kLiftReachFraction) > 0.0;
 }
 
-double Timeline::rootDropAt(double t) const {
-  if (rootDrop_.empty()) return 0.0;
-  const double x = std::clamp(t, 0.0, duration_) * kStepsPerSecond;
-  const std::size_t i = std::min(static_cast<std::size_t>(x), rootDrop_.size() - 1);
-  const std::size_t j = std::min(i + 1, rootDrop_.size() - 1);
-  return lerp(rootDrop_[i], rootDrop_[j], std::clamp(x - static_cast<double>(i), 0.0, 1.0));
+namespace {
+
+// A per-simulation-step series at time t, interpolated.
+double sampleAt(const std::vector<double>& series, double t, double duration) {
+  if (series.empty()) return 0.0;
+  const double x = std::clamp(t, 0.0, duration) * kStepsPerSecond;
+  const std::size_t i = std::min(static_cast<std::size_t>(x), series.size() - 1);
+  const std::size_t j = std::min(i + 1, series.size() - 1);
+  return lerp(series[i], series[j], std::clamp(x - static_cast<double>(i), 0.0, 1.0));
 }
+
+}  // namespace
+
+double Timeline::rootDropAt(double t) const { return sampleAt(rootDrop_, t, duration_); }
 
 BodyPose Timeline::poseAt(double t) const {
   const MotionState s = stateAt(t);
   const BodyPose model = modelPose(s);
   const PelvisFrame modelPelvis = pelvisFrame(model);
   BodyPose pose = model;
-  pose.root.y -= rootDropAt(s.time);
+  // The waist as carried: every flight ballistic (planFlights), lowered where a foot needs it.
+  pose.root.y += sampleAt(flightCorrection_, s.time, duration_) - rootDropAt(s.time);
   const PelvisFrame pelvis = pelvisFrame(pose);
   std::array<LegPose, 2> legs;
   for (int side = 0; side < 2; ++side) {
@@ -267,6 +299,7 @@ BodyPose Timeline::poseAt(double t) const {
     for (const Footstep& f : footsteps_)
       if (f.side == side && f.down <= s.time && s.time <= f.up) planted = &f;
     LegPose foot = planted ? plantedFoot(*planted, model) : swingingFoot(side, s.time, model, modelPelvis);
+    if (!planted) softReach(hipJoint(pelvis, body_, side), body_, foot);
     // The knee points between where the foot and the body face. The foot's facing is its heading
     // (up × its lateral axis, which stays horizontal), whatever its pitch.
     const glm::dvec3 facing = glm::normalize(glm::cross(glm::dvec3(0.0, 1.0, 0.0), glm::cross(foot.footForward, foot.footUp)));

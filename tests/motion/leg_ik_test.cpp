@@ -1,6 +1,7 @@
 // The pieces that put the legs on their footprints: the two-bone solver, the stance foot's rocker,
 // the flat foot, and the waist's spring–mass bounce (motion/body/leg_ik.h, running_bounce.h).
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -79,8 +80,9 @@ TEST(Bounce, FallsAtGravityInFlightAndAveragesZero) {
     }
     // Its second difference agrees with the acceleration away from the touch-down.
     const double h = 1e-4;
-    if (q > 0.01 && q < 0.99)
+    if (q > 0.01 && q < 0.99) {
       EXPECT_NEAR((bounceOffset(q + h / step, contact, step) - 2 * z + bounceOffset(q - h / step, contact, step)) / (h * h), a, 0.05);
+    }
   }
   EXPECT_NEAR(sum, 0.0, 1e-6);
   EXPECT_GT(highAt * step, contact);                 // highest in the air
@@ -108,6 +110,47 @@ TEST(Bounce, AContactTurnsTheWaistRoundToTheSpeedAndHeightAsked) {
   // The force starts and ends at zero: the waist accelerates at −g at both ends, as in the air.
   EXPECT_NEAR(contactAcceleration(0.0, T, in, out, rise), -9.81, 1e-9);
   EXPECT_NEAR(contactAcceleration(T, T, in, out, rise), -9.81, 1e-9);
+}
+
+// A contact that lands fast and leaves slowly (a leap's landing) cannot end where it began without
+// the ground pulling the waist down; the nearest rise for which it only pushes is a little lower.
+TEST(Bounce, APushingRiseKeepsTheGroundFromPulling) {
+  const double T = 0.27;
+  auto lowest = [&](double in, double out, double rise) {
+    double low = 1e30;
+    for (int k = 0; k <= 200; ++k) low = std::min(low, contactAcceleration(T * k / 200.0, T, in, out, rise));
+    return low;
+  };
+  EXPECT_LT(lowest(2.5, 0.5, 0.0), -9.81 - 1.0);  // asked to end level, it would pull
+  const double rise = nearestPushingRise(T, 2.5, 0.5, 0.0);
+  EXPECT_LT(rise, 0.0);
+  EXPECT_GE(lowest(2.5, 0.5, rise), -9.81 - 1e-6);
+  EXPECT_NEAR(contactHeight(T, T, 2.5, 0.5, rise), rise, 1e-9);
+  // A symmetric contact already only pushes: its rise is kept.
+  EXPECT_NEAR(nearestPushingRise(T, 0.5, 0.5, 0.0), 0.0, 1e-12);
+}
+
+// A swinging foot near the end of the leg's reach is eased in along the hip–ankle line, smoothly
+// and monotonically, never reaching full extension; one well within reach is left alone.
+TEST(LegIk, ASwingingFootIsEasedInBeforeTheKneeLocks) {
+  const BodyDimensions& b = body();
+  const double reach = b.thigh + b.shank;
+  const glm::dvec3 hip(0.0, 0.9, 0.0), direction = glm::normalize(glm::dvec3(-0.4, -1.0, 0.1));
+  LegPose within = footAt(hip + direction * (0.9 * reach), 0.0, 0.0, b);
+  const glm::dvec3 before = within.ankle;
+  EXPECT_EQ(softReach(hip, b, within), 0.0);
+  EXPECT_EQ(within.ankle, before);
+  double previous = 0.93 * reach;
+  for (double f = 0.935; f <= 1.3; f += 0.005) {
+    LegPose foot = footAt(hip + direction * (f * reach), 0.0, 0.0, b);
+    softReach(hip, b, foot);
+    const double length = glm::length(foot.ankle - hip);
+    EXPECT_LT(length, kSoftReachEnd * reach) << f;
+    EXPECT_GE(length, previous) << f;                   // monotonic
+    EXPECT_LT(length - previous, 0.005 * reach + 1e-12) << f;  // no faster than the target moves
+    EXPECT_NEAR(glm::length(glm::cross(glm::normalize(foot.ankle - hip), direction)), 0.0, 1e-9);
+    previous = length;
+  }
 }
 
 }  // namespace

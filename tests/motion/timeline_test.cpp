@@ -4,6 +4,7 @@
 // measures the captures: planted feet, a waist that bounces and surges as a runner's, leans that build
 // smoothly, starts and stops that take steps.
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -11,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include "motion/analysis/motion_analysis.h"
+#include "motion/bvh/bvh.h"
+#include "motion/fit/clip_manifest.h"
 #include "motion/timeline/timeline.h"
 #include "motion/timeline/timeline_frames.h"
 #include "tests/motion/committed_models.h"
@@ -29,41 +32,77 @@ struct Motion {
   MotionReport analysed(double fps = 120.0) const { return analyseMotion(framesFromTimeline(timeline, fps)); }
 };
 
-// The largest change of any angle (either side) between consecutive frames at `fps`.
-double largestStep(const Timeline& t, double fps, double from, double to) {
+// How far a joint turns between two local rotations (degrees).
+double turnDeg(const glm::dmat3& a, const glm::dmat3& b) {
+  const glm::dmat3 r = glm::transpose(a) * b;
+  return std::acos(std::clamp((r[0][0] + r[1][1] + r[2][2] - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+// The largest turn of any joint between frames `span` frames apart, over the frames in [from, to] s:
+// measured on the joints as exported (the legs as inverse kinematics places them), as `analyze` does.
+double largestTurn(const MotionFrames& m, int span, double from, double to) {
   double largest = 0.0;
-  BodyPose previous = t.poseAt(from);
-  for (double s = from + 1.0 / fps; s <= to; s += 1.0 / fps) {
-    const BodyPose p = t.poseAt(s);
-    for (int i = 0; i < kAngleCount; ++i)
-      largest = std::max({largest, std::abs(p.right[i] - previous.right[i]), std::abs(p.left[i] - previous.left[i])});
-    previous = p;
+  for (std::size_t i = static_cast<std::size_t>(span); i < m.rotations.size(); ++i) {
+    const double t = static_cast<double>(i) * m.frameTime;
+    if (t - span * m.frameTime < from - 1e-9 || t > to + 1e-9) continue;
+    for (std::size_t j = 0; j < m.rotations[i].size(); ++j) largest = std::max(largest, turnDeg(m.rotations[i - static_cast<std::size_t>(span)][j], m.rotations[i][j]));
   }
   return largest;
 }
 
-// The largest one-frame change a motion can produce, whatever the frame grid's alignment.
-double largestStepAnyAlignment(const Timeline& t, double fps, double from, double to) {
-  double largest = 0.0;
-  for (int k = 0; k < 8; ++k) largest = std::max(largest, largestStep(t, fps, from + k / (8.0 * fps), to));
-  return largest;
-}
+// The largest one-frame turn at 24 fps, whatever the frame grid's alignment (sampled at 120 fps,
+// compared five frames apart).
+double largestTurnAt24(const Timeline& t, double from, double to) { return largestTurn(framesFromTimeline(t, 120.0), 5, from, to); }
 
 // The motions themselves set the bar: steady running at the fastest valid speed, and a jump on its
 // own (its push-off plantarflexes the foot faster than any running step). Transitions must add no
-// step larger than these.
-TEST(Timeline, TransitionsChangeNoAngleFasterThanTheMotionsThemselves) {
-  const Motion steady("speed = 20\n0 走れ\n");
-  const double runningStep = largestStepAnyAlignment(steady.timeline, 24.0, 2.5, 3.0);
+// turn larger than these.
+TEST(Timeline, TransitionsTurnNoJointFasterThanTheMotionsThemselves) {
+  const Motion steady("speed = 20\nduration = 4\n0 走れ\n");
+  const double runningStep = largestTurnAt24(steady.timeline, 2.5, 4.0);
   const Motion jumpAlone("0 1.5跳躍\n");
-  const double jumpingStep = largestStepAnyAlignment(jumpAlone.timeline, 24.0, 0.0, jumpAlone.timeline.duration());
+  const double jumpingStep = largestTurnAt24(jumpAlone.timeline, 0.0, jumpAlone.timeline.duration());
   ASSERT_GT(runningStep, 5.0);  // the references are real motion
   // Every transition: start, accelerate hard, turn a lot, jump from a run, slow, stop, jump standing.
   const Motion busy("0 走れ\n1 大きく加速\n1.5 大きく加速\n2 180左折\n4 1.5跳躍\n6.5 小さく減速\n7 大きく減速\n8 停止\n9 1.5跳躍\n");
-  EXPECT_LE(largestStep(busy.timeline, 24.0, 0.0, busy.timeline.duration()), std::max(runningStep, jumpingStep));
+  EXPECT_LE(largestTurnAt24(busy.timeline, 0.0, busy.timeline.duration()), std::max(runningStep, jumpingStep));
   // Outside the jumps, nothing moves faster than running: start, speed changes, turn, stop.
   const Motion noJumps("0 走れ\n1 大きく加速\n1.5 大きく加速\n2 180左折\n5 小さく減速\n6 大きく減速\n7 停止\n9 走れ\n");
-  EXPECT_LE(largestStep(noJumps.timeline, 24.0, 0.0, noJumps.timeline.duration()), runningStep);
+  EXPECT_LE(largestTurnAt24(noJumps.timeline, 0.0, noJumps.timeline.duration()), runningStep);
+}
+
+// The first step from standing, against the one captured start (104_06): from its left foot's lift
+// to its touch-down, no joint of ours turns faster than the capture's did.
+TEST(Acceptance, AStartStepsOffNoFasterThanTheCapturedStart) {
+  const std::string folder = HASHIRE_SOURCE_DIR "/motion/mocap/cmu";
+  const ClipManifest manifest = loadManifest(folder);
+  FramesFromBvh options;
+  options.metresPerUnit = manifest.metresPerUnit;
+  options.skipFrames = manifest.skipFrames;
+  const MotionFrames capture = framesFromBvh(loadBvh(folder + "/104_06.bvh"), options);
+  const MotionReport captured = analyseMotion(capture);
+  // The left foot's first lift (the stance the clip starts in) and its next touch-down.
+  double lift = -1.0, land = -1.0;
+  for (const StanceReport& st : captured.stances)
+    if (st.side == 1) {
+      if (lift < 0.0) lift = st.end;
+      else if (land < 0.0) land = st.start;
+    }
+  ASSERT_GT(land, lift);
+  const int span = static_cast<int>(std::lround(1.0 / (24.0 * capture.frameTime)));
+  const double capturedStep = largestTurn(capture, span, lift, land);
+  ASSERT_GT(capturedStep, 5.0);
+  for (double v : {7.0, 13.0, 20.0}) {
+    const Motion r(fmt::format("speed = {}\nduration = 3\n0 走れ\n", v));
+    const Footstep* first = nullptr;
+    for (const Footstep& f : r.timeline.footsteps())
+      if (f.side == 1 && f.down > 0.0) {
+        first = &f;
+        break;
+      }
+    ASSERT_NE(first, nullptr);
+    EXPECT_LE(largestTurnAt24(r.timeline, 0.0, first->down), capturedStep) << v << " km/h";
+  }
 }
 
 TEST(Timeline, ALongTurnTakesTimeAndTracesACurve) {
@@ -189,12 +228,30 @@ TEST(Acceptance, TheWaistBouncesAndSurgesAsARunnersDoes) {
     EXPECT_GE(steady, 4) << v;
     // A flight phase at every steady step (a start's first steps have double support, as a walk's).
     for (const auto& s : m.steps)
-      if (s.start >= 2.5) EXPECT_GT(s.flightSeconds, 0.0) << v << " km/h, the step at " << s.start << " s";
+      if (s.start >= 2.5) {
+        EXPECT_GT(s.flightSeconds, 0.0) << v << " km/h, the step at " << s.start << " s";
+      }
     ASSERT_TRUE(m.waistFlightMinusStance.has_value());
-    if (v == 13.0) EXPECT_GE(*m.waistFlightMinusStance, 0.02);
+    if (v == 13.0) {
+      EXPECT_GE(*m.waistFlightMinusStance, 0.02);
+    }
     EXPECT_GT(*m.waistFlightMinusStance, 0.0) << v;
     EXPECT_GE(m.waistVerticalAccelerationMin, -12.0) << v;
     EXPECT_LE(m.waistVerticalAccelerationMax, 25.0) << v;
+  }
+}
+
+// Scripts of every kind at speeds across the model's range: a leap soon after the start, a sharp
+// turn, a hard speed-up, a leap longer than the legs can launch (clamped), a stop.
+TEST(Acceptance, LeapsTurnsAndStopsAtEverySpeedStayWithinWhatLegsAndGravityDo) {
+  for (double v : {7.0, 8.5, 11.5, 14.5, 17.5, 20.0}) {
+    const Motion r(fmt::format("speed = {}\n0 走れ\n2.3 跳躍\n4 135右折\n6 大きく加速\n7.2 2.2跳躍\n8.5 停止\n", v));
+    const MotionReport m = r.analysed();
+    EXPECT_GE(m.waistVerticalAccelerationMin, -12.0) << v;
+    EXPECT_LE(m.waistVerticalAccelerationMax, 25.0) << v;
+    EXPECT_LE(m.slideMean, 0.02) << v;
+    EXPECT_LE(m.slideMax, 0.05) << v;
+    EXPECT_LE(m.skatingRatio, 0.08) << v;
   }
 }
 
@@ -284,10 +341,8 @@ TEST(Acceptance, AJumpOutOfARunLeapsFromOneFootAndRunsOn) {
     const MotionReport m = r.analysed();
     EXPECT_LE(m.slideMean, 0.02) << v;
     EXPECT_LE(m.slideMax, 0.05) << v;
-    EXPECT_LE(m.waistVerticalAccelerationMax, kMaxLegThrustMs2 + 0.5) << v;
-    // Not yet the −12 m/s² of running: the waist drops after the landing as the run takes over
-    // (docs/motion.md, "Not met yet").
-    EXPECT_GE(m.waistVerticalAccelerationMin, -14.0) << v;
+    EXPECT_LE(m.waistVerticalAccelerationMax, 25.0) << v;
+    EXPECT_GE(m.waistVerticalAccelerationMin, -12.0) << v;
     EXPECT_EQ(t.stateAt(3.0 + 1.5 / (v / 3.6)).state, "jumping") << v;
   }
 }
