@@ -7,9 +7,9 @@
 // - speed follows its target as fast as bounded acceleration and jerk allow (kMaxAccelerationMs2,
 //   kMaxBrakingMs2, kMaxJerkMs3); the trunk leans by tan φ = a/g; the stride phase is ∫ω(v)dt, so
 //   cadence rises with speed as the model says;
-// - a start pushes off from standing: the left foot steps first from the right's mid-stance, with a
-//   walk's double support at low speed (kWalkingStanceFraction); the posture blends from standing to
-//   running over kStartBlendSeconds;
+// - a start pushes off from standing: the left foot steps first while the right stays planted, with
+//   a walk's double support at low speed (kWalkingStanceFraction); the posture blends from standing
+//   to running over kStartBlendSeconds;
 // - a stop brakes over several steps, then plants the next foot that lands and brings the other beside
 //   it while the waist glides to rest above them;
 // - heading turns at a rate that keeps the lateral acceleration within kMaxLateralAccelerationMs2 (a
@@ -20,7 +20,8 @@
 //   wait for them to finish.
 // Each foot touches down where the model puts it at that instant and stays there (a footprint) until
 // the model lifts it, or the leg can no longer reach it; between footprints it swings as the model
-// swings it, corrected smoothly from the last footprint to the next.
+// swings it, corrected smoothly from the last footprint to the next. Wherever no foot is planted the
+// waist flies on a parabola (timeline_flights.cpp).
 // Conventions: heading 0 = +X, counter-clockwise seen from above; the body's right is +Z at heading 0.
 
 #include <limits>

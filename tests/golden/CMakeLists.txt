@@ -10,7 +10,7 @@ set(cases
     "stop_standing  commands/stop.txt                 125    0"
     "accelerate     commands/accelerate.txt           130    0"
     "run_blurred    commands/run.txt                  36     180"
-    "demo_jump      demo.txt                          136    180")
+    "demo_jump      demo.txt                          130    180")
 foreach(row IN LISTS cases)
   string(REGEX REPLACE " +" ";" fields "${row}")
   list(GET fields 0 name)
