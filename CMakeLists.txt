@@ -54,7 +54,8 @@ if(HASHIRE_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 add_subdirectory(renderer)  # light and pixels, no commands
-add_subdirectory(tools)     # the hashire executable wiring them
+add_subdirectory(sequence)  # a script rendered as a film: motion and renderer joined
+add_subdirectory(tools)     # the hashire executable: options, printing, exit codes
 
 include(CTest)
 if(BUILD_TESTING)

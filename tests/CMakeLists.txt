@@ -49,7 +49,16 @@ hashire_gtests(renderer_tests)
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
 
 add_subdirectory(cli)
-add_subdirectory(tools)
+# Unit tests of sequence/: frame selection, frame claims, sequence limits, frame patterns and the
+# resolved settings. The whole-program behaviour is tests/cli's; faults during a sequence below.
+add_executable(sequence_tests
+  sequence/frame_claim_test.cpp
+  sequence/frame_pattern_test.cpp
+  sequence/frame_selection_test.cpp
+  sequence/resolved_settings_test.cpp
+  sequence/sequence_limits_test.cpp)
+target_link_libraries(sequence_tests PRIVATE hashire_sequence GTest::gtest_main hashire_warnings)
+hashire_gtests(sequence_tests)
 
 add_executable(motion_tests
   motion/bvh_export_test.cpp

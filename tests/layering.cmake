@@ -12,3 +12,4 @@ forbid(motion "#include [<\"](embree|OpenImageIO|renderer/)" "motion/ must not i
 forbid(geometry "#include [<\"](embree|OpenImageIO|renderer/|motion/)" "geometry/ is the plain contract")
 forbid(renderer "#include [<\"]motion/" "renderer/ knows capsules and spheres, not runners")
 forbid(base "#include [<\"](embree|OpenImageIO|renderer/|motion/|geometry/)" "base/ depends on nothing")
+forbid(sequence "#include [<\"]tools/" "sequence/ is below tools/: it joins motion and renderer, never the command line")

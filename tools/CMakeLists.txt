@@ -1,29 +1,20 @@
-# tools/: the hashire executable. One file per subcommand; argument parsing and exit codes live here.
+# tools/: the hashire executable. One file per subcommand: its options, what it prints and its exit
+# codes; the work is the libraries' (sequence/ for films).
 # Everything but main() is a library, so that tests/tools can unit-test the pieces.
 find_package(Threads REQUIRED)
 add_library(hashire_cli STATIC
   cmd_analyze.cpp
   cmd_render_geometry.cpp
-  bench_sequence.cpp
   cmd_bench.cpp
   cmd_export.cpp
   cmd_fit.cpp
   cmd_plan.cpp
   cmd_render.cpp
   cmd_sweep.cpp
-  frame_claim.cpp
-  frame_pattern.cpp
-  frame_selection.cpp
   cmd_sample.cpp
   command_line.cpp
   interruption.cpp
-  model_loading.cpp
-  movie.cpp
   render_options.cpp
-  resolved_settings.cpp
-  script_scene.cpp
-  sequence_limits.cpp
-  sequence_render.cpp
   sweep_values.cpp
   report/analysis_report.cpp
   report/contact_sheet.cpp
@@ -31,7 +22,7 @@ add_library(hashire_cli STATIC
   report/sweep_report.cpp
   text_output.cpp)
 target_include_directories(hashire_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hashire_cli PUBLIC hashire_renderer hashire_geometry hashire_motion hashire_motion_fit OpenImageIO::OpenImageIO
+target_link_libraries(hashire_cli PUBLIC hashire_sequence hashire_renderer hashire_geometry hashire_motion hashire_motion_fit OpenImageIO::OpenImageIO
                       CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PRIVATE hashire_warnings)
 target_compile_definitions(hashire_cli PUBLIC HASHIRE_VERSION="${PROJECT_VERSION}" HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

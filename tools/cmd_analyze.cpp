@@ -14,11 +14,13 @@
 #include "motion/analysis/motion_analysis.h"
 #include "motion/fit/clip_manifest.h"
 #include "motion/timeline/timeline_frames.h"
-#include "tools/model_loading.h"
+#include "sequence/model_loading.h"
 #include "tools/report/analysis_report.h"
 #include "tools/subcommands.h"
 
 namespace hashire::tools {
+
+using namespace hashire::sequence;
 
 namespace {
 

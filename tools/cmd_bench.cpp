@@ -13,10 +13,12 @@
 #include "renderer/embree_device.h"
 #include "renderer/render_frame.h"
 #include "renderer/traceable_scene.h"
-#include "tools/bench_sequence.h"
+#include "sequence/sequence_benchmark.h"
 #include "tools/subcommands.h"
 
 namespace hashire::tools {
+
+using namespace hashire::sequence;
 
 namespace {
 

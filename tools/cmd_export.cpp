@@ -13,12 +13,14 @@
 #include "geometry/scene_json.h"
 #include "motion/bvh/bvh_writer.h"
 #include "motion/timeline/timeline_bvh.h"
-#include "tools/model_loading.h"
-#include "tools/script_scene.h"
+#include "sequence/model_loading.h"
+#include "sequence/frame_scene.h"
 #include "tools/subcommands.h"
 #include "tools/text_output.h"
 
 namespace hashire::tools {
+
+using namespace hashire::sequence;
 
 namespace {
 

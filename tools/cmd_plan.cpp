@@ -9,10 +9,12 @@
 #include "base/user_error.h"
 #include "motion/commands/command_parser.h"
 #include "motion/timeline/timeline.h"
-#include "tools/model_loading.h"
+#include "sequence/model_loading.h"
 #include "tools/subcommands.h"
 
 namespace hashire::tools {
+
+using namespace hashire::sequence;
 
 namespace {
 

@@ -5,11 +5,15 @@
 #include "base/user_error.h"
 #include "geometry/scene_json.h"
 #include "renderer/embree_device.h"
+#include "renderer/render_frame.h"
 #include "renderer/traceable_scene.h"
+#include "sequence/frame_metadata.h"
 #include "tools/render_options.h"
 #include "tools/subcommands.h"
 
 namespace hashire::tools {
+
+using namespace hashire::sequence;
 
 namespace {
 
@@ -30,7 +34,7 @@ int run(const Args& args) {
   const render::EmbreeDevice device;
   const render::TraceableScene traceable(device, scene);
   const render::FrameResult frame = render::renderFrame(traceable, scene, args.render.settings);
-  const auto metadata = describeRender(args.render.settings, scene, frame.camera, args.geometry);
+  const auto metadata = sequence::describeRender(args.render.settings, scene, frame.camera, args.geometry);
   for (const auto& out : args.outputs) {
     render::writeImage(frame.film, out, args.render.output, metadata);
     if (!args.quiet) fmt::print("wrote {}\n", out);

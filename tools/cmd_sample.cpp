@@ -7,10 +7,12 @@
 
 #include "base/user_error.h"
 #include "motion/body/model_poses.h"
-#include "tools/model_loading.h"
+#include "sequence/model_loading.h"
 #include "tools/subcommands.h"
 
 namespace hashire::tools {
+
+using namespace hashire::sequence;
 
 namespace {
 

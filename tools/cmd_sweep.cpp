@@ -17,20 +17,22 @@
 #include "motion/analysis/gait_metrics.h"
 #include "motion/timeline/timeline.h"
 #include "renderer/embree_device.h"
-#include "tools/frame_pattern.h"
+#include "sequence/frame_pattern.h"
 #include "tools/interruption.h"
-#include "tools/model_loading.h"
+#include "sequence/model_loading.h"
 #include "tools/render_options.h"
 #include "tools/report/contact_sheet.h"
 #include "tools/report/sweep_report.h"
-#include "tools/resolved_settings.h"
-#include "tools/sequence_limits.h"
-#include "tools/sequence_render.h"
+#include "sequence/resolved_settings.h"
+#include "sequence/sequence_limits.h"
+#include "sequence/render_sequence.h"
 #include "tools/subcommands.h"
 #include "tools/sweep_values.h"
 #include "tools/text_output.h"
 
 namespace hashire::tools {
+
+using namespace hashire::sequence;
 
 namespace {
 

@@ -1,7 +1,5 @@
 #include "tools/render_options.h"
 
-#include <fmt/format.h>
-
 namespace hashire::tools {
 
 void addRenderOptions(CLI::App& command, RenderOptions& o) {
@@ -21,29 +19,6 @@ void addRenderOptions(CLI::App& command, RenderOptions& o) {
   command.add_option("--exr-compression", o.output.exrCompression,
                      "EXR codec: none, rle, zip[:level], zips[:level], piz, pxr24, b44, b44a, dwaa[:quality], dwab[:quality]")
       ->capture_default_str();
-}
-
-render::ImageMetadata describeRender(const render::RenderSettings& settings, const SceneDescription& scene,
-                                     const render::OrthographicCamera& camera, const std::string& source) {
-  render::ImageMetadata m;
-  const auto& c = scene.camera;
-  std::string objects = "ground";
-  for (const auto& name : scene.objectNames()) objects += "," + name;
-  m.strings = {
-      {"Software", "hashire " HASHIRE_VERSION},
-      {"hashire:source", source},
-      {"hashire:camera", fmt::format("oblique_orthographic target=({},{},{}) azimuth_deg={} elevation_deg={} view_height={}",
-                                     c.target.x, c.target.y, c.target.z, c.azimuth_deg, c.elevation_deg, c.view_height)},
-      {"hashire:filter", fmt::format("gaussian sigma={}px radius={}px", render::kFilterSigma, render::kFilterRadius)},
-      {"hashire:objects", objects},  // the id channel indexes this list: 0 = ground, -1 = sky
-  };
-  m.ints = {{"hashire:spp", settings.spp},
-            {"hashire:bounces", settings.bounces},
-            {"hashire:frame", static_cast<int>(settings.frame)},
-            {"hashire:seed", static_cast<int>(settings.seed)}};
-  m.floats = {{"hashire:view_width_m", camera.viewWidth()}, {"hashire:view_height_m", camera.viewHeight()}};
-  m.worldToCamera = camera.worldToCamera();
-  return m;
 }
 
 }  // namespace hashire::tools

@@ -1,14 +1,11 @@
 #pragma once
-// The image options every rendering subcommand shares (--width, --spp, ...), and the metadata
-// every written image carries.
+// The image options every rendering subcommand shares (--width, --spp, ...).
 
 #include <string>
 
 #include <CLI/CLI.hpp>
 
-#include "geometry/scene_description.h"
 #include "renderer/image_output.h"
-#include "renderer/render_frame.h"
 #include "renderer/render_settings.h"
 
 namespace hashire::tools {
@@ -19,8 +16,5 @@ struct RenderOptions {
 };
 
 void addRenderOptions(CLI::App& command, RenderOptions& options);
-
-render::ImageMetadata describeRender(const render::RenderSettings& settings, const SceneDescription& scene,
-                                     const render::OrthographicCamera& camera, const std::string& source);
 
 }  // namespace hashire::tools

@@ -1,4 +1,4 @@
-#include "tools/bench_sequence.h"
+#include "sequence/sequence_benchmark.h"
 
 #include <unistd.h>
 
@@ -14,10 +14,10 @@
 #include "base/user_error.h"
 #include "motion/timeline/timeline.h"
 #include "renderer/embree_device.h"
-#include "tools/model_loading.h"
-#include "tools/sequence_render.h"
+#include "sequence/model_loading.h"
+#include "sequence/render_sequence.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 namespace {
 // The middle value (the mean of the two middle ones for an even count).
@@ -139,4 +139,4 @@ int benchSequence(const SequenceBenchArgs& a) {
   return 0;
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -1,4 +1,4 @@
-#include "tools/frame_selection.h"
+#include "sequence/frame_selection.h"
 
 #include <string>
 #include <vector>
@@ -7,7 +7,7 @@
 
 #include "base/user_error.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 namespace {
 
 // The error's field and whole text, or "(no error)".
@@ -144,4 +144,4 @@ TEST(ChunkOf, TheWholeIsOneChunk) {
 }
 
 }  // namespace
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -1,4 +1,4 @@
-#include "tools/frame_pattern.h"
+#include "sequence/frame_pattern.h"
 
 #include <regex>
 
@@ -6,7 +6,7 @@
 
 #include "base/user_error.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 namespace {
 const std::regex kHashes("#+");
@@ -45,4 +45,4 @@ std::string sequenceSidecar(const std::string& pattern, const std::string& suffi
   return stripped + suffix;
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

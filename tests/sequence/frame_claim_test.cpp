@@ -1,4 +1,4 @@
-#include "tools/frame_claim.h"
+#include "sequence/frame_claim.h"
 
 #include <unistd.h>
 
@@ -10,7 +10,7 @@
 #include "renderer/film.h"
 #include "renderer/image_output.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 namespace {
 
 namespace fs = std::filesystem;
@@ -199,4 +199,4 @@ TEST_F(FrameClaim, AnUnclaimedPlaceholderDoesNothing) {
 }
 
 }  // namespace
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -1,4 +1,4 @@
-#include "tools/sequence_limits.h"
+#include "sequence/sequence_limits.h"
 
 #include <filesystem>
 
@@ -6,7 +6,7 @@
 
 #include "base/user_error.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 namespace {
 
 render::RenderSettings settings(int width, int height, int spp) {
@@ -109,4 +109,4 @@ TEST(SequenceLimits, APseudoFileSystemGetsNoWarning) {
 }
 
 }  // namespace
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -1,4 +1,4 @@
-#include "tools/model_loading.h"
+#include "sequence/model_loading.h"
 
 #include <filesystem>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 #include "base/user_error.h"
 #include "motion/models/model_files.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 namespace {
 template <typename Model, typename Read>
@@ -39,4 +39,4 @@ motion::JumpingModel loadJumpingModel(const std::string& dir) {
   return build<motion::JumpingModel>((std::filesystem::path(dir) / "jumping.json").string(), motion::jumpingModelFromJson);
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

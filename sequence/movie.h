@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "tools/frame_selection.h"
+#include "sequence/frame_selection.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 // The ffmpeg executable on PATH. Throws UserError (naming --movie) when there is none.
 std::string findFfmpeg();
@@ -22,4 +22,4 @@ void checkMoviePath(const std::string& path);
 void encodeMovie(const std::string& ffmpeg, const std::string& pattern, const FrameRange& range, double fps,
                  const std::string& output);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

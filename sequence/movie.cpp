@@ -1,4 +1,4 @@
-#include "tools/movie.h"
+#include "sequence/movie.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -21,7 +21,7 @@
 
 extern char** environ;
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 namespace fs = std::filesystem;
 
@@ -114,4 +114,4 @@ void encodeMovie(const std::string& ffmpeg, const std::string& pattern, const Fr
   }
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

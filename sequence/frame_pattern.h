@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 // Throws UserError when the pattern has no frame number field (or more than one).
 void checkFramePattern(const std::string& pattern);
@@ -12,4 +12,4 @@ std::string expandFramePattern(const std::string& pattern, int frame);
 // extension replaced: out/run.####.exr + ".settings.json" → out/run.settings.json.
 std::string sequenceSidecar(const std::string& pattern, const std::string& suffix);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -14,10 +14,10 @@
 #include "renderer/embree_device.h"
 #include "renderer/image_output.h"
 #include "renderer/render_settings.h"
-#include "tools/frame_claim.h"
-#include "tools/frame_selection.h"
+#include "sequence/frame_claim.h"
+#include "sequence/frame_selection.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 enum class Progress { kQuiet, kLines, kTerminal };
 
@@ -67,4 +67,4 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
 // The burn-in's lines for time t: the command in force as typed, and the state, speed and heading.
 std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

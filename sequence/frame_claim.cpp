@@ -1,4 +1,4 @@
-#include "tools/frame_claim.h"
+#include "sequence/frame_claim.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -7,7 +7,7 @@
 
 #include "renderer/image_check.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 bool frameIsDone(const std::vector<std::string>& paths, ExistingFrames policy, const std::string& settingsHash, bool& stale) {
   stale = false;
@@ -43,4 +43,4 @@ Placeholder::~Placeholder() {
   if (std::filesystem::file_size(path_, ec) == 0 && !ec) std::filesystem::remove(path_, ec);
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

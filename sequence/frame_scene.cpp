@@ -1,6 +1,6 @@
-#include "tools/script_scene.h"
+#include "sequence/frame_scene.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 using namespace hashire::motion;
 
@@ -35,4 +35,4 @@ std::vector<SceneDescription> shutterScenes(const Timeline& timeline, double t, 
   return instants;
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

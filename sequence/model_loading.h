@@ -6,7 +6,7 @@
 #include "motion/models/jumping_model.h"
 #include "motion/models/running_model.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 // The committed models of this checkout (motion/models/).
 inline const char* kDefaultModelDir = HASHIRE_SOURCE_DIR "/motion/models";
@@ -17,4 +17,4 @@ std::string resolveRunningForm(const std::string& dir, const std::string& form);
 motion::RunningModel loadRunningModel(const std::string& dir, const std::string& form);
 motion::JumpingModel loadJumpingModel(const std::string& dir);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

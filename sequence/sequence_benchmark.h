@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 struct SequenceBenchArgs {
   std::string script, frames = "100-109";
@@ -31,4 +31,4 @@ struct SequenceBenchArgs {
 // Throws UserError for a bad script, frame range (fewer than 4 frames) or codec.
 int benchSequence(const SequenceBenchArgs& args);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

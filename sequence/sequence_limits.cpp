@@ -1,4 +1,4 @@
-#include "tools/sequence_limits.h"
+#include "sequence/sequence_limits.h"
 
 #include <filesystem>
 
@@ -7,7 +7,7 @@
 #include "base/user_error.h"
 #include "renderer/image_output.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 namespace {
 
@@ -55,4 +55,4 @@ std::string freeSpaceWarning(int frames, double bytes, const std::string& folder
                      humanBytes(static_cast<double>(space.available)));
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 struct FrameRange {
   int first = 0, last = -1;  // inclusive; empty when last < first
@@ -26,4 +26,4 @@ constexpr int kMaxChunks = 100000;
 // by at most one frame and a chunk may be empty when N exceeds the frame count.
 FrameRange chunkOf(const FrameRange& range, const Chunk& chunk);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

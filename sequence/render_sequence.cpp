@@ -1,4 +1,4 @@
-#include "tools/sequence_render.h"
+#include "sequence/render_sequence.h"
 
 #include <time.h>
 #include <unistd.h>
@@ -14,11 +14,11 @@
 
 #include "renderer/render_frame.h"
 #include "renderer/traceable_scene.h"
-#include "tools/frame_pattern.h"
-#include "tools/render_options.h"
-#include "tools/script_scene.h"
+#include "sequence/frame_pattern.h"
+#include "sequence/frame_metadata.h"
+#include "sequence/frame_scene.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 namespace {
 
@@ -158,4 +158,4 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
   return report;
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -11,7 +11,7 @@
 
 #include "renderer/render_settings.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 // Only used to turn a sample count into hours in messages.
 constexpr double kNominalSamplesPerSecond = render::RenderLimits::kNominalSamplesPerSecond;
@@ -35,4 +35,4 @@ std::string checkSequenceLimits(const render::RenderSettings& settings, int fram
 // A pseudo file system (/proc, /sys) reports no capacity at all: its free space means nothing.
 std::string freeSpaceWarning(int frames, double bytes, const std::string& folder, const std::filesystem::space_info& space);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

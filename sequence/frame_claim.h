@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 enum class ExistingFrames { kOverwrite, kKeep, kResume };
 
@@ -36,4 +36,4 @@ class Placeholder {
   std::string path_;  // ours while it is empty
 };
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

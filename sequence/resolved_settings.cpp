@@ -1,11 +1,11 @@
-#include "tools/resolved_settings.h"
+#include "sequence/resolved_settings.h"
 
 #include <cstdint>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 std::string resolvedSettingsJson(const SequenceLook& look) {
   const auto& s = look.script->settings;
@@ -42,4 +42,4 @@ std::string settingsHash(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

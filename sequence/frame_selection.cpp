@@ -1,4 +1,4 @@
-#include "tools/frame_selection.h"
+#include "sequence/frame_selection.h"
 
 #include <charconv>
 #include <cstdint>
@@ -7,7 +7,7 @@
 
 #include "base/user_error.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 namespace {
 
@@ -47,4 +47,4 @@ FrameRange chunkOf(const FrameRange& range, const Chunk& chunk) {
   return {at(chunk.index), at(chunk.index + 1) - 1};
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -11,7 +11,7 @@
 #include "renderer/image_output.h"
 #include "renderer/render_settings.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 struct SequenceLook {
   std::string scriptPath, modelsDir;
@@ -28,4 +28,4 @@ std::string resolvedSettingsJson(const SequenceLook& look);
 // FNV-1a 64 of the text, as 16 hex digits.
 std::string settingsHash(const std::string& resolvedJson);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -1,4 +1,4 @@
-#include "tools/resolved_settings.h"
+#include "sequence/resolved_settings.h"
 
 #include <functional>
 #include <map>
@@ -9,7 +9,7 @@
 
 #include "motion/script/script.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 namespace {
 
 const std::string kScriptText = "fps = 24\n0 走れ\n2 右折\n";
@@ -114,4 +114,4 @@ TEST(SettingsHash, IsFnv1a64) {
 }
 
 }  // namespace
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

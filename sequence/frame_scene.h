@@ -7,7 +7,7 @@
 #include "geometry/scene_description.h"
 #include "motion/timeline/timeline.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 // Motion blur samples the body at this many instants spread over the shutter (Embree's multi-segment
 // motion blur): enough for a limb's arc to stay round at 24 fps.
@@ -21,4 +21,4 @@ ObliqueOrthographicCamera frameCamera(const motion::Timeline& timeline, double t
 // The instants of a shutter centred on t (one when shutterSeconds is 0), all with t's camera.
 std::vector<SceneDescription> shutterScenes(const motion::Timeline& timeline, double t, double shutterSeconds);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

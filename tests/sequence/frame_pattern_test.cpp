@@ -1,10 +1,10 @@
-#include "tools/frame_pattern.h"
+#include "sequence/frame_pattern.h"
 
 #include <gtest/gtest.h>
 
 #include "base/user_error.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 namespace {
 
 TEST(FramePattern, HashesAreZeroPaddedDigits) {
@@ -68,4 +68,4 @@ TEST(SequenceSidecar, OnlyTheFrameFieldIsRemoved) {
 }
 
 }  // namespace
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -1,0 +1,20 @@
+# sequence/: a script rendered as a film. Above motion/ and renderer/ (it joins them), below tools/
+# (which only parses options, prints and chooses exit codes). Rule enforced by tests/layering: nothing
+# here includes a tools/ header.
+find_package(Threads REQUIRED)
+add_library(hashire_sequence STATIC
+  frame_claim.cpp
+  frame_metadata.cpp
+  frame_pattern.cpp
+  frame_scene.cpp
+  frame_selection.cpp
+  model_loading.cpp
+  movie.cpp
+  render_sequence.cpp
+  resolved_settings.cpp
+  sequence_benchmark.cpp
+  sequence_limits.cpp)
+target_include_directories(hashire_sequence PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hashire_sequence PUBLIC hashire_renderer hashire_geometry hashire_motion fmt::fmt Threads::Threads
+                      PRIVATE nlohmann_json::nlohmann_json hashire_warnings)
+target_compile_definitions(hashire_sequence PUBLIC HASHIRE_VERSION="${PROJECT_VERSION}" HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,30 @@
+#include "sequence/frame_metadata.h"
+
+#include <fmt/format.h>
+
+#include "renderer/render_frame.h"
+
+namespace hashire::sequence {
+
+render::ImageMetadata describeRender(const render::RenderSettings& settings, const SceneDescription& scene,
+                                     const render::OrthographicCamera& camera, const std::string& source) {
+  render::ImageMetadata m;
+  const auto& c = scene.camera;
+  std::string objects = "ground";
+  for (const auto& name : scene.objectNames()) objects += "," + name;
+  m.strings = {
+      {"Software", "hashire " HASHIRE_VERSION},
+      {"hashire:source", source},
+      {"hashire:seed", fmt::format("{}", settings.seed)},
+      {"hashire:camera", fmt::format("oblique_orthographic target=({},{},{}) azimuth_deg={} elevation_deg={} view_height={}",
+                                     c.target.x, c.target.y, c.target.z, c.azimuth_deg, c.elevation_deg, c.view_height)},
+      {"hashire:filter", fmt::format("gaussian sigma={}px radius={}px", render::kFilterSigma, render::kFilterRadius)},
+      {"hashire:objects", objects},  // the id channel indexes this list: 0 = ground, -1 = sky
+  };
+  m.ints = {{"hashire:spp", settings.spp}, {"hashire:bounces", settings.bounces}, {"hashire:frame", static_cast<int>(settings.frame)}};
+  m.floats = {{"hashire:view_width_m", camera.viewWidth()}, {"hashire:view_height_m", camera.viewHeight()}};
+  m.worldToCamera = camera.worldToCamera();
+  return m;
+}
+
+}  // namespace hashire::sequence
