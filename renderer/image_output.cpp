@@ -16,8 +16,8 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
+#include "base/atomic_file.h"
 #include "base/user_error.h"
-#include "base/writable_folder.h"
 #include "renderer/exr_pixels.h"
 
 namespace hashire::render {
@@ -34,12 +34,6 @@ std::string extensionOf(const std::string& path) {
 
 [[noreturn]] void fail(const std::string& path, const std::string& message) {
   throw UserError(SourceLocation{path, 0, 0, {}}, message);
-}
-
-// A sibling of the target, hidden, with the same extension so that OIIO picks the same format.
-fs::path temporaryPathFor(const fs::path& target) {
-  return target.parent_path() /
-         fmt::format(".{}.partial-{}{}", target.stem().string(), static_cast<long>(::getpid()), target.extension().string());
 }
 
 void addMetadata(OIIO::ImageSpec& spec, const ImageMetadata& metadata) {
@@ -163,18 +157,15 @@ void validate(const OutputOptions& options) {
 
 namespace {
 
-// What writeImage checks of every frame: cheap, no file made. The format and the folder's
-// writability are checked once, up front, by checkOutputPath; a folder that turns unwritable later
-// fails the write itself, naming the frame.
+// What writeImage checks of every frame: cheap, no file made. A missing folder is created (as
+// Blender does); the format is checked once, up front, by checkOutputPath; a folder that turns
+// unwritable later fails the write itself, naming the frame.
 void checkTarget(const std::string& path) {
   const fs::path target(path);
+  std::error_code ec;
+  if (fs::is_directory(target, ec)) fail(path, "output path is a folder");
   if (target.filename().empty() || target.extension().empty())
     fail(path, "output needs a file name with an image extension (.exr, .png, .jpg, .tif)");
-  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  std::error_code ec;
-  if (fs::exists(folder, ec) && !fs::is_directory(folder, ec)) fail(path, fmt::format("'{}' is a file, not a folder", folder.string()));
-  if (!fs::is_directory(folder, ec)) fail(path, fmt::format("output folder '{}' does not exist", folder.string()));
-  if (fs::is_directory(target, ec)) fail(path, "output path is a folder");
 }
 
 std::string unknownFormat(const fs::path& target) {
@@ -185,11 +176,8 @@ std::string unknownFormat(const fs::path& target) {
 
 void checkOutputPath(const std::string& path) {
   checkTarget(path);
-  const fs::path target(path);
-  if (!OIIO::ImageOutput::create(path)) fail(path, unknownFormat(target));
-  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  if (const std::string why = whyFolderIsNotWritable(folder); !why.empty())
-    fail(path, fmt::format("output folder '{}' is not writable: {}", folder.string(), why));
+  if (!OIIO::ImageOutput::create(path)) fail(path, unknownFormat(fs::path(path)));
+  ensureOutputFolder(path);
 }
 
 void encodeImagesOnTheWritingThread() { OIIO::attribute("exr_threads", -1); }
@@ -197,7 +185,8 @@ void encodeImagesOnTheWritingThread() { OIIO::attribute("exr_threads", -1); }
 void writeImage(const Film& film, const std::string& path, const OutputOptions& options, const ImageMetadata& metadata) {
   checkTarget(path);
   const fs::path target(path);
-  const fs::path temporary = temporaryPathFor(target);
+  AtomicFile file(path);  // the temporary keeps the extension: OIIO picks the same format
+  const fs::path& temporary = file.temporary();
   auto out = OIIO::ImageOutput::create(temporary.string());
   if (!out) {
     OIIO::geterror();  // consumed: our message says it
@@ -219,22 +208,15 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
 
   bool ok = out->open(temporary.string(), spec) && writeRows(*out, film, spec, linear, options);
   ok = out->close() && ok;
-  std::error_code ec;
   if (!ok) {
     std::string why = out->geterror();
-    fs::remove(temporary, ec);
     // OIIO names the file it was writing, our temporary: name the frame instead, which the user knows
     // and which does not change with the process id.
     for (auto at = why.find(temporary.string()); at != std::string::npos; at = why.find(temporary.string(), at + path.size()))
       why.replace(at, temporary.string().size(), path);
     fail(path, "cannot write image: " + (why.empty() ? std::string("unknown error") : why));
   }
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    fail(path, "cannot move the finished image into place: " + ec.message());
-  }
+  file.commit();
 }
 
 }  // namespace hashire::render

@@ -8,6 +8,7 @@ add_library(hashire_sequence STATIC
   frame_pattern.cpp
   frame_scene.cpp
   frame_selection.cpp
+  loaded_script.cpp
   model_loading.cpp
   movie.cpp
   render_sequence.cpp

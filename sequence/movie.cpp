@@ -16,7 +16,7 @@
 #include <fmt/format.h>
 
 #include "base/user_error.h"
-#include "base/writable_folder.h"
+#include "base/atomic_file.h"
 #include "renderer/image_output.h"
 
 extern char** environ;
@@ -66,18 +66,19 @@ void checkMoviePath(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".mp4" && ext != ".mov" && ext != ".mkv") fail(fmt::format("'{}' is not a .mp4, .mov or .mkv file", path));
-  const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec)) fail(fmt::format("folder '{}' does not exist", folder.string()));
-  if (const std::string why = whyFolderIsNotWritable(folder); !why.empty())
-    fail(fmt::format("folder '{}' is not writable: {}", folder.string(), why));
+  try {
+    ensureOutputFolder(path);  // made now, when missing: a mistake costs nothing before the frames
+  } catch (const UserError& e) {
+    fail(e.message());
+  }
 }
 
 void encodeMovie(const std::string& ffmpeg, const std::string& pattern, const FrameRange& range, double fps,
                  const std::string& output) {
   const fs::path target(output);
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  const fs::path temporary = folder / fmt::format(".{}.partial-{}{}", target.stem().string(), ::getpid(), target.extension().string());
+  AtomicFile file(output);  // ffmpeg writes the temporary; the extension tells it the container
+  const fs::path& temporary = file.temporary();
   const fs::path log = folder / fmt::format(".{}.ffmpeg-{}.log", target.stem().string(), ::getpid());
   // Odd sizes are padded to even ones: yuv420p, which every player decodes, needs them.
   std::vector<std::string> args = {ffmpeg, "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
@@ -102,16 +103,10 @@ void encodeMovie(const std::string& ffmpeg, const std::string& pattern, const Fr
   std::error_code ec;
   fs::remove(log, ec);
   if (spawned != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    fs::remove(temporary, ec);
     const std::string why = spawned != 0 ? std::string(std::strerror(spawned)) : lastLine(messages.str());
     fail(fmt::format("ffmpeg failed for {}: {}", output, why.empty() ? "no message" : why));
   }
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    fail(fmt::format("cannot move the movie into place at {}: {}", output, ec.message()));
-  }
+  file.commit();
 }
 
 }  // namespace hashire::sequence

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <future>
-#include <map>
 #include <optional>
 
 #include <fmt/format.h>
 
 #include "renderer/render_frame.h"
+#include "base/atomic_file.h"
 #include "renderer/traceable_scene.h"
 #include "sequence/frame_pattern.h"
 #include "sequence/frame_metadata.h"
@@ -39,7 +39,7 @@ render::ImageMetadata frameMetadata(const SequenceJob& job, const render::Render
   const motion::MotionState s = timeline.stateAt(t);
   const auto& events = timeline.script().events;
   meta.strings.push_back({kSettingsHashAttribute, job.settingsHash});
-  meta.strings.push_back({"hashire:state", s.state});
+  meta.strings.push_back({"hashire:state", motion::englishName(s.state)});
   meta.strings.push_back({"hashire:command", s.event >= 0 ? events[static_cast<std::size_t>(s.event)].input : ""});
   meta.ints.push_back({"hashire:frame_number", f});
   meta.floats.push_back({"hashire:shutter_deg", static_cast<float>(job.shutterDeg)});
@@ -47,16 +47,6 @@ render::ImageMetadata frameMetadata(const SequenceJob& job, const render::Render
   meta.floats.push_back({"hashire:speed_kmh", static_cast<float>(s.speedKmh)});
   meta.floats.push_back({"hashire:heading_deg", static_cast<float>(s.heading * 180.0 / M_PI)});
   return meta;
-}
-
-void printProgress(const SequenceJob& job, int f, int done, int count, double elapsed, double mrays) {
-  if (job.progress == Progress::kQuiet) return;
-  const double eta = done > 0 ? elapsed / done * (count - done) : 0.0;
-  const std::string prefix = job.label.empty() ? "" : job.label + ": ";
-  const std::string line = fmt::format("{}frame {} ({}/{})  {:.1f} s elapsed, ETA {:.0f} s, {:.1f} Mrays/s", prefix, f, done,
-                                       count, elapsed, eta, mrays);
-  if (job.progress == Progress::kTerminal) fmt::print("\r{}\x1b[K", line), std::fflush(stdout);
-  else fmt::print("{}\n", line), std::fflush(stdout);
 }
 
 // A traced frame waiting to be written, with everything its files need.
@@ -72,20 +62,42 @@ struct PendingWrite {
 }  // namespace
 
 std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t) {
-  static const std::map<std::string, std::string> kStates = {{"standing", "停止中"}, {"running", "走行中"}, {"turning", "旋回中"},
-                                                             {"stopping", "減速中"}, {"jumping", "跳躍中"}};
   const motion::MotionState s = timeline.stateAt(t);
   const auto& events = timeline.script().events;
   const std::string command = s.event >= 0 ? events[static_cast<std::size_t>(s.event)].input : "";
-  const auto state = kStates.find(s.state);
   double heading = std::fmod(s.heading * 180.0 / M_PI, 360.0);
   if (heading < 0) heading += 360.0;
   return {fmt::format("コマンド: {}", command),
-          fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", state != kStates.end() ? state->second : s.state, s.speedKmh,
+          fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", motion::japaneseName(s.state), s.speedKmh,
                       heading)};
 }
 
-SequenceReport renderSequence(const render::EmbreeDevice& device, const SequenceJob& job, const std::atomic<bool>* cancel) {
+SequenceJob filmJob(const LoadedScript& script, std::vector<std::string> patterns, FrameRange frames, const FilmLook& look,
+                    ExistingFrames existing, const render::BurnIn* burnIn) {
+  SequenceJob job;
+  job.timeline = &script.timeline;
+  job.scriptPath = script.path;
+  job.patterns = std::move(patterns);
+  job.frames = frames;
+  job.shutterDeg = look.shutterDeg;
+  job.settings = look.render;
+  job.settings.seed = script.script().settings.seed;
+  job.output = look.output;
+  job.existing = existing;
+  job.burnIn = burnIn;
+  FilmLook seeded = look;
+  seeded.render.seed = job.settings.seed;
+  job.settingsJson = toJson(resolveSettings(script, seeded));
+  job.settingsHash = settingsHash(job.settingsJson);
+  return job;
+}
+
+void writeSidecar(const SequenceJob& job) { writeFileAtomically(sequenceSidecar(job.patterns.front(), ".settings.json"), job.settingsJson); }
+
+SequenceReport renderSequence(const render::EmbreeDevice& device, const SequenceJob& job, const std::atomic<bool>* cancel,
+                              SequenceObserver* observer) {
+  SequenceObserver silent;
+  SequenceObserver& watch = observer ? *observer : silent;
   const motion::Timeline& timeline = *job.timeline;
   const double fps = timeline.script().settings.fps;
   const double shutterSeconds = job.shutterDeg / 360.0 / fps;
@@ -102,20 +114,20 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
   std::optional<PendingWrite> pending;  // the frame being written; untouched until `writing` is done
   std::future<void> writing;
   render::Film spare;
-  auto write = [&job, &report, &pending] {
+  auto write = [&job, &report, &pending, &watch] {
     const double writeCpuBefore = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
     if (!pending->burnIn.empty()) job.burnIn->draw(pending->film, pending->burnIn);
     for (const auto& path : pending->paths) render::writeImage(pending->film, path, job.output, pending->metadata);
-    report.writeCpuSeconds += cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - writeCpuBefore;
     report.lastWritten = pending->frame;
     ++report.rendered;
+    watch.frameWritten(pending->frame, cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - writeCpuBefore);
   };
   double lastHandOff = -1.0;
   int done = 0;
   for (int f = job.frames.first; f <= job.frames.last; ++f, ++done) {
     if (cancel && cancel->load()) break;
     std::vector<std::string> paths;
-    if (job.benchFileParity < 0 || f % 2 == job.benchFileParity)
+    if (watch.writesFiles(f))
       for (const auto& p : job.patterns) paths.push_back(expandFramePattern(p, f));
     bool stale = false;
     if (!paths.empty() && frameIsDone(paths, job.existing, job.settingsHash, stale)) {
@@ -144,17 +156,21 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
     report.tracingSeconds += result.seconds;
     report.rays += static_cast<double>(result.rays.total());
     const double handOff = secondsSince(start);
-    if (lastHandOff >= 0.0) report.periods.push_back({handOff - lastHandOff, result.seconds, wroteFiles});
+    TracedFrame traced;
+    traced.frame = f, traced.done = done + 1, traced.count = job.frames.count(), traced.elapsed = handOff;
+    traced.traceSeconds = result.seconds, traced.rays = static_cast<double>(result.rays.total());
+    traced.sincePreviousHandOff = lastHandOff >= 0.0 ? handOff - lastHandOff : -1.0;
+    traced.previousWroteFiles = wroteFiles;
     lastHandOff = handOff;
     pending.emplace(PendingWrite{f, std::move(paths), std::move(result.film), frameMetadata(job, settings, scene, result.camera, f, t),
                                  job.burnIn ? burnInLines(timeline, t) : std::vector<std::string>{}, std::move(placeholder)});
     writing = std::async(std::launch::async, write);
-    printProgress(job, f, done + 1, job.frames.count(), secondsSince(start), render::millions(result.rays.total()) / result.seconds);
+    watch.frameTraced(traced);
   }
   if (writing.valid()) writing.get();  // the last frame, or the one in flight when interrupted
   report.interrupted = cancel && cancel->load();
   report.seconds = secondsSince(start);
-  if (job.progress == Progress::kTerminal) fmt::print("\n");
+  watch.finished();
   return report;
 }
 

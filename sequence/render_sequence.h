@@ -3,7 +3,9 @@
 // `sweep` for each variant, sharing one Embree device. Per frame: the timeline's poses over the
 // shutter become capsules, the one TraceableScene is updated and committed (never re-created), the
 // frame is traced into the film of the frame written before it, and a background thread writes it
-// (with its metadata and optional burn-in) while the next one traces.
+// (with its metadata and optional burn-in) while the next one traces. What happens is reported to an
+// observer (progress for a terminal, the benchmark's timings, live frames), so the job itself holds
+// only what decides the film.
 
 #include <atomic>
 #include <string>
@@ -16,10 +18,36 @@
 #include "renderer/render_settings.h"
 #include "sequence/frame_claim.h"
 #include "sequence/frame_selection.h"
+#include "sequence/loaded_script.h"
+#include "sequence/resolved_settings.h"
 
 namespace hashire::sequence {
 
-enum class Progress { kQuiet, kLines, kTerminal };
+// One frame traced and handed to the writer.
+struct TracedFrame {
+  int frame = 0;
+  int done = 0, count = 0;       // frames done so far (skipped ones included) of the job's
+  double elapsed = 0.0;          // seconds since the job began
+  double traceSeconds = 0.0;
+  double rays = 0.0;
+  // Since the previous frame's hand-off (< 0 for the first): this frame's update and trace, with the
+  // previous frame's write beside them; and whether that write had files.
+  double sincePreviousHandOff = -1.0;
+  bool previousWroteFiles = false;
+};
+
+// Told what a sequence does as it does it. Every call but frameWritten comes from the frame loop's
+// thread; frameWritten comes from the writer's, one frame at a time.
+class SequenceObserver {
+ public:
+  virtual ~SequenceObserver() = default;
+  // Whether frame f's files are written (the benchmark writes every other frame's); default all.
+  virtual bool writesFiles(int /*frame*/) const { return true; }
+  virtual void frameTraced(const TracedFrame& /*frame*/) {}
+  // Frame f's files are complete; writing them took `cpuSeconds` of the writer thread.
+  virtual void frameWritten(int /*frame*/, double /*cpuSeconds*/) {}
+  virtual void finished() {}
+};
 
 struct SequenceJob {
   const motion::Timeline* timeline = nullptr;
@@ -33,36 +61,29 @@ struct SequenceJob {
   ExistingFrames existing = ExistingFrames::kOverwrite;
   bool placeholders = false;
   const render::BurnIn* burnIn = nullptr;  // the latest command at the top of the frame, when given
-  std::string label;                      // progress prefix, e.g. "12 km/h" in a sweep
-  Progress progress = Progress::kLines;
-  int benchFileParity = -1;   // bench only: files for the frames of this parity (0 even, 1 odd) alone; -1: all
+  std::string settingsJson;               // the resolved settings (written beside the frames by writeSidecar)
 };
+
+// A job for frames of a loaded script with a look: seeded from the script, stamped with the resolved
+// settings' hash. The script must outlive the job.
+SequenceJob filmJob(const LoadedScript& script, std::vector<std::string> patterns, FrameRange frames, const FilmLook& look,
+                    ExistingFrames existing, const render::BurnIn* burnIn = nullptr);
+// Writes the job's resolved settings beside its first pattern (run.####.exr → run.settings.json).
+void writeSidecar(const SequenceJob& job);
 
 struct SequenceReport {
   int rendered = 0, skipped = 0, stale = 0;  // stale: complete frames of other settings, rendered again
   int lastWritten = -1;                      // the highest frame written, -1 if none
   bool interrupted = false;
   double seconds = 0.0, tracingSeconds = 0.0;
-  // For `bench --sequence`: the CPU time of the writer thread itself (burn-in, packing, OpenEXR's
-  // compression, files).
-  double writeCpuSeconds = 0.0;
-  // Also for the bench, one per frame handed to the writer after the first: the time since the hand-off
-  // before it, which holds this frame's update and trace with the previous frame's write beside them
-  // (each hand-off waits for the write before it), that trace's own time, and whether that write
-  // had files. The first frame's trace (no write beside it) and the last write (none beside it) fall
-  // outside: what is left is the steady state of a long sequence.
-  struct Period {
-    double seconds = 0.0, tracing = 0.0;
-    bool withFiles = false;
-  };
-  std::vector<Period> periods;
   double rays = 0.0;
 };
 
 // Throws UserError when a file cannot be written (after the frames before it are complete). Stops
 // early, with `interrupted`, when `cancel` is raised: the frame being traced is dropped and the one
 // being written is finished.
-SequenceReport renderSequence(const render::EmbreeDevice& device, const SequenceJob& job, const std::atomic<bool>* cancel);
+SequenceReport renderSequence(const render::EmbreeDevice& device, const SequenceJob& job, const std::atomic<bool>* cancel,
+                              SequenceObserver* observer = nullptr);
 
 // The burn-in's lines for time t: the command in force as typed, and the state, speed and heading.
 std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t);

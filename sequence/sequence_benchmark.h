@@ -4,7 +4,7 @@
 //
 // What is measured is the steady state of a sequence: the time from one frame's hand-off to the
 // writer to the next, which holds one frame's update and trace with the previous frame's write beside
-// them (tools/sequence_render.h). The last write, which nothing overlaps, is left out: at 6 frames it
+// them (sequence/render_sequence.h). The last write, which nothing overlaps, is left out: at 6 frames it
 // alone would add 1.5 % that a 145-frame render does not pay per frame.
 //
 // The shared machine's speed drifts by ±10 % over seconds to minutes, more than the effect, so the
@@ -23,12 +23,28 @@ namespace hashire::sequence {
 struct SequenceBenchArgs {
   std::string script, frames = "100-109";
   int repeat = 3, threads = 0;
-  bool png = false, json = false;
+  bool png = false;
   double shutterDeg = 180.0;
   std::vector<std::string> exrCodecs;  // empty: the default codec (render::OutputOptions)
 };
 
+// One writing configuration, one value per repeat.
+struct SequenceBenchVariant {
+  std::string codec;
+  // The overhead of writing (a period after a frame with files over one without, minus one); those
+  // periods (s); the trace of a frame without files (s); the writer thread's CPU time per file (s).
+  std::vector<double> overheads, steadyWith, steadyWithout, tracing, writerCpu;
+};
+
+struct SequenceBenchResult {
+  unsigned threads = 0;
+  std::vector<SequenceBenchVariant> variants;
+};
+
 // Throws UserError for a bad script, frame range (fewer than 4 frames) or codec.
-int benchSequence(const SequenceBenchArgs& args);
+SequenceBenchResult benchSequence(const SequenceBenchArgs& args);
+
+// The middle value (the mean of the two middle ones for an even count).
+double median(std::vector<double> values);
 
 }  // namespace hashire::sequence

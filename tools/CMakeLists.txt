@@ -16,11 +16,11 @@ add_library(hashire_cli STATIC
   interruption.cpp
   render_options.cpp
   sweep_values.cpp
+  progress_printer.cpp
   report/analysis_report.cpp
   report/contact_sheet.cpp
   report/line_plot.cpp
-  report/sweep_report.cpp
-  text_output.cpp)
+  report/sweep_report.cpp)
 target_include_directories(hashire_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_cli PUBLIC hashire_sequence hashire_renderer hashire_geometry hashire_motion hashire_motion_fit OpenImageIO::OpenImageIO
                       CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PRIVATE hashire_warnings)

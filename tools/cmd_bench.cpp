@@ -37,11 +37,42 @@ struct Measurement {
   double mrays() const { return render::millions(rays.total()) / seconds; }
 };
 
+// bench --sequence: the writing overhead per codec, as text or one JSON object.
+int printSequenceBench(const SequenceBenchArgs& a, bool json) {
+  const SequenceBenchResult result = benchSequence(a);
+  if (json) {
+    nlohmann::ordered_json out = {{"script", a.script}, {"frames", a.frames}, {"shutter_deg", a.shutterDeg}, {"png", a.png},
+                                  {"threads", result.threads}, {"repeat", a.repeat}, {"writing", nlohmann::ordered_json::array()}};
+    for (const SequenceBenchVariant& v : result.variants)
+      out["writing"].push_back({{"exr_compression", v.codec},
+                                {"median_overhead", median(v.overheads)},
+                                {"overhead_per_repeat", v.overheads},
+                                {"median_tracing_s", median(v.tracing)},
+                                {"median_frame_without_files_s", median(v.steadyWithout)},
+                                {"median_frame_with_files_s", median(v.steadyWith)},
+                                {"median_writer_cpu_s", median(v.writerCpu)}});
+    fmt::print("{}\n", out.dump(1));
+    return 0;
+  }
+  fmt::print("bench --sequence: {} frames {}, 1280x720, 16 spp, 1 bounce, shutter {}°, {} threads, {} repeats\n", a.script, a.frames,
+             a.shutterDeg, result.threads, a.repeat);
+  fmt::print("  a frame in the steady state, after a frame with files against one without, medians over the repeats:\n");
+  for (const SequenceBenchVariant& v : result.variants) {
+    const auto [lowest, highest] = std::minmax_element(v.overheads.begin(), v.overheads.end());
+    const double tracing = median(v.tracing), without = median(v.steadyWithout);
+    fmt::print("    {}{}: tracing {:.3f} s, frame without files {:.3f} s ({:+.1f} %: timeline, capsules, Embree update), with files {:.3f} s\n",
+               v.codec, a.png ? " EXR and PNG" : " EXR", tracing, without, 100.0 * (without / tracing - 1.0), median(v.steadyWith));
+    fmt::print("      overhead of writing: median {:+.1f} % (repeats from {:+.1f} to {:+.1f} %); the writer's own work {:.3f} CPU-s a frame\n",
+               100.0 * median(v.overheads), 100.0 * *lowest, 100.0 * *highest, median(v.writerCpu));
+  }
+  return 0;
+}
+
 int run(const Args& args) {
   if (!args.sequence.script.empty()) {
     SequenceBenchArgs s = args.sequence;
-    s.repeat = args.repeat, s.threads = args.threads, s.json = args.json;
-    return benchSequence(s);
+    s.repeat = args.repeat, s.threads = args.threads;
+    return printSequenceBench(s, args.json);
   }
   const SceneDescription scene = loadScene(args.scene);
   render::RenderSettings settings;  // the bench settings: 1280x720, 16 spp, 1 bounce

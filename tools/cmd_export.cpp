@@ -5,18 +5,18 @@
 //   for Blender and other animation tools.
 
 #include <cmath>
-#include <filesystem>
 
 #include <fmt/format.h>
 
+#include "base/atomic_file.h"
 #include "base/user_error.h"
 #include "geometry/scene_json.h"
 #include "motion/bvh/bvh_writer.h"
 #include "motion/timeline/timeline_bvh.h"
-#include "sequence/model_loading.h"
 #include "sequence/frame_scene.h"
+#include "sequence/loaded_script.h"
+#include "sequence/model_loading.h"
 #include "tools/subcommands.h"
-#include "tools/text_output.h"
 
 namespace hashire::tools {
 
@@ -31,31 +31,22 @@ struct Args {
   std::string models = kDefaultModelDir;
 };
 
-// writeTextAtomically checks its own folder, but with two outputs the second could fail after the
-// first was written; checking both first keeps "an error writes nothing" (same message).
-void requireFolder(const std::string& path) {
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  if (!folder.empty() && !std::filesystem::is_directory(folder))
-    throw UserError(SourceLocation{path, 0, 0, {}}, fmt::format("folder '{}' does not exist", folder.string()));
-}
-
 int run(const Args& a) {
   if (a.geometry.empty() && a.bvh.empty()) throw UserError("give --geometry OUT.json, --bvh OUT.bvh or both");
   // A BVH holds every frame: a --time for it alone would silently do nothing.
   if (a.timeGiven && a.geometry.empty()) throw UserError(SourceLocation{{}, 0, 0, "--time"}, "applies only to --geometry (a BVH holds every frame)");
   if (!std::isfinite(a.time) || a.time < 0) throw UserError(SourceLocation{{}, 0, 0, "--time"}, fmt::format("must be a time in seconds >= 0 (got {})", a.time));
-  const motion::Script script = motion::loadScript(a.script);
-  const motion::RunningModel running = loadRunningModel(a.models, script.settings.model);
-  const motion::JumpingModel jumping = loadJumpingModel(a.models);
-  const motion::Timeline timeline(script, running, jumping);
+  const LoadedScript loaded = loadScript(a.script, a.models);
+  const motion::Timeline& timeline = loaded.timeline;
   if (!a.geometry.empty() && a.time > timeline.duration())
     throw UserError(SourceLocation{{}, 0, 0, "--time"}, fmt::format("the script ends at {:.3f} s (got {})", timeline.duration(), a.time));
   const std::string geometry = a.geometry.empty() ? std::string() : sceneToJson(frameScene(timeline, a.time));
   const std::string bvh = a.bvh.empty() ? std::string() : motion::writeBvh(motion::timelineToBvh(timeline));
+  // Both outputs' folders are checked (and made) before either is written: an error writes nothing.
   for (const std::string* path : {&a.geometry, &a.bvh})
-    if (!path->empty()) requireFolder(*path);
-  if (!a.geometry.empty()) writeTextAtomically(a.geometry, geometry);
-  if (!a.bvh.empty()) writeTextAtomically(a.bvh, bvh);
+    if (!path->empty()) ensureOutputFolder(*path);
+  if (!a.geometry.empty()) writeFileAtomically(a.geometry, geometry);
+  if (!a.bvh.empty()) writeFileAtomically(a.bvh, bvh);
   return 0;
 }
 

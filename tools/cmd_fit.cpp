@@ -10,7 +10,7 @@
 #include "motion/fit/fit_models.h"
 #include "tools/report/line_plot.h"
 #include "tools/subcommands.h"
-#include "tools/text_output.h"
+#include "base/atomic_file.h"
 
 namespace hashire::tools {
 
@@ -111,11 +111,10 @@ std::string rmseTable(const char* title, const char* measureName, const ModelPro
 int run(const Args& args) {
   namespace fs = std::filesystem;
   const ClipManifest manifest = loadManifest(args.mocap);
-  if (fs::exists(args.out) && !fs::is_directory(args.out)) throw UserError(SourceLocation{args.out, 0, 0, {}}, "is a file, not a folder");
-  if (!fs::is_directory(args.out)) throw UserError(SourceLocation{args.out, 0, 0, {}}, "output folder does not exist");
   const std::string reportDir = args.report.empty() ? (fs::path(args.out) / "report").string() : args.report;
 
   const FitResults r = fitModels(manifest);  // first: a bad capture must leave nothing behind
+  ensureFolder(args.out, args.out);          // made when missing, as every output folder is
   std::error_code ec;
   fs::create_directories(reportDir, ec);
   if (ec) throw UserError(SourceLocation{reportDir, 0, 0, {}}, "cannot create the report folder: " + ec.message());
@@ -124,9 +123,9 @@ int run(const Args& args) {
     return p;
   };
   const auto out = [&](const char* name) { return (fs::path(args.out) / name).string(); };
-  writeTextAtomically(out("running_sine.json"), runningModelToJson(r.sine, provenance(r.sineProvenance)));
-  writeTextAtomically(out("running_fourier.json"), runningModelToJson(r.fourier, provenance(r.fourierProvenance)));
-  writeTextAtomically(out("jumping.json"), jumpingModelToJson(r.jumping, provenance(r.jumpingProvenance)));
+  writeFileAtomically(out("running_sine.json"), runningModelToJson(r.sine, provenance(r.sineProvenance)));
+  writeFileAtomically(out("running_fourier.json"), runningModelToJson(r.fourier, provenance(r.fourierProvenance)));
+  writeFileAtomically(out("jumping.json"), jumpingModelToJson(r.jumping, provenance(r.jumpingProvenance)));
 
   const auto rep = [&](const char* name) { return (fs::path(reportDir) / name).string(); };
   plotRunning(rep("running_sine.png"), "Running, paper's sine model (eq. 1-2): measured (dots) vs model at each clip's speed (lines)",
@@ -160,7 +159,7 @@ int run(const Args& args) {
   table += "Jumping held-out RMSE by shrinkage:";
   for (const auto& c : r.jumpingHeldOut) table += fmt::format(" s = {:.2f}: {:.2f}°;", c.slopeShrink, c.heldOutRmseDeg);
   table += "\n";
-  writeTextAtomically(rep("rmse.md"), table);
+  writeFileAtomically(rep("rmse.md"), table);
 
   if (!args.quiet) {
     fmt::print("running (sine): valid {:.1f}–{:.1f} km/h, held-out RMSE {:.2f}°\n", r.sine.minSpeedKmh, r.sine.maxSpeedKmh,

@@ -67,7 +67,7 @@ int planScript(const Args& a) {
   const JumpingModel jumping = loadJumpingModel(a.models);
   const Timeline timeline(script, running, jumping);
   const double fps = script.settings.fps;
-  const int frames = static_cast<int>(std::floor(timeline.duration() * fps + 1e-9)) + 1;
+  const int frames = timeline.frameCount();
 
   if (a.json) {
     ordered_json out;
@@ -87,7 +87,7 @@ int planScript(const Args& a) {
       for (int i = 0; i < kAngleCount; ++i) angles[std::string(kAngleNames[i])] = rounded(pose.right[i], 3);
       out["frames"].push_back({{"frame", f},
                                {"time_s", t},
-                               {"state", s.state},
+                               {"state", motion::englishName(s.state)},
                                {"speed_kmh", rounded(s.speedKmh, 3)},
                                {"heading_deg", rounded(s.heading * 180.0 / M_PI, 3)},
                                {"root", {rounded(pose.root.x, 4), rounded(pose.root.y, 4), rounded(pose.root.z, 4)}},
@@ -103,7 +103,7 @@ int planScript(const Args& a) {
   fmt::print("  {:>7} {:>9} {:>8} {:>8} {:>8} {:>8}\n", "time", "state", "km/h", "heading", "x", "z");
   for (double t = 0.0; t <= timeline.duration() + 1e-9; t += 0.5) {
     const MotionState s = timeline.stateAt(t);
-    fmt::print("  {:7.2f} {:>9} {:8.2f} {:8.1f} {:8.2f} {:8.2f}\n", t, s.state, s.speedKmh, s.heading * 180.0 / M_PI,
+    fmt::print("  {:7.2f} {:>9} {:8.2f} {:8.1f} {:8.2f} {:8.2f}\n", t, motion::englishName(s.state), s.speedKmh, s.heading * 180.0 / M_PI,
                s.position.x, s.position.z);
   }
   return 0;

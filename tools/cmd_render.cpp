@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 
-#include "base/text_file.h"
 #include "base/user_error.h"
 #include "motion/timeline/timeline.h"
 #include "renderer/embree_device.h"
@@ -17,11 +16,12 @@
 #include "sequence/model_loading.h"
 #include "sequence/movie.h"
 #include "tools/render_options.h"
+#include "sequence/loaded_script.h"
 #include "sequence/resolved_settings.h"
 #include "sequence/sequence_limits.h"
 #include "sequence/render_sequence.h"
+#include "tools/progress_printer.h"
 #include "tools/subcommands.h"
-#include "tools/text_output.h"
 
 namespace hashire::tools {
 
@@ -84,38 +84,24 @@ int run(const Args& a) {
     burnIn = std::make_unique<render::BurnIn>(style);
   }
 
-  const std::string scriptText = readTextFile(a.script);
-  const Script script = parseScript(scriptText, a.script);
-  const RunningModel running = loadRunningModel(a.models, script.settings.model);
-  const JumpingModel jumping = loadJumpingModel(a.models);
-  const Timeline timeline(script, running, jumping);
+  const LoadedScript loaded = loadScript(a.script, a.models);
+  const Timeline& timeline = loaded.timeline;
   for (const auto& w : timeline.warnings()) fmt::print(stderr, "hashire: warning: {}:{}: {}\n", a.script, w.line, w.message);
 
-  const double fps = script.settings.fps;
-  const int frameCount = static_cast<int>(std::floor(timeline.duration() * fps + 1e-9)) + 1;
-  SequenceJob job;
-  job.timeline = &timeline;
-  job.scriptPath = a.script;
-  job.patterns = patterns;
-  job.frames = chunkOf(parseFrameRange(a.frames, frameCount - 1), chunk);
-  if (const std::string warning = checkSequenceLimits(a.render.settings, job.frames.count(), patterns); !warning.empty())
+  const FrameRange frames = chunkOf(parseFrameRange(a.frames, timeline.frameCount() - 1), chunk);
+  if (const std::string warning = checkSequenceLimits(a.render.settings, frames.count(), patterns); !warning.empty())
     fmt::print(stderr, "hashire: warning: {}\n", warning);
-  job.shutterDeg = a.shutterDeg;
-  job.settings = a.render.settings;
-  job.settings.seed = script.settings.seed;
-  job.output = a.render.output;
-  job.existing = a.resume ? ExistingFrames::kResume : a.noOverwrite ? ExistingFrames::kKeep : ExistingFrames::kOverwrite;
+  FilmLook look{a.render.settings, a.render.output, a.shutterDeg, std::nullopt};
+  if (a.burnIn) look.burnInFont = a.burnInFont;
+  const ExistingFrames existing = a.resume ? ExistingFrames::kResume : a.noOverwrite ? ExistingFrames::kKeep : ExistingFrames::kOverwrite;
+  SequenceJob job = filmJob(loaded, patterns, frames, look, existing, burnIn.get());
   job.placeholders = a.placeholders;
-  job.burnIn = burnIn.get();
-  job.progress = a.quiet ? Progress::kQuiet : ::isatty(STDOUT_FILENO) ? Progress::kTerminal : Progress::kLines;
-  SequenceLook look{a.script, a.models, scriptText, &script, job.settings, job.output, a.shutterDeg, a.burnIn, a.burnInFont};
-  const std::string resolved = resolvedSettingsJson(look);
-  job.settingsHash = settingsHash(resolved);
-  writeTextAtomically(sequenceSidecar(patterns.front(), ".settings.json"), resolved);
+  writeSidecar(job);
 
   const render::EmbreeDevice device;
   const InterruptionGuard interruption;
-  const SequenceReport report = renderSequence(device, job, &interruption.flag());
+  ProgressPrinter progress(ProgressPrinter::modeFor(a.quiet), "");
+  const SequenceReport report = renderSequence(device, job, &interruption.flag(), &progress);
   const int count = job.frames.count();
   if (report.interrupted) {
     fmt::print(stderr, "hashire: interrupted by {}: {} of frames {}-{} done ({} rendered, {} skipped), nothing partial left; "
@@ -135,7 +121,7 @@ int run(const Args& a) {
                  expandFramePattern(patterns.back(), job.frames.first));
   }
   if (!a.movie.empty()) {
-    encodeMovie(ffmpeg, moviePattern, job.frames, fps, a.movie);
+    encodeMovie(ffmpeg, moviePattern, job.frames, loaded.script().settings.fps, a.movie);
     if (!a.quiet) fmt::print("movie: {}\n", a.movie);
   }
   return 0;

@@ -23,12 +23,14 @@
 #include "tools/render_options.h"
 #include "tools/report/contact_sheet.h"
 #include "tools/report/sweep_report.h"
+#include "sequence/loaded_script.h"
 #include "sequence/resolved_settings.h"
 #include "sequence/sequence_limits.h"
 #include "sequence/render_sequence.h"
+#include "tools/progress_printer.h"
 #include "tools/subcommands.h"
 #include "tools/sweep_values.h"
-#include "tools/text_output.h"
+#include "base/atomic_file.h"
 
 namespace hashire::tools {
 
@@ -59,6 +61,19 @@ bool scriptHas(const Script& script, CommandKind kind) {
   return false;
 }
 
+// A command that fixes what the sweep varies (a jump with its own distance, a speed given outright)
+// would make every variant the same there while the metrics say otherwise: refused, naming its line.
+void refuseFixedValues(const Script& script, SweepKind kind) {
+  for (const auto& e : script.events)
+    for (const auto& c : e.commands) {
+      const SourceLocation at{script.file, e.line, 0, {}};
+      if (kind == SweepKind::kDistance && c.kind == CommandKind::kJump && c.distanceM > 0.0)
+        throw UserError(at, fmt::format("--distances: '{}' gives its own distance, which the sweep would not change (write 跳躍 without one)", e.input));
+      if (kind == SweepKind::kSpeed && c.kind == CommandKind::kSetSpeed)
+        throw UserError(at, fmt::format("--speeds: '{}' sets its own speed, which the sweep would not change (use the speed setting)", e.input));
+    }
+}
+
 // Why `value` cannot be rendered with these models, or "".
 std::string outOfRange(SweepKind kind, double value, const RunningModel& running, const JumpingModel& jumping, const std::string& form) {
   if (kind == SweepKind::kSpeed && (value < running.minSpeed() - 1e-9 || value > running.maxSpeed() + 1e-9))
@@ -81,24 +96,20 @@ int run(const Args& a) {
   parseFrameRange(a.frames, std::numeric_limits<int>::max());  // its form now; the range per variant
   const fs::path dir(a.dir);
   std::error_code ec;
-  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
-  if (!fs::is_directory(parent, ec)) throw UserError(SourceLocation{a.dir, 0, 0, {}}, fmt::format("folder '{}' does not exist", parent.string()));
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UserError(SourceLocation{a.dir, 0, 0, {}}, "is a file, not a folder");
 
-  const std::string scriptText = readTextFile(a.script);
-  const Script base = parseScript(scriptText, a.script);
+  const LoadedScript loaded = loadScript(a.script, a.models);
+  const Script& base = loaded.script();
   if (kind == SweepKind::kSpeed && !scriptHas(base, CommandKind::kRun))
     throw UserError(SourceLocation{a.script, 0, 0, {}}, "--speeds: the script never runs (no 走れ), so its speed changes nothing");
+  refuseFixedValues(base, kind);
   if (kind == SweepKind::kDistance && !scriptHas(base, CommandKind::kJump))
     throw UserError(SourceLocation{a.script, 0, 0, {}}, "--distances: the script never jumps (no 跳躍), so its distance changes nothing");
-  const RunningModel running = loadRunningModel(a.models, base.settings.model);
-  const JumpingModel jumping = loadJumpingModel(a.models);
+  const RunningModel& running = loaded.timeline.runningModel();
+  const JumpingModel& jumping = loaded.timeline.jumpingModel();
   const BodyDimensions body = BodyDimensions::fromHeight(base.settings.bodyHeight);
 
-  fs::create_directories(dir, ec);
-  if (ec) throw UserError(SourceLocation{a.dir, 0, 0, {}}, "cannot create the folder: " + ec.message());
-  if (const std::string why = whyFolderIsNotWritable(dir); !why.empty())
-    throw UserError(SourceLocation{a.dir, 0, 0, {}}, "cannot write to the folder: " + why);
+  ensureFolder(dir, a.dir);  // made when missing, with the folders above it
   const std::string stem = fs::path(a.script).stem().string();
   const render::EmbreeDevice device;
   const InterruptionGuard interruption;
@@ -114,35 +125,23 @@ int run(const Args& a) {
     v.pattern = (fs::path(v.folder) / (stem + ".####" + ext)).string();
     SheetTile tile{v.label, std::nullopt, ""};
     try {
-      if (const std::string why = outOfRange(kind, value, running, jumping, resolveRunningForm(a.models, base.settings.model)); !why.empty()) throw UserError(why);
-      Script script = base;
-      (kind == SweepKind::kSpeed ? script.settings.speedKmh : script.settings.jumpDistance) = value;
-      const Timeline timeline(script, running, jumping);
-      for (const auto& w : timeline.warnings()) v.warnings.push_back(fmt::format("{}:{}: {}", a.script, w.line, w.message));
-      const double fps = script.settings.fps;
-      const int frameCount = static_cast<int>(std::floor(timeline.duration() * fps + 1e-9)) + 1;
+      if (const std::string why = outOfRange(kind, value, running, jumping, loaded.runningForm); !why.empty()) throw UserError(why);
+      ScriptSettings settings = base.settings;
+      (kind == SweepKind::kSpeed ? settings.speedKmh : settings.jumpDistance) = value;
+      const LoadedScript variant = withSettings(loaded, settings);
+      for (const auto& w : variant.timeline.warnings()) v.warnings.push_back(fmt::format("{}:{}: {}", a.script, w.line, w.message));
       fs::create_directories(v.folder, ec);
-      SequenceJob job;
-      job.timeline = &timeline;
-      job.scriptPath = a.script;
-      job.patterns = {v.pattern};
-      if (a.png && !a.exrOnly) job.patterns.push_back(fs::path(v.pattern).replace_extension(".png").string());
-      job.frames = parseFrameRange(a.frames, frameCount - 1);
-      if (const std::string warning = checkSequenceLimits(a.render.settings, job.frames.count() * static_cast<int>(values.size()), job.patterns);
+      std::vector<std::string> patterns = {v.pattern};
+      if (a.png && !a.exrOnly) patterns.push_back(fs::path(v.pattern).replace_extension(".png").string());
+      const FrameRange frames = parseFrameRange(a.frames, variant.timeline.frameCount() - 1);
+      if (const std::string warning = checkSequenceLimits(a.render.settings, frames.count() * static_cast<int>(values.size()), patterns);
           !warning.empty() && variants.empty())
         fmt::print(stderr, "hashire: warning: {}\n", warning);
-      job.shutterDeg = a.shutterDeg;
-      job.settings = a.render.settings;
-      job.settings.seed = script.settings.seed;
-      job.output = a.render.output;
-      job.existing = a.resume ? ExistingFrames::kResume : ExistingFrames::kOverwrite;
-      job.label = v.label;
-      job.progress = a.quiet ? Progress::kQuiet : ::isatty(STDOUT_FILENO) ? Progress::kTerminal : Progress::kLines;
-      const SequenceLook look{a.script, a.models, scriptText, &script, job.settings, job.output, a.shutterDeg, false, ""};
-      const std::string resolved = resolvedSettingsJson(look);
-      job.settingsHash = settingsHash(resolved);
-      writeTextAtomically(sequenceSidecar(v.pattern, ".settings.json"), resolved);
-      const SequenceReport report = renderSequence(device, job, &interruption.flag());
+      const FilmLook look{a.render.settings, a.render.output, a.shutterDeg, std::nullopt};
+      const SequenceJob job = filmJob(variant, patterns, frames, look, a.resume ? ExistingFrames::kResume : ExistingFrames::kOverwrite);
+      writeSidecar(job);
+      ProgressPrinter progress(ProgressPrinter::modeFor(a.quiet), v.label);
+      const SequenceReport report = renderSequence(device, job, &interruption.flag(), &progress);
       if (report.interrupted) {
         fmt::print(stderr, "hashire: interrupted by {} during {}: {} variants done; finish with --resume\n", interruption.signalName(),
                    v.label, variants.size());

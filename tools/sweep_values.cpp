@@ -48,6 +48,8 @@ std::vector<double> parseSweepValues(const std::string& text, const std::string&
     for (const auto& part : split(text, ',')) {
       double v = 0;
       if (!parseNumber(part, v)) return fail("expected FIRST:LAST:STEP, e.g. 8:20:2, or a list 9,12.5,16");
+      for (double seen : values)
+        if (seen == v) return fail(fmt::format("lists {} twice: each variant is one film", v));
       values.push_back(v);
     }
     if (values.size() > static_cast<std::size_t>(kMaxSweepVariants))

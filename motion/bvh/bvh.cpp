@@ -122,8 +122,9 @@ BvhChannel channelFromName(Tokens& tokens) {
   tokens.fail(t, fmt::format("unknown channel '{}' (expected X/Y/Z position or rotation)", t.text));
 }
 
-// JOINT/ROOT body after the name: { OFFSET x y z CHANNELS n ... children }
-void parseJointBody(Tokens& tokens, BvhClip& clip, int index) {
+// JOINT/ROOT body after the name: { OFFSET x y z CHANNELS n ... children }. `depth` counts the joints
+// above; nesting is capped (kMaxBvhDepth) so that a hostile file cannot exhaust the stack.
+void parseJointBody(Tokens& tokens, BvhClip& clip, int index, int depth) {
   tokens.expect("{");
   tokens.expect("OFFSET");
   glm::dvec3 offset;
@@ -148,6 +149,8 @@ void parseJointBody(Tokens& tokens, BvhClip& clip, int index) {
     child.parent = index;
     if (t.text == "JOINT") {
       child.name = std::string(tokens.restOfLine("a joint name").text);
+      if (depth + 1 >= kMaxBvhDepth)
+        tokens.fail(t, fmt::format("joints nest deeper than {} levels (a skeleton is a few dozen deep)", kMaxBvhDepth));
     } else if (t.text == "End") {
       tokens.expect("Site");
       child.name = clip.joints[index].name + "_End";
@@ -156,7 +159,7 @@ void parseJointBody(Tokens& tokens, BvhClip& clip, int index) {
       tokens.fail(t, fmt::format("expected JOINT, End Site or '}}', found '{}'", t.text));
     }
     clip.joints.push_back(child);
-    parseJointBody(tokens, clip, static_cast<int>(clip.joints.size()) - 1);
+    parseJointBody(tokens, clip, static_cast<int>(clip.joints.size()) - 1, depth + 1);
   }
 }
 
@@ -184,7 +187,7 @@ BvhClip parseBvh(const std::string& text, const std::string& file) {
   tokens.expect("HIERARCHY");
   tokens.expect("ROOT");
   clip.joints.push_back(BvhJoint{std::string(tokens.restOfLine("the root's name").text), -1, {}, {}, 0, false});
-  parseJointBody(tokens, clip, 0);
+  parseJointBody(tokens, clip, 0, 0);
   tokens.expect("MOTION");
   tokens.expect("Frames:");
   const int frames = tokens.integer("a frame count");

@@ -37,6 +37,10 @@ struct BvhClip {
   int require(const std::string& name) const;
 };
 
+// Joints may nest at most this deep (the root is level 0): real skeletons are a few dozen deep, and
+// the reader recurses per level.
+constexpr int kMaxBvhDepth = 256;
+
 BvhClip parseBvh(const std::string& text, const std::string& file);
 BvhClip loadBvh(const std::string& path);
 

@@ -28,13 +28,6 @@ std::vector<Clip> without(const std::vector<Clip>& clips, const std::vector<std:
   return out;
 }
 
-std::vector<std::string> distinct(const std::vector<std::string>& subjects) {
-  std::vector<std::string> out;
-  for (const auto& s : subjects)
-    if (std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
-  return out;
-}
-
 // The mean over subjects of each subject's mean held-out RMSE over its clips.
 double meanOverSubjects(const std::vector<ClipReport>& clips) {
   std::map<std::string, std::pair<double, int>> bySubject;

@@ -58,10 +58,33 @@ struct Quintic {
 
 }  // namespace
 
-Timeline::Timeline(const Script& script, const RunningModel& running, const JumpingModel& jumping)
-    : script_(script), running_(running), jumping_(jumping), body_(BodyDimensions::fromHeight(script.settings.bodyHeight)) {
-  stand_ = jumpingPose(jumping_, body_, std::clamp(script.settings.jumpDistance, jumping_.minDistance(), jumping_.maxDistance()), 0.0);
-  targetSpeed_ = script.settings.speedKmh;
+const char* englishName(Activity a) {
+  switch (a) {
+    case Activity::kStanding: return "standing";
+    case Activity::kRunning: return "running";
+    case Activity::kTurning: return "turning";
+    case Activity::kStopping: return "stopping";
+    case Activity::kJumping: return "jumping";
+  }
+  return "?";
+}
+
+const char* japaneseName(Activity a) {
+  switch (a) {
+    case Activity::kStanding: return "停止中";
+    case Activity::kRunning: return "走行中";
+    case Activity::kTurning: return "旋回中";
+    case Activity::kStopping: return "減速中";
+    case Activity::kJumping: return "跳躍中";
+  }
+  return "?";
+}
+
+Timeline::Timeline(Script script, RunningModel running, JumpingModel jumping)
+    : script_(std::move(script)), running_(std::move(running)), jumping_(std::move(jumping)),
+      body_(BodyDimensions::fromHeight(script_.settings.bodyHeight)) {
+  stand_ = jumpingPose(jumping_, body_, std::clamp(script_.settings.jumpDistance, jumping_.minDistance(), jumping_.maxDistance()), 0.0);
+  targetSpeed_ = script_.settings.speedKmh;
   if (targetSpeed_ < running_.minSpeed() || targetSpeed_ > running_.maxSpeed()) {
     const double clamped = std::clamp(targetSpeed_, running_.minSpeed(), running_.maxSpeed());
     warnings_.push_back({0, fmt::format("speed = {} km/h is outside the running model's valid range [{:.1f}, {:.1f}]; using {:.1f}",
@@ -72,6 +95,8 @@ Timeline::Timeline(const Script& script, const RunningModel& running, const Jump
   planRootDrop();
   planFlights();
 }
+
+int Timeline::frameCount() const { return static_cast<int>(std::floor(duration_ * script_.settings.fps + 1e-9)) + 1; }
 
 double Timeline::modelSpeed(double speedKmh) const { return std::clamp(speedKmh, running_.minSpeed(), running_.maxSpeed()); }
 
@@ -306,7 +331,7 @@ void Timeline::beginJump(MotionState& s) {
   jumps_.push_back({s.time, pendingJump_, s.position, s.heading});
   s.jump = static_cast<int>(jumps_.size()) - 1;
   pendingJump_ = -1.0;
-  s.state = "jumping";
+  s.state = Activity::kJumping;
 }
 
 // A jump from standing: the fitted jump moves the root; both feet leave their footprints at take-off
@@ -316,7 +341,7 @@ void Timeline::stepJump(MotionState& s) {
   const double tj = s.time - j.start, length = jumping_.durationSeconds(j.distance);
   const JumpPose pose = jumping_.pose(j.distance, std::min(tj, length));
   s.position = j.from + headingForward(j.heading) * pose.rootForward;
-  s.state = "jumping";
+  s.state = Activity::kJumping;
   s.speedKmh = 0.0, s.runWeight = 0.0, s.yawRate = 0.0, s.lean = 0.0, s.forwardAcceleration = 0.0;
   const double takeOff = jumping_.takeOffSeconds(j.distance), landing = takeOff + jumping_.phaseSeconds(kFlight, j.distance);
   if (tj >= takeOff && tj < landing)
@@ -439,10 +464,10 @@ void Timeline::simulate() {
     }
     if (s.stepping) stepGait(s);
 
-    if (s.leap >= 0) s.state = "jumping";
-    else if (glide_.active || (s.stepping && !wantRunning_)) s.state = "stopping";
-    else if (!s.stepping) s.state = "standing";
-    else s.state = std::abs(s.yawRate) > radians(1.0) ? "turning" : "running";
+    if (s.leap >= 0) s.state = Activity::kJumping;
+    else if (glide_.active || (s.stepping && !wantRunning_)) s.state = Activity::kStopping;
+    else if (!s.stepping) s.state = Activity::kStanding;
+    else s.state = std::abs(s.yawRate) > radians(1.0) ? Activity::kTurning : Activity::kRunning;
     steps_.push_back(s);
   }
 }

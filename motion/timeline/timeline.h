@@ -81,10 +81,16 @@ struct TimelineWarning {
   std::string message;
 };
 
+// What the runner is doing, with its names: English (`plan`, EXR metadata) and Japanese (the
+// burn-in, as the paper's screen).
+enum class Activity { kStanding, kRunning, kTurning, kStopping, kJumping };
+const char* englishName(Activity activity);   // "standing", "running", "turning", "stopping", "jumping"
+const char* japaneseName(Activity activity);  // 停止中, 走行中, 旋回中, 減速中, 跳躍中
+
 // The simulation's state at one instant.
 struct MotionState {
   double time = 0.0;
-  std::string state = "standing";  // standing, running, turning, stopping, jumping
+  Activity state = Activity::kStanding;
   double speedKmh = 0.0;           // the waist's speed along its path
   double runWeight = 0.0;          // the posture: 0 standing … 1 running
   double phase = 0.0;              // stride phase, radians (0 = right foot touch-down)
@@ -135,11 +141,17 @@ struct Footstep {
 
 class Timeline {
  public:
-  Timeline(const Script& script, const RunningModel& running, const JumpingModel& jumping);
+  // The timeline keeps its own copies of the script and the models (a few kilobytes): it never refers
+  // to its caller's.
+  Timeline(Script script, RunningModel running, JumpingModel jumping);
 
   double duration() const { return duration_; }
+  // Frames at the script's fps from 0 to the duration, both ends included.
+  int frameCount() const;
   const std::vector<TimelineWarning>& warnings() const { return warnings_; }
   const Script& script() const { return script_; }
+  const RunningModel& runningModel() const { return running_; }
+  const JumpingModel& jumpingModel() const { return jumping_; }
   const BodyDimensions& body() const { return body_; }
   // Every footstep, in order of touch-down.
   const std::vector<Footstep>& footsteps() const { return footsteps_; }
@@ -179,9 +191,9 @@ class Timeline {
   LegPose swingingFoot(int side, double t, const BodyPose& model, const PelvisFrame& pelvis) const;
   double rootDropAt(double t) const;
 
-  const Script& script_;
-  const RunningModel& running_;
-  const JumpingModel& jumping_;
+  Script script_;
+  RunningModel running_;
+  JumpingModel jumping_;
   BodyDimensions body_;
   BodyPose stand_;  // the jumping model's first instant (the capture's quiet stance)
   double duration_ = 0.0;

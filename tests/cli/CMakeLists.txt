@@ -161,9 +161,9 @@ cli_error(render.movie_with_chunk "hashire: error: --movie: needs the whole sequ
 if(FFMPEG)  # the movie's path is checked after ffmpeg is found
   cli_error(render.movie_avi "hashire: error: --movie: 'no-such-folder/run.avi' is not a .mp4, .mov or .mkv file"
             render ${stop} -o "@DIR@/frame.####.png" --movie no-such-folder/run.avi)
-  cli_error(render.movie_missing_folder "hashire: error: --movie: folder 'no-such-folder' does not exist"
-            render ${stop} -o "@DIR@/frame.####.png" --movie no-such-folder/run.mp4)
-  cli_error(render.movie_unwritable_folder "hashire: error: --movie: folder '/proc/sys' is not writable: Permission denied"
+  cli_error(render.movie_folder_is_a_file "hashire: error: --movie: 'bad/empty.json' is a file, not a folder"
+            render ${stop} -o "@DIR@/frame.####.png" --movie bad/empty.json/run.mp4)
+  cli_error(render.movie_unwritable_folder "hashire: error: --movie: output folder '/proc/sys' is not writable: Permission denied"
             render ${stop} -o "@DIR@/frame.####.png" --movie /proc/sys/run.mp4)
 endif()
 cli_error(render.burn_in_font_missing "hashire: error: no/such.ttf: burn-in font not found" ${seq} --burn-in --burn-in-font no/such.ttf)
@@ -175,8 +175,11 @@ cli_error(render.pattern_two_frames "hashire: error: @DIR@/a.####.%04d.exr: the 
           render ${stop} -o "@DIR@/a.####.%04d.exr")
 cli_error(render.pattern_unknown_extension "hashire: error: @DIR@/frame.0000.xyz: no image format writes '.xyz' files"
           render ${stop} -o "@DIR@/frame.####.xyz")
-cli_error(render.output_folder_missing "hashire: error: no-such-folder/frame.0000.exr: output folder 'no-such-folder' does not exist"
-          render ${stop} -o "no-such-folder/frame.####.exr")
+# A missing output folder is made (cli.ok.output_folders_are_created); one that cannot be is refused.
+cli_error(render.output_folder_is_a_file "hashire: error: bad/empty.json/new/frame.0000.exr: 'bad/empty.json' is a file, not a folder"
+          render ${stop} -o "bad/empty.json/new/frame.####.exr")
+cli_error(render.output_folder_uncreatable "hashire: error: /proc/sys/new/frame.0000.exr: cannot create output folder '/proc/sys/new': No such file or directory"
+          render ${stop} -o "/proc/sys/new/frame.####.exr")
 cli_error(render.output_folder_unwritable "hashire: error: /proc/sys/frame.0000.exr: output folder '/proc/sys' is not writable: Permission denied"
           render ${stop} -o "/proc/sys/frame.####.exr")
 
@@ -198,17 +201,18 @@ cli_error(plan.models_missing "hashire: error: nowhere/running_fourier.json: can
 
 # ---- export: options -----------------------------------------------------------------------------------
 cli_error(export.no_output "hashire: error: give --geometry OUT.json, --bvh OUT.bvh or both" export ${demo})
-cli_error(export.bvh_missing_folder "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
-          export ${demo} --bvh no-such-folder/x.bvh)
-cli_error(export.bvh_unwritable_folder "hashire: error: /proc/sys/x.bvh: folder '/proc/sys' is not writable: Permission denied" export ${demo} --bvh /proc/sys/x.bvh)
+cli_error(export.bvh_folder_is_a_file "hashire: error: bad/empty.json/x.bvh: 'bad/empty.json' is a file, not a folder"
+          export ${demo} --bvh bad/empty.json/x.bvh)
+cli_error(export.bvh_unwritable_folder "hashire: error: /proc/sys/x.bvh: output folder '/proc/sys' is not writable: Permission denied" export ${demo} --bvh /proc/sys/x.bvh)
+cli_error(export.bvh_is_a_folder "hashire: error: @DIR@/: is a folder: give a file name" export ${demo} --bvh @DIR@/)
 cli_error(export.bvh_with_time "hashire: error: --time: applies only to --geometry (a BVH holds every frame)"
           export ${demo} --bvh @DIR@/motion.bvh --time 2)
 cli_error(export.time_negative "hashire: error: --time: must be a time in seconds >= 0 (got -1)" export ${stop} --geometry @DIR@/pose.json --time -1)
 cli_error(export.time_nan "hashire: error: --time: must be a time in seconds >= 0 (got nan)" export ${stop} --geometry @DIR@/pose.json --time nan)
 cli_error(export.time_beyond_script "hashire: error: --time: the script ends at 6.000 s (got 99)" export ${stop} --geometry @DIR@/pose.json --time 99)
 # Two outputs, the second unwritable: neither is written.
-cli_error(export.geometry_ok_bvh_not "hashire: error: no-such-folder/x.bvh: folder 'no-such-folder' does not exist"
-          export ${demo} --geometry @DIR@/pose.json --bvh no-such-folder/x.bvh)
+cli_error(export.geometry_ok_bvh_not "hashire: error: /proc/sys/new/x.bvh: cannot create output folder '/proc/sys/new': No such file or directory"
+          export ${demo} --geometry @DIR@/pose.json --bvh /proc/sys/new/x.bvh)
 cli_error(export.models_missing "hashire: error: nowhere/running_fourier.json: cannot open file" export ${stop} --bvh @DIR@/motion.bvh --models nowhere)
 
 # ---- render-geometry: scene JSON (docs/geometry.md) ---------------------------------------------------
@@ -270,10 +274,10 @@ cli_error(render_geometry.frame_negative "hashire: error: Could not convert: --f
 cli_error(render_geometry.exr_codec_empty "hashire: error: exr-compression: unknown EXR codec '' (none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab)"
           ${rg} --exr-compression "")
 cli_error(render_geometry.exposure_nan "hashire: error: exposure: must be a finite number of stops in [-20, 20] (got nan)" ${rg} --exposure nan)
-cli_error(render_geometry.missing_folder "hashire: error: no-such-folder/x.exr: output folder 'no-such-folder' does not exist"
-          render-geometry ${pose} -o no-such-folder/x.exr)
-cli_error(render_geometry.second_output_missing_folder "hashire: error: no-such-folder/x.png: output folder 'no-such-folder' does not exist"
-          ${rg} -o no-such-folder/x.png)
+cli_error(render_geometry.folder_is_a_file "hashire: error: bad/empty.json/x.exr: 'bad/empty.json' is a file, not a folder"
+          render-geometry ${pose} -o bad/empty.json/x.exr)
+cli_error(render_geometry.second_output_uncreatable "hashire: error: /proc/sys/new/x.png: cannot create output folder '/proc/sys/new': No such file or directory"
+          ${rg} -o /proc/sys/new/x.png)
 cli_error(render_geometry.unwritable_folder "hashire: error: /proc/sys/x.exr: output folder '/proc/sys' is not writable: Permission denied"
           render-geometry ${pose} -o /proc/sys/x.exr)
 cli_error(render_geometry.output_folder_proc "hashire: error: /proc/x.exr: output folder '/proc' is not writable: No such file or directory"
@@ -314,7 +318,7 @@ bvh_error(extra_frame "run.bvh:16:1: more values than the 2 frames declared")
 bvh_error(non_numeric "run.bvh:15:3: expected a channel value, found 'abc'")
 bvh_error(long_frame "run.bvh:14:7: frame 1 has more than 3 values; every frame needs 3 on one line")
 cli_error(fit.missing_folder "hashire: error: nowhere: not a folder" fit nowhere -o @DIR@)
-cli_error(fit.output_missing "hashire: error: nowhere: output folder does not exist" fit ${cmu} -o nowhere)
+cli_error(fit.output_uncreatable "hashire: error: /proc/sys/models: cannot create output folder '/proc/sys/models': No such file or directory" fit ${cmu} -o /proc/sys/models)
 cli_error(fit.no_output "hashire: error: --output is required" fit ${cmu})
 
 # ---- analyze ---------------------------------------------------------------------------------------------
@@ -328,6 +332,8 @@ cli_error(analyze.frame_time_nan "hashire: error: --frame-time: must be a number
 cli_error(analyze.skip_negative "hashire: error: --skip-frames: must be >= 0 (got -1)" analyze bad/analyze_no_legs.bvh --skip-frames -1)
 cli_error(analyze.plot_not_a_folder "hashire: error: nowhere: --plot: not a folder" analyze ${stop} --plot nowhere)
 cli_error(analyze.no_legs "hashire: error: bad/analyze_no_legs.bvh: missing joint 'RightUpLeg'" analyze bad/analyze_no_legs.bvh)
+cli_error(analyze.bvh_nested_too_deep "hashire: error: bad/bvh_nested_too_deep.bvh:1026:1: joints nest deeper than 256 levels (a skeleton is a few dozen deep)"
+          analyze bad/bvh_nested_too_deep.bvh)
 cli_error(analyze.no_toe_tip "hashire: error: bad/analyze_no_toe_tip.bvh: joint 'RightToeBase' has no End Site (the toe tip)"
           analyze bad/analyze_no_toe_tip.bvh)
 
@@ -376,15 +382,20 @@ cli_error(sweep.list_not_numbers "hashire: error: --speeds: expected FIRST:LAST:
 cli_error(sweep.nan_in_range "hashire: error: --speeds: expected FIRST:LAST:STEP, e.g. 8:20:2, or a list 9,12.5,16 (got '8:nan:1')" ${sw} --speeds 8:nan:1)
 cli_error(sweep.distances_without_jump "hashire: error: ${stop}: --distances: the script never jumps (no 跳躍), so its distance changes nothing"
           ${sw} --distances 1)
+cli_error(sweep.distances_fixed_by_a_jump "hashire: error: bad/sweep_jump_own_distance.txt:3: --distances: '1.5跳躍' gives its own distance, which the sweep would not change (write 跳躍 without one)"
+          sweep bad/sweep_jump_own_distance.txt -o @DIR@/sweep --distances 1:2:0.5)
+cli_error(sweep.speeds_fixed_by_a_command "hashire: error: bad/sweep_speed_set.txt:3: --speeds: 'run at 12 km/h' sets its own speed, which the sweep would not change (use the speed setting)"
+          sweep bad/sweep_speed_set.txt -o @DIR@/sweep --speeds 10,14)
+cli_error(sweep.duplicate_value "hashire: error: --speeds: lists 10 twice: each variant is one film (got '10,12,10')" ${sw} --speeds 10,12,10)
 cli_error(sweep.shutter_400 "hashire: error: --shutter: must be from 0 to 360 degrees (got 400)" ${sw} --speeds 10 --shutter 400)
 cli_error(sweep.sheet_columns_zero "hashire: error: --sheet-columns: must be from 1 to 64 (got 0)" ${sw} --speeds 10 --sheet-columns 0)
 cli_error(sweep.spp_70000 "hashire: error: spp: must be in [1, 65536] (got 70000)" ${sw} --speeds 10 --spp 70000)
 cli_error(sweep.bad_script "hashire: error: bad/script_fps_zero.txt:1:7: fps: expected a number from 1 to 240 frames per second (got '0')"
           sweep bad/script_fps_zero.txt -o @DIR@/sweep --speeds 10)
-cli_error(sweep.output_parent_missing "hashire: error: no-such-folder/sweep: folder 'no-such-folder' does not exist"
-          sweep ${stop} -o no-such-folder/sweep --speeds 10)
+cli_error(sweep.output_parent_is_a_file "hashire: error: bad/empty.json/sweep: 'bad/empty.json' is a file, not a folder"
+          sweep ${stop} -o bad/empty.json/sweep --speeds 10)
 cli_error(sweep.output_is_file "hashire: error: bad/empty.json: is a file, not a folder" sweep ${stop} -o bad/empty.json --speeds 10)
-cli_error(sweep.output_unwritable "hashire: error: /proc/sys/sweep: cannot create the folder: No such file or directory" sweep ${stop} -o /proc/sys/sweep --speeds 10)
+cli_error(sweep.output_unwritable "hashire: error: /proc/sys/sweep: cannot create output folder '/proc/sys/sweep': No such file or directory" sweep ${stop} -o /proc/sys/sweep --speeds 10)
 
 # ---- the command line itself -----------------------------------------------------------------------------
 cli_error(main.no_subcommand "hashire: error: A subcommand is required")
@@ -406,7 +417,7 @@ cli_error(fit.manifest_empty "hashire: error: bad/mocap_manifest_empty/clips.jso
 cli_error(fit.output_is_file "hashire: error: bad/empty.json: is a file, not a folder" fit ${PROJECT_SOURCE_DIR}/motion/mocap/cmu -o bad/empty.json)
 cli_error(render.output_folder_is_file "hashire: error: bad/empty.json/f.0000.exr: 'bad/empty.json' is a file, not a folder"
           render ${stop} -o "bad/empty.json/f.####.exr")
-cli_error(export.geometry_is_folder "hashire: error: bad: cannot move the finished file into place: Is a directory" export ${stop} --geometry bad)
+cli_error(export.geometry_is_folder "hashire: error: bad: is a folder: give a file name" export ${stop} --geometry bad)
 cli_error(render.pattern_without_extension "hashire: error: @DIR@/f.####: the pattern needs an image extension after the frame number, like run.####.exr"
           render ${stop} -o "@DIR@/f.####")
 cli_error(render.burn_in_font_without_burn_in "hashire: error: --burn-in-font requires --burn-in" render ${stop} -o "@DIR@/f.####.exr" --burn-in-font no/such.ttf)
@@ -441,6 +452,12 @@ cli_success(render_one_frame "${ok_dir}/run.0072.exr;${ok_dir}/run.0072.png"
 add_test(NAME cli.ok.render_empty_chunk
          COMMAND $<TARGET_FILE:hashire> render ${stop} -o "${ok_dir}/chunk.####.png" --frames 0-2 --chunk 0/4 --width 32 --height 18 --spp 1)
 set_tests_properties(cli.ok.render_empty_chunk PROPERTIES PASS_REGULAR_EXPRESSION "^chunk 0/4 has no frames\n$")
+
+# Output folders that do not exist are made, with the folders above them, by every command that
+# writes (as Blender does): render (frames, sidecar and movie), render-geometry, export, sweep, fit.
+add_test(NAME cli.ok.output_folders_are_created
+         COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DROOT=${CMAKE_CURRENT_BINARY_DIR}/created -DSTOP=${stop} -DPOSE=${pose}
+                 -DCMU=${cmu} -DFFMPEG=${FFMPEG} -P ${cli_dir}/expect_created.cmake)
 
 # sample's CSV: a header, the requested frames, and clamping with a warning.
 add_test(NAME cli.ok.sample_csv COMMAND $<TARGET_FILE:hashire> sample --run 13 --seconds 1 --fps 10 --csv)

@@ -92,7 +92,7 @@ Comparison compare(const Export& e) {
     out.largestLeanDeg = std::max(out.largestLeanDeg, std::abs(pose.lean) * 180.0 / 3.14159265358979323846);
     if (f > 0) out.headingTravelDeg += std::abs(pose.heading - previousHeading) * 180.0 / 3.14159265358979323846;
     previousHeading = pose.heading;
-    out.jumpingFrames += e.timeline.stateAt(t).state == "jumping" ? 1 : 0;
+    out.jumpingFrames += e.timeline.stateAt(t).state == Activity::kJumping ? 1 : 0;
   }
   return out;
 }

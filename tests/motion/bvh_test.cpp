@@ -857,4 +857,28 @@ TEST(BvhErrors, LoadMissingFile) {
   }
 }
 
+// A file nested far deeper than any skeleton (200 000 levels, as a hostile or broken file might be)
+// is refused with a line and column, not a crash of the recursive reader.
+TEST(BvhParse, NestingDeeperThanAnySkeletonIsRefused) {
+  const int cap = hashire::motion::kMaxBvhDepth;
+  std::string text = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";
+  const int depth = 200000;
+  for (int i = 0; i < depth; ++i) text += "JOINT J\n{\nOFFSET 0 1 0\nCHANNELS 0\n";
+  for (int i = 0; i <= depth; ++i) text += "}\n";
+  text += "MOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n";
+  try {
+    parseBvh(text, "deep.bvh");
+    FAIL() << "accepted";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()), "deep.bvh:" + std::to_string(6 + 4 * (cap - 1)) + ":1: joints nest deeper than " + std::to_string(cap) +
+                                         " levels (a skeleton is a few dozen deep)");
+  }
+  // As deep as allowed still reads.
+  std::string ok = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";
+  for (int i = 0; i < cap - 1; ++i) ok += "JOINT J\n{\nOFFSET 0 1 0\nCHANNELS 0\n";
+  for (int i = 0; i < cap; ++i) ok += "}\n";
+  ok += "MOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n";
+  EXPECT_EQ(parseBvh(ok, "ok.bvh").joints.size(), static_cast<std::size_t>(cap));
+}
+
 }  // namespace

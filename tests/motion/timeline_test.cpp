@@ -105,6 +105,17 @@ TEST(Acceptance, AStartStepsOffNoFasterThanTheCapturedStart) {
   }
 }
 
+TEST(Timeline, ActivitiesHaveTheirEnglishAndJapaneseNames) {
+  EXPECT_STREQ(englishName(Activity::kStanding), "standing");
+  EXPECT_STREQ(englishName(Activity::kTurning), "turning");
+  EXPECT_STREQ(japaneseName(Activity::kRunning), "走行中");
+  EXPECT_STREQ(japaneseName(Activity::kJumping), "跳躍中");
+  const Motion r("0 走れ\n2 右折\n4 停止\n");
+  EXPECT_EQ(r.timeline.stateAt(0.0).state, Activity::kRunning);
+  EXPECT_EQ(r.timeline.stateAt(2.5).state, Activity::kTurning);
+  EXPECT_EQ(r.timeline.stateAt(r.timeline.duration()).state, Activity::kStanding);
+}
+
 TEST(Timeline, ALongTurnTakesTimeAndTracesACurve) {
   const Motion r("0 走れ\n1 999左折\n");
   const Timeline& t = r.timeline;
@@ -129,7 +140,7 @@ TEST(Timeline, LeftIncreasesHeadingAndPointsTheRunnerToMinusZ) {
 TEST(Timeline, CommandsDuringAJumpWaitForTheLanding) {
   const Motion r("0 跳躍\n0.5 走れ\n");
   const double length = models().jumping.durationSeconds(1.0);
-  EXPECT_EQ(r.timeline.stateAt(0.4).state, "jumping");
+  EXPECT_EQ(r.timeline.stateAt(0.4).state, Activity::kJumping);
   EXPECT_EQ(r.timeline.stateAt(length - 0.05).speedKmh, 0.0);  // not yet
   EXPECT_GT(r.timeline.stateAt(length + 1.0).speedKmh, 3.0);   // after landing
 }
@@ -309,7 +320,7 @@ TEST(Acceptance, StopsTakeStepsAndEndOnBothFeet) {
     EXPECT_EQ(steps[steps.size() - 1].up, kForever);
     EXPECT_EQ(steps[steps.size() - 2].up, kForever);
     EXPECT_NE(steps[steps.size() - 1].side, steps[steps.size() - 2].side);
-    EXPECT_EQ(r.timeline.stateAt(r.timeline.duration()).state, "standing");
+    EXPECT_EQ(r.timeline.stateAt(r.timeline.duration()).state, Activity::kStanding);
     const MotionReport m = r.analysed();
     EXPECT_LE(m.slideMax, 0.05) << v;
   }
@@ -343,7 +354,7 @@ TEST(Acceptance, AJumpOutOfARunLeapsFromOneFootAndRunsOn) {
     EXPECT_LE(m.slideMax, 0.05) << v;
     EXPECT_LE(m.waistVerticalAccelerationMax, 25.0) << v;
     EXPECT_GE(m.waistVerticalAccelerationMin, -12.0) << v;
-    EXPECT_EQ(t.stateAt(3.0 + 1.5 / (v / 3.6)).state, "jumping") << v;
+    EXPECT_EQ(t.stateAt(3.0 + 1.5 / (v / 3.6)).state, Activity::kJumping) << v;
   }
 }
 

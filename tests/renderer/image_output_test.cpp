@@ -186,12 +186,20 @@ TEST_F(ImageOutput, PngIsEightBitDisplayRgb) {
 }
 
 TEST_F(ImageOutput, RefusesBadPathsBeforeWritingAnything) {
-  EXPECT_THROW(checkOutputPath((dir_ / "missing" / "a.exr").string()), UserError);
   EXPECT_THROW(checkOutputPath((dir_ / "a.nosuchformat").string()), UserError);
   EXPECT_THROW(checkOutputPath((dir_ / "noextension").string()), UserError);
   EXPECT_THROW(checkOutputPath(dir_.string() + "/"), UserError);
-  EXPECT_THROW(writeImage(film_, (dir_ / "missing" / "a.exr").string(), {}, metadata_), UserError);
+  EXPECT_THROW(writeImage(film_, (dir_ / "a.nosuchformat").string(), {}, metadata_), UserError);
   EXPECT_TRUE(files().empty());
+}
+
+// A folder that does not exist yet is made, with those above it (as Blender does).
+TEST_F(ImageOutput, MakesAMissingFolder) {
+  const std::string path = (dir_ / "new" / "deeper" / "a.exr").string();
+  checkOutputPath(path);
+  EXPECT_TRUE(std::filesystem::is_directory(dir_ / "new" / "deeper"));
+  writeImage(film_, path, {}, metadata_);
+  EXPECT_TRUE(std::filesystem::is_regular_file(path));
 }
 
 TEST_F(ImageOutput, ReplacesAnExistingFileWhole) {

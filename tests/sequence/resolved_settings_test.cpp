@@ -1,116 +1,172 @@
+// The resolved settings: every thing that decides a film's pixels changes the hash (files by their
+// bytes), nothing else does, and the document reads back exactly.
+
 #include "sequence/resolved_settings.h"
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <functional>
 #include <map>
-#include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "motion/script/script.h"
+#include "base/atomic_file.h"
+#include "base/text_file.h"
+#include "base/user_error.h"
 
 namespace hashire::sequence {
 namespace {
 
-const std::string kScriptText = "fps = 24\n0 走れ\n2 右折\n";
+namespace fs = std::filesystem;
 
-struct Fixture {
-  motion::Script script = motion::parseScript(kScriptText, "s.txt");
-  SequenceLook look;
-  Fixture() {
-    look.scriptPath = "s.txt";
-    look.modelsDir = "motion/models";
-    look.scriptText = kScriptText;
-    look.script = &script;
-    look.render.width = 320;
-    look.render.height = 180;
-    look.render.spp = 8;
-    look.burnInFont = "/usr/share/fonts/opentype/ipafont-gothic/ipag.ttf";
+const char* kModels = HASHIRE_SOURCE_DIR "/motion/models";
+
+// A scratch folder, removed afterwards.
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("hashire-resolved-" + std::to_string(::getpid()) + "-" +
+                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  Scratch() { fs::create_directories(dir); }
+  ~Scratch() { fs::remove_all(dir); }
+  std::string file(const std::string& name, const std::string& text) const {
+    const std::string path = (dir / name).string();
+    writeFileAtomically(path, text);
+    return path;
   }
-  std::string hash() const { return settingsHash(resolvedSettingsJson(look)); }
 };
 
-TEST(ResolvedSettings, TheHashIsStable) {
-  Fixture a, b;
-  EXPECT_EQ(a.hash(), a.hash());
-  EXPECT_EQ(a.hash(), b.hash()) << "two identical looks hash differently";
-  EXPECT_EQ(resolvedSettingsJson(a.look), resolvedSettingsJson(b.look));
-  EXPECT_EQ(a.hash().size(), 16u);
-  EXPECT_EQ(a.hash().find_first_not_of("0123456789abcdef"), std::string::npos) << a.hash();
+ResolvedSettings sample() {
+  ResolvedSettings r;
+  r.script = "s.txt", r.scriptHash = fnv1a("fps = 24\n0 走れ\n");
+  r.models = "motion/models", r.runningForm = "fourier", r.runningModelHash = fnv1a("r"), r.jumpingModelHash = fnv1a("j");
+  r.width = 320, r.height = 180, r.spp = 8, r.bounces = 1;
+  r.exrCompression = "zips:1";
+  return r;
 }
+std::string hashOf(const ResolvedSettings& r) { return settingsHash(toJson(r)); }
 
-TEST(ResolvedSettings, TheDocumentIsOneJsonObject) {
-  Fixture f;
-  const auto j = nlohmann::json::parse(resolvedSettingsJson(f.look));
-  ASSERT_TRUE(j.is_object());
-  EXPECT_EQ(j["fps"], 24.0);
-  EXPECT_EQ(j["width"], 320);
-  EXPECT_EQ(j["spp"], 8);
-  EXPECT_EQ(j["script"], "s.txt");
-  EXPECT_EQ(j["burn_in"], false);
+TEST(ResolvedSettings, TheHashIsStableAndFnv1a) {
+  EXPECT_EQ(hashOf(sample()), hashOf(sample()));
+  EXPECT_EQ(hashOf(sample()).size(), 16u);
+  // The reference values of FNV-1a 64 (www.isthe.com/chongo/tech/comp/fnv).
+  EXPECT_EQ(fnv1a(""), "cbf29ce484222325");
+  EXPECT_EQ(fnv1a("a"), "af63dc4c8601ec8c");
+  EXPECT_EQ(fnv1a("foobar"), "85944171f73967e8");
 }
 
 // Every setting that decides pixels, changed one at a time: each must change the hash, and no two
 // changes may collide.
-TEST(ResolvedSettings, TheHashChangesWhenAnySettingChanges) {
-  using Change = std::function<void(Fixture&)>;
+TEST(ResolvedSettings, TheHashChangesWhenAnythingThatDecidesPixelsChanges) {
+  using Change = std::function<void(ResolvedSettings&)>;
   const std::map<std::string, Change> changes = {
-      {"script text", [](Fixture& f) { f.look.scriptText += "# edited\n"; }},
-      {"script path", [](Fixture& f) { f.look.scriptPath = "t.txt"; }},
-      {"models folder", [](Fixture& f) { f.look.modelsDir = "other/models"; }},
-      {"fps", [](Fixture& f) { f.script.settings.fps = 25; }},
-      {"speed", [](Fixture& f) { f.script.settings.speedKmh = 12; }},
-      {"body_height", [](Fixture& f) { f.script.settings.bodyHeight = 1.8; }},
-      {"jump_distance", [](Fixture& f) { f.script.settings.jumpDistance = 1.5; }},
-      {"model", [](Fixture& f) { f.script.settings.model = "fourier"; }},
-      {"camera", [](Fixture& f) { f.script.settings.camera = "fixed"; }},
-      {"camera_azimuth", [](Fixture& f) { f.script.settings.cameraAzimuth = -40; }},
-      {"camera_elevation", [](Fixture& f) { f.script.settings.cameraElevation = 20; }},
-      {"camera_view_height", [](Fixture& f) { f.script.settings.cameraViewHeight = 4; }},
-      {"seed", [](Fixture& f) { f.script.settings.seed = 1; }},
-      {"width", [](Fixture& f) { f.look.render.width = 321; }},
-      {"height", [](Fixture& f) { f.look.render.height = 181; }},
-      {"spp", [](Fixture& f) { f.look.render.spp = 16; }},
-      {"bounces", [](Fixture& f) { f.look.render.bounces = 2; }},
-      {"shutter", [](Fixture& f) { f.look.shutterDeg = 90; }},
-      {"shutter off", [](Fixture& f) { f.look.shutterDeg = 0; }},
-      {"exposure", [](Fixture& f) { f.look.output.exposureEv = 0.5f; }},
-      {"float EXR", [](Fixture& f) { f.look.output.floatExr = true; }},
-      {"burn-in", [](Fixture& f) { f.look.burnIn = true; }},
-      {"burn-in font", [](Fixture& f) { f.look.burnIn = true, f.look.burnInFont = "other.ttf"; }},
+      {"script text", [](ResolvedSettings& r) { r.scriptHash = fnv1a("edited"); }},
+      {"script path", [](ResolvedSettings& r) { r.script = "t.txt"; }},
+      {"models folder", [](ResolvedSettings& r) { r.models = "other/models"; }},
+      {"running form", [](ResolvedSettings& r) { r.runningForm = "sine"; }},
+      {"running model bytes", [](ResolvedSettings& r) { r.runningModelHash = fnv1a("refit"); }},
+      {"jumping model bytes", [](ResolvedSettings& r) { r.jumpingModelHash = fnv1a("refit"); }},
+      {"fps", [](ResolvedSettings& r) { r.settings.fps = 25; }},
+      {"duration", [](ResolvedSettings& r) { r.settings.duration = 4.0; }},
+      {"speed", [](ResolvedSettings& r) { r.settings.speedKmh = 12; }},
+      {"body_height", [](ResolvedSettings& r) { r.settings.bodyHeight = 1.8; }},
+      {"jump_distance", [](ResolvedSettings& r) { r.settings.jumpDistance = 1.5; }},
+      {"model", [](ResolvedSettings& r) { r.settings.model = "fourier"; }},
+      {"camera", [](ResolvedSettings& r) { r.settings.camera = "fixed"; }},
+      {"camera_azimuth", [](ResolvedSettings& r) { r.settings.cameraAzimuth = -40; }},
+      {"camera_elevation", [](ResolvedSettings& r) { r.settings.cameraElevation = 20; }},
+      {"camera_view_height", [](ResolvedSettings& r) { r.settings.cameraViewHeight = 4; }},
+      {"seed", [](ResolvedSettings& r) { r.settings.seed = 1; }},
+      {"seed's high bits", [](ResolvedSettings& r) { r.settings.seed = 1ULL << 40; }},
+      {"width", [](ResolvedSettings& r) { r.width = 321; }},
+      {"height", [](ResolvedSettings& r) { r.height = 181; }},
+      {"spp", [](ResolvedSettings& r) { r.spp = 16; }},
+      {"bounces", [](ResolvedSettings& r) { r.bounces = 2; }},
+      {"shutter", [](ResolvedSettings& r) { r.shutterDeg = 90; }},
+      {"shutter off", [](ResolvedSettings& r) { r.shutterDeg = 0; }},
+      {"exposure", [](ResolvedSettings& r) { r.exposureEv = 0.5f; }},
+      {"float EXR", [](ResolvedSettings& r) { r.floatExr = true; }},
+      {"EXR codec", [](ResolvedSettings& r) { r.exrCompression = "piz"; }},
+      {"burn-in", [](ResolvedSettings& r) { r.burnInFont = "f.ttf", r.burnInFontHash = fnv1a("font"); }},
+      {"burn-in font bytes", [](ResolvedSettings& r) { r.burnInFont = "f.ttf", r.burnInFontHash = fnv1a("another font"); }},
   };
-  const std::string base = Fixture().hash();
+  const std::string base = hashOf(sample());
   std::map<std::string, std::string> seen = {{base, "(unchanged)"}};
   for (const auto& [name, change] : changes) {
-    Fixture f;
-    change(f);
-    const std::string h = f.hash();
+    ResolvedSettings r = sample();
+    change(r);
+    const std::string h = hashOf(r);
     EXPECT_NE(h, base) << name << " does not change the hash";
     const auto [it, fresh] = seen.emplace(h, name);
     EXPECT_TRUE(fresh) << name << " hashes like " << it->second;
   }
 }
 
-// What chooses which frames are made, or how fast, is not part of the look.
-TEST(ResolvedSettings, WhatDoesNotChangePixelsDoesNotChangeTheHash) {
-  const std::string base = Fixture().hash();
-  Fixture threads;
-  threads.look.render.threads = 7;
-  EXPECT_EQ(threads.hash(), base) << "--threads";
-  Fixture frame;
-  frame.look.render.frame = 12;
-  EXPECT_EQ(frame.hash(), base) << "the frame number (set per frame)";
-  Fixture font;
-  font.look.burnInFont = "other.ttf";  // no burn-in: the font is not used
-  EXPECT_EQ(font.hash(), base) << "the burn-in font without --burn-in";
+// A refit written into the same models folder, and another font file at the same path, are other
+// looks: what is hashed is the files' bytes. The thread count and the frame number are not.
+TEST(ResolvedSettings, FilesCountByTheirBytesAndTheThreadCountNotAtAll) {
+  Scratch s;
+  const fs::path models = s.dir / "models";
+  fs::create_directories(models);
+  for (const char* name : {"running_sine.json", "running_fourier.json", "jumping.json"}) fs::copy_file(fs::path(kModels) / name, models / name);
+  const std::string script = s.file("s.txt", "0 走れ\n2 跳躍\n");
+  const std::string font = s.file("font.ttf", "glyphs");
+  FilmLook look;
+  look.burnInFont = font;
+  const LoadedScript loaded = loadScript(script, models.string());
+  const std::string base = hashOf(resolveSettings(loaded, look));
+
+  FilmLook threads = look;
+  threads.render.threads = 7, threads.render.frame = 12;
+  EXPECT_EQ(hashOf(resolveSettings(loaded, threads)), base);
+
+  s.file("font.ttf", "other glyphs");
+  EXPECT_NE(hashOf(resolveSettings(loaded, look)), base) << "the font's bytes";
+  s.file("font.ttf", "glyphs");
+  EXPECT_EQ(hashOf(resolveSettings(loaded, look)), base);
+
+  // A refit: the jumping model's text changes (an extra space keeps it valid JSON).
+  writeFileAtomically((models / "jumping.json").string(), readTextFile((models / "jumping.json").string()) + " ");
+  EXPECT_NE(hashOf(resolveSettings(loadScript(script, models.string()), look)), base) << "the model files' bytes";
 }
 
-TEST(SettingsHash, IsFnv1a64) {
-  // The reference values of FNV-1a 64 (www.isthe.com/chongo/tech/comp/fnv).
-  EXPECT_EQ(settingsHash(""), "cbf29ce484222325");
-  EXPECT_EQ(settingsHash("a"), "af63dc4c8601ec8c");
-  EXPECT_EQ(settingsHash("foobar"), "85944171f73967e8");
-  EXPECT_NE(settingsHash("ab"), settingsHash("ba"));
+TEST(ResolvedSettings, TheDocumentReadsBackExactly) {
+  ResolvedSettings r = sample();
+  r.settings.seed = 18446744073709551557ULL;  // the largest 64-bit prime: every bit counts
+  r.settings.duration = 7.25;
+  r.burnInFont = "/usr/share/fonts/x.ttf", r.burnInFontHash = fnv1a("x");
+  const std::string json = toJson(r);
+  const ResolvedSettings back = resolvedSettingsFromJson(json, "run.settings.json");
+  EXPECT_EQ(toJson(back), json);
+  EXPECT_EQ(back.settings.seed, r.settings.seed);
+  EXPECT_EQ(nlohmann::json::parse(json)["seed"].get<std::uint64_t>(), r.settings.seed);
+  const ResolvedSettings plain = resolvedSettingsFromJson(toJson(sample()), "run.settings.json");
+  EXPECT_FALSE(plain.burnInFont.has_value());
+  EXPECT_FALSE(plain.settings.duration.has_value());
+}
+
+// What a hand-edited or foreign file gets: the file and the field named.
+TEST(ResolvedSettings, ABadDocumentNamesTheFileAndTheField) {
+  auto message = [](const std::string& text) {
+    try {
+      resolvedSettingsFromJson(text, "run.settings.json");
+    } catch (const UserError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(toJson(sample()));
+  auto without = j;
+  without.erase("spp");
+  EXPECT_NE(message(without.dump()).find("run.settings.json"), std::string::npos);
+  EXPECT_NE(message(without.dump()).find("spp"), std::string::npos) << message(without.dump());
+  auto extra = j;
+  extra["spp_typo"] = 3;
+  EXPECT_NE(message(extra.dump()).find("spp_typo: unknown field"), std::string::npos) << message(extra.dump());
+  auto wrong = j;
+  wrong["camera"]["azimuth_deg"] = "east";
+  EXPECT_NE(message(wrong.dump()).find("camera.azimuth_deg"), std::string::npos) << message(wrong.dump());
+  EXPECT_NE(message("{\"fps\": ").find("not JSON"), std::string::npos);
 }
 
 }  // namespace

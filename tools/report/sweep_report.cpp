@@ -8,7 +8,7 @@
 
 #include "base/user_error.h"
 #include "tools/report/line_plot.h"
-#include "tools/text_output.h"
+#include "base/atomic_file.h"
 
 namespace hashire::tools {
 
@@ -120,13 +120,13 @@ void writeSweepReports(const std::string& dir, SweepKind kind, const std::vector
     rows.push_back(row);
   }
   const std::filesystem::path folder(dir);
-  writeTextAtomically((folder / "metrics.csv").string(), csv);
+  writeFileAtomically((folder / "metrics.csv").string(), csv);
   nlohmann::ordered_json doc = {{"kind", speed ? "speed" : "distance"},
                                 {"definitions", "a stride is one gait cycle (two steps); a foot is on the ground while its "
                                                 "capsule's lowest point is within 1 cm of it; angles are the right side's, "
                                                 "degrees (docs/motion.md)"},
                                 {"variants", rows}};
-  writeTextAtomically((folder / "metrics.json").string(), doc.dump(1) + "\n");
+  writeFileAtomically((folder / "metrics.json").string(), doc.dump(1) + "\n");
   writePlot((folder / "plot.png").string(), kind, variants);
 }
 
