@@ -32,6 +32,16 @@ double cpuSeconds(clockid_t clock) {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+}  // namespace
+
+double compassDegrees(double radians) {
+  double degrees = std::fmod(radians * 180.0 / M_PI, 360.0);
+  if (degrees < 0.0) degrees += 360.0;
+  return degrees >= 360.0 ? 0.0 : degrees;
+}
+
+namespace {
+
 render::ImageMetadata frameMetadata(const SequenceJob& job, const render::RenderSettings& settings,
                                     const SceneDescription& scene, const render::OrthographicCamera& camera, int f, double t) {
   const motion::Timeline& timeline = *job.timeline;
@@ -45,7 +55,7 @@ render::ImageMetadata frameMetadata(const SequenceJob& job, const render::Render
   meta.floats.push_back({"hashire:shutter_deg", static_cast<float>(job.shutterDeg)});
   meta.floats.push_back({"hashire:time_s", static_cast<float>(t)});
   meta.floats.push_back({"hashire:speed_kmh", static_cast<float>(s.speedKmh)});
-  meta.floats.push_back({"hashire:heading_deg", static_cast<float>(s.heading * 180.0 / M_PI)});
+  meta.floats.push_back({"hashire:heading_deg", static_cast<float>(compassDegrees(s.heading))});
   return meta;
 }
 
@@ -65,8 +75,7 @@ std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t)
   const motion::MotionState s = timeline.stateAt(t);
   const auto& events = timeline.script().events;
   const std::string command = s.event >= 0 ? events[static_cast<std::size_t>(s.event)].input : "";
-  double heading = std::fmod(s.heading * 180.0 / M_PI, 360.0);
-  if (heading < 0) heading += 360.0;
+  const double heading = compassDegrees(s.heading);
   return {fmt::format("コマンド: {}", command),
           fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", motion::japaneseName(s.state), s.speedKmh,
                       heading)};

@@ -85,6 +85,10 @@ struct SequenceReport {
 SequenceReport renderSequence(const render::EmbreeDevice& device, const SequenceJob& job, const std::atomic<bool>* cancel,
                               SequenceObserver* observer = nullptr);
 
+// The heading as the burn-in and the EXR metadata (hashire:heading_deg) both show it: degrees in
+// [0, 360), counter-clockwise from the start direction seen from above.
+double compassDegrees(double radians);
+
 // The burn-in's lines for time t: the command in force as typed, and the state, speed and heading.
 std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t);
 

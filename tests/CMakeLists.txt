@@ -55,9 +55,10 @@ add_executable(sequence_tests
   sequence/frame_claim_test.cpp
   sequence/frame_pattern_test.cpp
   sequence/frame_selection_test.cpp
+  sequence/render_sequence_test.cpp
   sequence/resolved_settings_test.cpp
   sequence/sequence_limits_test.cpp)
-target_link_libraries(sequence_tests PRIVATE hashire_sequence nlohmann_json::nlohmann_json GTest::gtest_main hashire_warnings)
+target_link_libraries(sequence_tests PRIVATE hashire_sequence nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO GTest::gtest_main hashire_warnings)
 hashire_gtests(sequence_tests)
 
 add_executable(motion_tests

@@ -33,7 +33,7 @@ struct Args {
 double clampWithWarning(double value, double lo, double hi, const char* what, const char* unit) {
   if (value >= lo && value <= hi) return value;
   const double clamped = std::clamp(value, lo, hi);
-  fmt::print(stderr, "hashire: warning: {} {} {} is outside the model's valid range [{:.2f}, {:.2f}]; using {:.2f}\n", what,
+  fmt::print(stderr, "hashire: warning: {} {} {} is outside the model's valid range [{}, {}]; using {}\n", what,
              value, unit, lo, hi, clamped);
   return clamped;
 }

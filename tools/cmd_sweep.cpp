@@ -77,10 +77,10 @@ void refuseFixedValues(const Script& script, SweepKind kind) {
 // Why `value` cannot be rendered with these models, or "".
 std::string outOfRange(SweepKind kind, double value, const RunningModel& running, const JumpingModel& jumping, const std::string& form) {
   if (kind == SweepKind::kSpeed && (value < running.minSpeed() - 1e-9 || value > running.maxSpeed() + 1e-9))
-    return fmt::format("{} km/h is outside the {} running model's valid range {:.1f}-{:.1f} km/h", value, form, running.minSpeed(),
+    return fmt::format("{} km/h is outside the {} running model's valid range {}-{} km/h", value, form, running.minSpeed(),
                        running.maxSpeed());
   if (kind == SweepKind::kDistance && (value < jumping.minDistance() - 1e-9 || value > jumping.maxDistance() + 1e-9))
-    return fmt::format("{} m is outside the jumping model's valid range {:.2f}-{:.2f} m", value, jumping.minDistance(), jumping.maxDistance());
+    return fmt::format("{} m is outside the jumping model's valid range {}-{} m", value, jumping.minDistance(), jumping.maxDistance());
   return "";
 }
 

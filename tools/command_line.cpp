@@ -3,6 +3,7 @@
 
 #include "tools/command_line.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -23,6 +24,45 @@ std::string oneLine(std::string text) {
     if (c == '\n' || c == '\r') c = ' ';
   while (!text.empty() && text.back() == ' ') text.pop_back();
   return text;
+}
+
+// Levenshtein distance, for "did you mean".
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// An option the subcommand does not have: named, with its nearest one when that is a near miss.
+std::string unknownOption(const CLI::App& sub, const std::string& given) {
+  const std::string name = given.substr(0, given.find('='));
+  std::string best;
+  std::size_t bestDistance = 3;  // at most two edits away
+  for (const CLI::Option* opt : sub.get_options())
+    for (const std::string& l : opt->get_lnames()) {
+      const std::size_t d = editDistance(name, "--" + l);
+      if (d < bestDistance) bestDistance = d, best = "--" + l;
+    }
+  return best.empty() ? fmt::format("{} has no option '{}' (hashire {} --help lists them)", sub.get_name(), name, sub.get_name())
+                      : fmt::format("{} has no option '{}' (did you mean '{}'?)", sub.get_name(), name, best);
+}
+
+// CLI11 reads an empty value as 0 for a number ("--run ''"): every option's value must be given.
+void refuseEmptyValues(const CLI::App& sub) {
+  for (const CLI::Option* opt : sub.get_options()) {
+    if (opt->get_expected_min() < 1 || opt->get_positional()) continue;
+    for (const std::string& value : opt->results())
+      if (value.empty()) throw UserError(SourceLocation{{}, 0, 0, opt->get_name()}, "needs a value (got an empty one)");
+  }
 }
 
 }  // namespace
@@ -64,11 +104,22 @@ int runCommandLine(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::ExtrasError& e) {
+    // The first argument the subcommand did not take.
+    for (const CLI::App* sub : app.get_subcommands())
+      for (const std::string& extra : sub->remaining())
+        if (extra.rfind("--", 0) == 0) {
+          fmt::print(stderr, "hashire: error: {}\n", unknownOption(*sub, extra));
+          return kUserError;
+        }
+    fmt::print(stderr, "hashire: error: {}\n", oneLine(e.what()));
+    return kUserError;
   } catch (const CLI::ParseError& e) {
     fmt::print(stderr, "hashire: error: {}\n", oneLine(e.what()));
     return kUserError;
   }
   try {
+    for (const CLI::App* sub : app.get_subcommands()) refuseEmptyValues(*sub);
     for (const auto& runner : runners)
       if (const int code = runner(); code >= 0) return code;
     return kUserError;

@@ -15,6 +15,8 @@ struct RenderOptions {
   render::OutputOptions output;
 };
 
-void addRenderOptions(CLI::App& command, RenderOptions& options);
+// `frameOption`: whether --frame (the frame number, for one image's noise) is offered; a sequence
+// numbers its own frames.
+void addRenderOptions(CLI::App& command, RenderOptions& options, bool frameOption = false);
 
 }  // namespace hashire::tools

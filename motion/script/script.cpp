@@ -36,6 +36,46 @@ struct Line {
 
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
+// The full-width forms of ASCII (U+FF01–U+FF5E: ０-９, ＃, ＝, ＋, ．) and the ideographic space, as
+// people type them with a Japanese input method, mapped to ASCII; one code point for one, so columns
+// stay those of the line as written. (Commands are NFKC-normalised as a whole, which maps these the
+// same way.)
+std::string halfWidth(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto b = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
+    if (i + 2 < text.size() && b(0) == 0xEF && (b(1) == 0xBC || b(1) == 0xBD) && (b(2) & 0xC0) == 0x80) {
+      const unsigned cp = 0xF000u | ((b(1) & 0x3Fu) << 6) | (b(2) & 0x3Fu);
+      if (cp >= 0xFF01 && cp <= 0xFF5E) {
+        out.push_back(static_cast<char>(cp - 0xFEE0));
+        i += 3;
+        continue;
+      }
+    }
+    if (i + 2 < text.size() && b(0) == 0xE3 && b(1) == 0x80 && b(2) == 0x80) {  // U+3000
+      out.push_back(' ');
+      i += 3;
+      continue;
+    }
+    out.push_back(text[i++]);
+  }
+  return out;
+}
+
+// The byte offset in `text` of its code point number `index`.
+std::size_t byteOfCodePoint(std::string_view text, std::size_t index) {
+  std::size_t i = 0;
+  for (std::size_t seen = 0; i < text.size(); ++i)
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80 && seen++ == index) return i;
+  return text.size();
+}
+std::size_t codePointsBefore(std::string_view text, std::size_t byte) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i) n += (static_cast<unsigned char>(text[i]) & 0xC0) != 0x80;
+  return n;
+}
+
 std::optional<double> parseNumber(std::string_view s) {
   double v = 0.0;
   const char* end = s.data() + s.size();
@@ -134,13 +174,25 @@ Script parseScript(const std::string& rawText, const std::string& file) {
   if (text.find('\0') != std::string_view::npos)
     throw UserError(SourceLocation{file, 0, 0, {}}, "not a text file (it has NUL bytes): a script is UTF-8 text");
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  std::map<std::string, int> seen;
+  // Line endings: LF, CRLF, or CR alone (old Mac editors); each ends one line.
+  std::string unified;
+  if (text.find('\r') != std::string_view::npos) {
+    unified.reserve(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] != '\r') unified.push_back(text[i]);
+      else if (i + 1 >= text.size() || text[i + 1] != '\n') unified.push_back('\n');
+    }
+    text = unified;
+  }
+  std::map<std::string, int>& seen = script.settingLines;
   double previous = -1.0;
   int number = 0;
   for (std::size_t start = 0; start <= text.size();) {
     const std::size_t end = std::min(text.find('\n', start), text.size());
     ++number;
-    const Line line{file, number, text.substr(start, end - start)};
+    const std::string_view written = text.substr(start, end - start);
+    const std::string mapped = halfWidth(written);
+    const Line line{file, number, mapped};
     start = end + 1;
     std::string_view body = line.text;
     if (const auto hash = body.find('#'); hash != std::string_view::npos) body = body.substr(0, hash);
@@ -150,7 +202,7 @@ Script parseScript(const std::string& rawText, const std::string& file) {
       if (end == text.size()) break;
       continue;
     }
-    normaliseInput(line.text, file, number);  // rejects invalid UTF-8 anywhere on the line, with its byte
+    normaliseInput(written, file, number);  // rejects invalid UTF-8 anywhere on the line, with its byte
     if (const auto eq = body.find('='); eq != std::string_view::npos) {
       readSetting(Line{file, number, body}, eq, seen, script.settings);
       if (end == text.size()) break;
@@ -177,7 +229,10 @@ Script parseScript(const std::string& rawText, const std::string& file) {
     ScriptEvent event;
     event.line = number;
     event.time = time;
-    event.input = std::string(body.substr(commandStart, commandEnd - commandStart));
+    // The command as written (full-width digits and all), for the burn-in and the plan.
+    const std::size_t from = byteOfCodePoint(written, codePointsBefore(mapped, commandStart));
+    const std::size_t to = byteOfCodePoint(written, codePointsBefore(mapped, commandEnd));
+    event.input = std::string(written.substr(from, to - from));
     event.commands = parseCommandText(event.input, SourceLocation{file, number, line.column(commandStart), {}});
     script.events.push_back(std::move(event));
     previous = time;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <map>
 #include <vector>
 
 #include "motion/commands/command.h"
@@ -40,6 +41,7 @@ struct ScriptEvent {
 struct Script {
   std::string file;
   ScriptSettings settings;
+  std::map<std::string, int> settingLines;  // the line each setting was given on
   std::vector<ScriptEvent> events;
 };
 

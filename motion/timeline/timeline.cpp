@@ -87,7 +87,9 @@ Timeline::Timeline(Script script, RunningModel running, JumpingModel jumping)
   targetSpeed_ = script_.settings.speedKmh;
   if (targetSpeed_ < running_.minSpeed() || targetSpeed_ > running_.maxSpeed()) {
     const double clamped = std::clamp(targetSpeed_, running_.minSpeed(), running_.maxSpeed());
-    warnings_.push_back({0, fmt::format("speed = {} km/h is outside the running model's valid range [{:.1f}, {:.1f}]; using {:.1f}",
+    const auto line = script_.settingLines.find("speed");
+    warnings_.push_back({line != script_.settingLines.end() ? line->second : 0,
+                         fmt::format("speed = {} km/h is outside the running model's valid range [{}, {}]; using {}",
                                         targetSpeed_, running_.minSpeed(), running_.maxSpeed(), clamped)});
     targetSpeed_ = clamped;
   }
@@ -112,7 +114,7 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
   auto warn = [&](const std::string& m) { warnings_.push_back({event.line, m}); };
   auto clampSpeed = [&](double v) {
     const double c = std::clamp(v, running_.minSpeed(), running_.maxSpeed());
-    if (c != v) warn(fmt::format("speed {:.1f} km/h is outside the running model's valid range [{:.1f}, {:.1f}]; using {:.1f}", v,
+    if (c != v) warn(fmt::format("speed {} km/h is outside the running model's valid range [{}, {}]; using {}", v,
                                  running_.minSpeed(), running_.maxSpeed(), c));
     return c;
   };
@@ -147,7 +149,7 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
         }
         const double clamped = std::clamp(d, jumping_.minDistance(), jumping_.maxDistance());
         if (clamped != d)
-          warn(fmt::format("jump distance {:.2f} m is outside the jumping model's valid range [{:.2f}, {:.2f}]; using {:.2f}", d,
+          warn(fmt::format("jump distance {} m is outside the jumping model's valid range [{}, {}]; using {}", d,
                            jumping_.minDistance(), jumping_.maxDistance(), clamped));
         d = clamped;
         // Not running (yet, or any more): a standing jump, then running on if it was wanted.

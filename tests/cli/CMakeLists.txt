@@ -122,7 +122,9 @@ script_error(script_binary_file "hashire: error: bad/binary.png: not a text file
 set(seq render ${stop} -o "@DIR@/frame.####.exr")
 cli_error(render.no_output "hashire: error: --output is required" render ${stop})
 cli_error(render.no_script "hashire: error: script is required" render -o "@DIR@/frame.####.exr")
-cli_error(render.unknown_option "hashire: error: The following argument was not expected: --fast" ${seq} --fast)
+cli_error(render.unknown_option "hashire: error: render has no option '--fast' (hashire render --help lists them)" ${seq} --fast)
+# render-geometry's --frame (one image's noise) is not a sequence's: its near miss is --frames.
+cli_error(render.frame_is_not_frames "hashire: error: render has no option '--frame' (did you mean '--frames'?)" ${seq} --frame 10)
 cli_error(render.chunk_index_too_big "hashire: error: --chunk: expected I/N with 0 <= I < N <= 100000 (got '4/4')" ${seq} --chunk 4/4)
 cli_error(render.chunk_of_zero "hashire: error: --chunk: expected I/N with 0 <= I < N <= 100000 (got '1/0')" ${seq} --chunk 1/0)
 cli_error(render.chunk_not_a_fraction "hashire: error: --chunk: expected I/N with 0 <= I < N <= 100000 (got 'x')" ${seq} --chunk x)
@@ -271,7 +273,7 @@ cli_error(render_geometry.negative_bounces "hashire: error: bounces: must be in 
 cli_error(render_geometry.threads_2000 "hashire: error: threads: must be in [0, 1024] (got 2000)" ${rg} --threads 2000)
 cli_error(render_geometry.width_not_a_number "hashire: error: Could not convert: --width = abc" ${rg} --width abc)
 cli_error(render_geometry.frame_negative "hashire: error: Could not convert: --frame = -1" ${rg} --frame -1)
-cli_error(render_geometry.exr_codec_empty "hashire: error: exr-compression: unknown EXR codec '' (none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab)"
+cli_error(render_geometry.exr_codec_empty "hashire: error: --exr-compression: needs a value (got an empty one)"
           ${rg} --exr-compression "")
 cli_error(render_geometry.exposure_nan "hashire: error: exposure: must be a finite number of stops in [-20, 20] (got nan)" ${rg} --exposure nan)
 cli_error(render_geometry.folder_is_a_file "hashire: error: bad/empty.json/x.exr: 'bad/empty.json' is a file, not a folder"
@@ -288,7 +290,7 @@ cli_error(render_geometry.no_extension "hashire: error: @DIR@/image: output need
           render-geometry ${pose} -o @DIR@/image)
 cli_error(render_geometry.output_is_folder "hashire: error: bad.exr: output path is a folder" render-geometry ${pose} -o bad.exr)
 cli_error(render_geometry.no_output "hashire: error: --output is required" render-geometry ${pose})
-cli_error(render_geometry.unknown_option "hashire: error: The following argument was not expected: --fast" ${rg} --fast)
+cli_error(render_geometry.unknown_option "hashire: error: render-geometry has no option '--fast' (hashire render-geometry --help lists them)" ${rg} --fast)
 
 # ---- fit: clips.json and BVH files -----------------------------------------------------------------------
 # Errors in clips.json come before anything is written: OUT must stay empty.
@@ -340,6 +342,8 @@ cli_error(analyze.no_toe_tip "hashire: error: bad/analyze_no_toe_tip.bvh: joint 
 # ---- sample ----------------------------------------------------------------------------------------------
 cli_error(sample.run_negative "hashire: error: --run: a speed cannot be negative (got -5)" sample --run -5)
 cli_error(sample.jump_negative "hashire: error: --jump: a distance cannot be negative (got -1)" sample --jump -1)
+# (Not a group's first case: that one also runs through a CMake list, which drops an empty argument.)
+cli_error(sample.run_empty "hashire: error: --run: needs a value (got an empty one)" sample --run "")
 cli_error(sample.both "hashire: error: --run excludes --jump" sample --run 13 --jump 1)
 cli_error(sample.neither "hashire: error: give exactly one of --run KMH or --jump METRES" sample)
 cli_error(sample.run_nan "hashire: error: --run: must be a finite number" sample --run NaN)

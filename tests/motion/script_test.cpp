@@ -30,6 +30,36 @@ TEST(Script, TimesSettingsAndComments) {
   EXPECT_EQ(canonicalText(s.events[2].commands), "045右折");
 }
 
+// As typed with a Japanese input method: full-width digits, plus and point in times and settings,
+// ideographic spaces, a full-width ＃ comment and ＝. The command keeps what was written.
+TEST(Script, FullWidthTimesSpacesAndCommentsReadAsTheirAsciiForms) {
+  const Script s = parseScript("ｆｐｓ　＝　３０\n０　走れ\n＋１．５　停止　＃ 止まる\n２．５\t０４５右折\n", "f.txt");
+  EXPECT_EQ(s.settings.fps, 30.0);
+  ASSERT_EQ(s.events.size(), 3u);
+  EXPECT_EQ(s.events[0].time, 0.0);
+  EXPECT_EQ(s.events[1].time, 1.5);
+  EXPECT_EQ(s.events[1].input, "停止");
+  EXPECT_EQ(s.events[2].time, 2.5);
+  EXPECT_EQ(s.events[2].input, "０４５右折");
+  // Columns count what was written.
+  EXPECT_EQ(errorOf("０　走れ\n１　ほげほげ\n").rfind("s.txt:2:3: ", 0), 0u) << errorOf("０　走れ\n１　ほげほげ\n");
+}
+
+// Old Mac editors end lines with CR alone: each is a line, numbered as such.
+TEST(Script, CarriageReturnsAloneEndLines) {
+  const Script s = parseScript("fps = 30\r0 走れ\r2 停止\r", "cr.txt");
+  ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.events[1].line, 3);
+  EXPECT_EQ(s.events[1].input, "停止");
+  EXPECT_EQ(errorOf("0 走れ\r2 停止\r1 走れ\r"), "s.txt:3:1: time 1 is not after the previous command's 2");
+}
+
+TEST(Script, SettingsRememberTheirLines) {
+  const Script s = parseScript("# speed below\nfps = 30\n\nspeed = 25\n0 走れ\n", "l.txt");
+  EXPECT_EQ(s.settingLines.at("fps"), 2);
+  EXPECT_EQ(s.settingLines.at("speed"), 4);
+}
+
 TEST(Script, DefaultsAreDocumented) {
   const Script s = parseScript("0 走れ\n", "d.txt");
   EXPECT_EQ(s.settings.fps, 24.0);

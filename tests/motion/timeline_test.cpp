@@ -152,7 +152,8 @@ TEST(Timeline, ClampingAndNoOpsAreWarningsWithTheirLines) {
   ASSERT_EQ(lines.size(), 5u) << ::testing::PrintToString(lines);
   EXPECT_EQ(lines[0], "1: 減速 has no effect while standing");
   EXPECT_EQ(lines[1], "2: 右折 while standing turns at the next 走れ (the feet turn with the steps)");
-  EXPECT_EQ(lines[2], fmt::format("7: speed 22.0 km/h is outside the running model's valid range [{:.1f}, {:.1f}]; using {:.1f}",
+  // The bounds as compared, not rounded (a rounded 20.2 would read as if 20.2 were allowed).
+  EXPECT_EQ(lines[2], fmt::format("7: speed 22 km/h is outside the running model's valid range [{}, {}]; using {}",
                                   models().running.minSpeed(), models().running.maxSpeed(), models().running.maxSpeed()));
   // Out of a run, 跳躍 is a running jump: what its flight can cover at the speed bounds it.
   EXPECT_EQ(lines[3].rfind("8: a running jump of 9.90 m at 20.2 km/h is outside what its flight can cover [", 0), 0u) << lines[3];
