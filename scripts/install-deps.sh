@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libutf8proc-dev fonts-dejavu-core googletest libgtest-dev clang-14 libclang-rt-14-dev
   zlib1g-dev                            # CRCs of PNG chunks (renderer/image_check)
   libfreetype-dev fonts-ipafont-gothic  # the burn-in's Japanese text (OIIO's render_text cannot decode UTF-8)
+  libcairo2-dev                         # report plots (PNG and SVG)
   ffmpeg                                # render --movie, and its test
   slurm-wlm munge                       # tests/slurm: a real single-node cluster
 )

@@ -2,6 +2,8 @@
 # codes; the work is the libraries' (sequence/ for films).
 # Everything but main() is a library, so that tests/tools can unit-test the pieces.
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(hashire_cli STATIC
   cmd_analyze.cpp
   cmd_render_geometry.cpp
@@ -23,7 +25,7 @@ add_library(hashire_cli STATIC
   report/sweep_report.cpp)
 target_include_directories(hashire_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_cli PUBLIC hashire_sequence hashire_renderer hashire_geometry hashire_motion hashire_motion_fit OpenImageIO::OpenImageIO
-                      CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PRIVATE hashire_warnings)
+                      CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PRIVATE PkgConfig::CAIRO hashire_warnings)
 target_compile_definitions(hashire_cli PUBLIC HASHIRE_VERSION="${PROJECT_VERSION}" HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(hashire main.cpp)

@@ -73,8 +73,8 @@ int run(const Args& a) {
   if (a.skipGiven && a.skipFrames < 0) throw UserError(SourceLocation{{}, 0, 0, "--skip-frames"}, fmt::format("must be >= 0 (got {})", a.skipFrames));
   if (a.frameTimeGiven && !(a.frameTime > 0 && std::isfinite(a.frameTime)))
     throw UserError(SourceLocation{{}, 0, 0, "--frame-time"}, fmt::format("must be a number of seconds > 0 (got {})", a.frameTime));
-  if (!a.plot.empty() && !std::filesystem::is_directory(a.plot))
-    throw UserError(SourceLocation{a.plot, 0, 0, "--plot"}, "not a folder");
+  if (!a.plot.empty() && std::filesystem::exists(a.plot) && !std::filesystem::is_directory(a.plot))
+    throw UserError(SourceLocation{a.plot, 0, 0, "--plot"}, "is a file, not a folder");
   const bool bvh = isBvh(a.input);
   if (!bvh && (a.unitsGiven || a.skipGiven || a.frameTimeGiven))
     throw UserError(SourceLocation{{}, 0, 0, a.unitsGiven ? "--metres-per-unit" : a.skipGiven ? "--skip-frames" : "--frame-time"},

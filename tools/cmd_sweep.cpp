@@ -166,7 +166,7 @@ int run(const Args& a) {
   writeContactSheet((dir / "contact_sheet.png").string(), tiles, a.sheetColumns);
   writeSweepReports(dir.string(), kind, variants);
   if (!a.quiet)
-    fmt::print("swept {} variants ({} failed) into {}: contact_sheet.png, metrics.csv, metrics.json, plot.png\n", variants.size(), failed,
+    fmt::print("swept {} variants ({} failed) into {}: contact_sheet.png, metrics.csv, metrics.json, plot.png and plot.svg\n", variants.size(), failed,
                dir.string());
   return failed > 0 ? kSomeVariantsFailed : 0;
 }

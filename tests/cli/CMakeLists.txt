@@ -332,7 +332,7 @@ cli_error(analyze.units_for_a_script "hashire: error: --metres-per-unit: applies
 cli_error(analyze.units_zero "hashire: error: --metres-per-unit: must be a number > 0 (got 0)" analyze bad/analyze_no_legs.bvh --metres-per-unit 0)
 cli_error(analyze.frame_time_nan "hashire: error: --frame-time: must be a number of seconds > 0 (got nan)" analyze bad/analyze_no_legs.bvh --frame-time nan)
 cli_error(analyze.skip_negative "hashire: error: --skip-frames: must be >= 0 (got -1)" analyze bad/analyze_no_legs.bvh --skip-frames -1)
-cli_error(analyze.plot_not_a_folder "hashire: error: nowhere: --plot: not a folder" analyze ${stop} --plot nowhere)
+cli_error(analyze.plot_not_a_folder "hashire: error: bad/empty.json: --plot: is a file, not a folder" analyze ${stop} --plot bad/empty.json)
 cli_error(analyze.no_legs "hashire: error: bad/analyze_no_legs.bvh: missing joint 'RightUpLeg'" analyze bad/analyze_no_legs.bvh)
 cli_error(analyze.bvh_nested_too_deep "hashire: error: bad/bvh_nested_too_deep.bvh:1026:1: joints nest deeper than 256 levels (a skeleton is a few dozen deep)"
           analyze bad/bvh_nested_too_deep.bvh)

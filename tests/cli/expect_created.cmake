@@ -17,9 +17,10 @@ run(render-geometry ${POSE} -o ${ROOT}/geometry/x/pose.exr ${tiny})
 run(export ${STOP} --bvh ${ROOT}/export/bvh/motion.bvh --geometry ${ROOT}/export/json/pose.json)
 run(sweep ${STOP} -o ${ROOT}/sweep/a/b --speeds 10 --frames 0-0 ${tiny} -q)
 run(fit ${CMU} -o ${ROOT}/fit/models)
+run(analyze ${STOP} --plot ${ROOT}/analyze/plots)
 set(expected render/a/b/run.0000.png render/a/b/run.0001.png render/a/b/run.settings.json geometry/x/pose.exr
     export/bvh/motion.bvh export/json/pose.json sweep/a/b/contact_sheet.png sweep/a/b/metrics.json fit/models/jumping.json
-    fit/models/report/rmse.md)
+    fit/models/report/rmse.md analyze/plots/analysis.png analyze/plots/analysis.svg sweep/a/b/plot.svg)
 if(FFMPEG)
   list(APPEND expected render/movie/deep/run.mp4)
 endif()

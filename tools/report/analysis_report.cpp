@@ -1,5 +1,7 @@
 #include "tools/report/analysis_report.h"
 
+#include "base/atomic_file.h"
+
 #include <cmath>
 #include <filesystem>
 
@@ -122,7 +124,7 @@ void writeAnalysisPlots(const std::string& dir, const MotionReport& r) {
       {"Trunk lean", "time (s)", "degrees", {forward, lateral}},
   };
   const std::string path = (std::filesystem::path(dir) / "analysis.png").string();
-  if (!std::filesystem::is_directory(dir)) throw UserError(SourceLocation{dir, 0, 0, {}}, "not a folder");
+  ensureFolder(dir, dir);  // made when missing, as every output folder is
   try {
     writeLinePlots(path, std::filesystem::path(r.source).filename().string(), panels, 2);
   } catch (const std::runtime_error& e) {

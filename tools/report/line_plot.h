@@ -1,7 +1,6 @@
 #pragma once
-// A small PNG line-plot renderer for reports (`hashire fit`): a grid of panels, each with axes, "nice"
-// ticks, a title, axis labels and a legend. Drawn with OIIO's ImageBufAlgo; text needs a TrueType font
-// (DejaVu Sans from Debian's fonts-dejavu-core, or whatever OIIO finds by default).
+// Line plots for reports (`fit`, `sweep`, `analyze`): a grid of panels, each with axes, "nice" ticks,
+// a title, axis labels and a legend, drawn with cairo as a PNG and, beside it, the same as an SVG.
 
 #include <array>
 #include <string>
@@ -26,12 +25,11 @@ struct PlotPanel {
   std::vector<PlotSeries> series;
 };
 
-// Writes a grid of panels (`columns` per row) with a title on top: each panel has axes with "nice"
-// tick values (1, 2, 5 × 10^n steps) and labelled ticks, its title, axis labels and a legend.
-// The file is written to a temporary name in the same folder and renamed when complete.
-// Throws std::runtime_error (with the path) if the image cannot be written.
-// Also throws std::runtime_error if no font can be found, and std::invalid_argument for columns < 1
-// or panels smaller than 160 × 120 pixels. Text is ASCII; colours are linear and written as sRGB.
+// Writes a grid of panels (`columns` per row) with a title on top to `path` (PNG) and to the same
+// name with .svg: each panel has axes with "nice" tick values (1, 2, 5 × 10^n steps) and labelled
+// ticks, its title, axis labels and a legend. Each file is written whole or not at all (AtomicFile).
+// Throws std::runtime_error (with the path) if a file cannot be written, and std::invalid_argument
+// for columns < 1 or panels smaller than 160 × 120 pixels. Colours are linear, written as sRGB.
 void writeLinePlots(const std::string& path, const std::string& title, const std::vector<PlotPanel>& panels,
                     int columns, int panelWidth = 480, int panelHeight = 300);
 
