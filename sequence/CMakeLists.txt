@@ -2,6 +2,8 @@
 # (which only parses options, prints and chooses exit codes). Rule enforced by tests/layering: nothing
 # here includes a tools/ header.
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(hashire_sequence STATIC
   frame_claim.cpp
   frame_metadata.cpp
@@ -14,8 +16,12 @@ add_library(hashire_sequence STATIC
   render_sequence.cpp
   resolved_settings.cpp
   sequence_benchmark.cpp
-  sequence_limits.cpp)
+  sequence_limits.cpp
+  report/analysis_report.cpp
+  report/contact_sheet.cpp
+  report/line_plot.cpp
+  report/sweep_report.cpp)
 target_include_directories(hashire_sequence PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_sequence PUBLIC hashire_renderer hashire_geometry hashire_motion fmt::fmt Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json hashire_warnings)
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO OpenImageIO::OpenImageIO hashire_warnings)
 target_compile_definitions(hashire_sequence PUBLIC HASHIRE_VERSION="${PROJECT_VERSION}" HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -57,7 +57,7 @@ struct SequenceJob {
   double shutterDeg = 180.0;
   render::RenderSettings settings;        // seed from the script; frame set per frame
   render::OutputOptions output;
-  std::string settingsHash;               // of the resolved settings (tools/resolved_settings.h)
+  std::string settingsHash;               // of the resolved settings (sequence/resolved_settings.h)
   ExistingFrames existing = ExistingFrames::kOverwrite;
   bool placeholders = false;
   const render::BurnIn* burnIn = nullptr;  // the latest command at the top of the frame, when given

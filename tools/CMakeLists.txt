@@ -1,9 +1,7 @@
 # tools/: the hashire executable. One file per subcommand: its options, what it prints and its exit
 # codes; the work is the libraries' (sequence/ for films).
-# Everything but main() is a library, so that tests/tools can unit-test the pieces.
+# Everything but main() is a library (hashire_cli), linked by the executable.
 find_package(Threads REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(hashire_cli STATIC
   cmd_analyze.cpp
   cmd_render_geometry.cpp
@@ -18,14 +16,11 @@ add_library(hashire_cli STATIC
   interruption.cpp
   render_options.cpp
   sweep_values.cpp
-  progress_printer.cpp
-  report/analysis_report.cpp
-  report/contact_sheet.cpp
-  report/line_plot.cpp
-  report/sweep_report.cpp)
+  progress_printer.cpp)
+
 target_include_directories(hashire_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_cli PUBLIC hashire_sequence hashire_renderer hashire_geometry hashire_motion hashire_motion_fit OpenImageIO::OpenImageIO
-                      CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PRIVATE PkgConfig::CAIRO hashire_warnings)
+                      CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PRIVATE hashire_warnings)
 target_compile_definitions(hashire_cli PUBLIC HASHIRE_VERSION="${PROJECT_VERSION}" HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(hashire main.cpp)

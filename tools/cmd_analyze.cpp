@@ -15,7 +15,7 @@
 #include "motion/fit/clip_manifest.h"
 #include "motion/timeline/timeline_frames.h"
 #include "sequence/model_loading.h"
-#include "tools/report/analysis_report.h"
+#include "sequence/report/analysis_report.h"
 #include "tools/subcommands.h"
 
 namespace hashire::tools {

@@ -137,7 +137,7 @@ Runner addBench(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
   cmd->add_option("--threads", args->threads, "worker threads, 0 = all cores")->capture_default_str()->check(CLI::Range(0, 1024));
-  cmd->add_option("--sequence", args->sequence.script, "instead: the per-frame overhead of rendering this script (tools/bench_sequence.h)");
+  cmd->add_option("--sequence", args->sequence.script, "instead: the per-frame overhead of rendering this script (sequence/sequence_benchmark.h)");
   cmd->add_option("--frames", args->sequence.frames, "with --sequence: the frames, A-B")->capture_default_str();
   cmd->add_option("--shutter", args->sequence.shutterDeg, "with --sequence: shutter angle in degrees")->capture_default_str();
   cmd->add_flag("--png", args->sequence.png, "with --sequence: write PNG beside EXR");

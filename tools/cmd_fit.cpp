@@ -8,11 +8,13 @@
 
 #include "base/user_error.h"
 #include "motion/fit/fit_models.h"
-#include "tools/report/line_plot.h"
+#include "sequence/report/line_plot.h"
 #include "tools/subcommands.h"
 #include "base/atomic_file.h"
 
 namespace hashire::tools {
+
+using namespace hashire::sequence;
 
 namespace {
 

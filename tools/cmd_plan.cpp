@@ -9,6 +9,7 @@
 #include "base/user_error.h"
 #include "motion/commands/command_parser.h"
 #include "motion/timeline/timeline.h"
+#include "sequence/loaded_script.h"
 #include "sequence/model_loading.h"
 #include "tools/subcommands.h"
 
@@ -62,38 +63,42 @@ int planCommand(const Args& a) {
 }
 
 int planScript(const Args& a) {
-  const Script script = loadScript(a.script);
-  const RunningModel running = loadRunningModel(a.models, script.settings.model);
-  const JumpingModel jumping = loadJumpingModel(a.models);
-  const Timeline timeline(script, running, jumping);
+  const LoadedScript loaded = loadScript(a.script, a.models);
+  const Script& script = loaded.script();
+  const Timeline& timeline = loaded.timeline;
   const double fps = script.settings.fps;
   const int frames = timeline.frameCount();
 
   if (a.json) {
-    ordered_json out;
-    out["fps"] = fps;
-    out["duration_s"] = timeline.duration();
-    out["events"] = ordered_json::array();
+    // One JSON object, streamed: the frames are printed as they are made (an hour at 240 fps is
+    // 864 000 of them), not gathered into one document first.
+    ordered_json head;
+    head["fps"] = fps;
+    head["duration_s"] = timeline.duration();
+    head["events"] = ordered_json::array();
     for (const auto& e : script.events)
-      for (const auto& c : e.commands) out["events"].push_back(eventJson(e.line, e.time, e.input, c));
-    out["warnings"] = ordered_json::array();
-    for (const auto& w : timeline.warnings()) out["warnings"].push_back({{"line", w.line}, {"message", w.message}});
-    out["frames"] = ordered_json::array();
+      for (const auto& c : e.commands) head["events"].push_back(eventJson(e.line, e.time, e.input, c));
+    head["warnings"] = ordered_json::array();
+    for (const auto& w : timeline.warnings()) head["warnings"].push_back({{"line", w.line}, {"message", w.message}});
+    std::string text = head.dump();
+    text.pop_back();  // the closing brace: the frames come before it
+    fmt::print("{},\"frames\":[", text);
     for (int f = 0; f < frames; ++f) {
       const double t = f / fps;
       const MotionState s = timeline.stateAt(t);
       const BodyPose pose = timeline.poseAt(t);
       ordered_json angles = ordered_json::object();
       for (int i = 0; i < kAngleCount; ++i) angles[std::string(kAngleNames[i])] = rounded(pose.right[i], 3);
-      out["frames"].push_back({{"frame", f},
-                               {"time_s", t},
-                               {"state", motion::englishName(s.state)},
-                               {"speed_kmh", rounded(s.speedKmh, 3)},
-                               {"heading_deg", rounded(s.heading * 180.0 / M_PI, 3)},
-                               {"root", {rounded(pose.root.x, 4), rounded(pose.root.y, 4), rounded(pose.root.z, 4)}},
-                               {"angles_deg", angles}});
+      const ordered_json frame = {{"frame", f},
+                                  {"time_s", t},
+                                  {"state", motion::englishName(s.state)},
+                                  {"speed_kmh", rounded(s.speedKmh, 3)},
+                                  {"heading_deg", rounded(s.heading * 180.0 / M_PI, 3)},
+                                  {"root", {rounded(pose.root.x, 4), rounded(pose.root.y, 4), rounded(pose.root.z, 4)}},
+                                  {"angles_deg", angles}};
+      fmt::print("{}{}", f > 0 ? "," : "", frame.dump());
     }
-    fmt::print("{}\n", out.dump());
+    fmt::print("]}}\n");
     return 0;
   }
   fmt::print("{}: {} events, {:.2f} s at {} fps ({} frames), model {}\n", a.script, script.events.size(), timeline.duration(), fps,

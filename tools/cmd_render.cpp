@@ -1,5 +1,5 @@
 // hashire render SCRIPT -o PATTERN [--png] [frame selection] [overwrite policy] [image options]:
-// a command script in, a frame sequence out (tools/sequence_render.h does the frames).
+// a command script in, a frame sequence out (sequence/render_sequence.h does the frames).
 
 #include <unistd.h>
 
@@ -118,7 +118,7 @@ int run(const Args& a) {
     else
       fmt::print("rendered {} of frames {}-{} in {:.1f} s ({:.2f} s per frame, {:.0f} % tracing{}{}): {}\n", report.rendered,
                  job.frames.first, job.frames.last, report.seconds, perFrame, tracing, skipped, stale,
-                 expandFramePattern(patterns.back(), job.frames.first));
+                 expandFramePattern(patterns.front(), job.frames.first));  // the pattern given, not the PNG beside it
   }
   if (!a.movie.empty()) {
     encodeMovie(ffmpeg, moviePattern, job.frames, loaded.script().settings.fps, a.movie);

@@ -452,6 +452,10 @@ cli_success(render_geometry_jpg_tif "${ok_dir}/pose.jpg;${ok_dir}/pose.tif"
 # One frame of a script, EXR with PNG beside it, and the resolved settings beside the sequence.
 cli_success(render_one_frame "${ok_dir}/run.0072.exr;${ok_dir}/run.0072.png"
             render ${stop} -o "${ok_dir}/run.####.exr" --png --frames 72-72 --width 32 --height 18 --spp 1 -q)
+# The summary names the file of the pattern given (the EXR), not the PNG written beside it.
+add_test(NAME cli.ok.render_summary_names_the_pattern_given
+         COMMAND $<TARGET_FILE:hashire> render ${stop} -o "${ok_dir}/summary.####.exr" --png --frames 3-3 --width 32 --height 18 --spp 1)
+set_tests_properties(cli.ok.render_summary_names_the_pattern_given PROPERTIES PASS_REGULAR_EXPRESSION "rendered 1 of frames 3-3 [^\n]*: [^\n]*/summary\.0003\.exr\n$")
 # More chunks than frames: an empty chunk is not an error.
 add_test(NAME cli.ok.render_empty_chunk
          COMMAND $<TARGET_FILE:hashire> render ${stop} -o "${ok_dir}/chunk.####.png" --frames 0-2 --chunk 0/4 --width 32 --height 18 --spp 1)

@@ -30,7 +30,7 @@ echo "killed while writing: $(find "$WORK/killed" -maxdepth 1 -name 'f.[0-9]*.ex
 victim=$(find "$WORK/killed" -maxdepth 1 -name 'f.[0-9]*.exr' | sort | head -1)
 [ -n "$victim" ] || fail "no frame was written before the kills"
 truncate -s 1000 "$victim"
-out=$("$HASHIRE" render "$SCRIPT" -o "$WORK/killed/f.####.exr" --png --width 128 --height 72 --spp 4 --resume)
+out=$("$HASHIRE" render "$SCRIPT" -o "$WORK/killed/f.####.exr" --png --width 128 --height 72 --spp 4 --resume 2>&1) || fail "the resume failed: $out"
 echo "$out"
 echo "$out" | grep -q "already done" || fail "resume did not skip the finished frames"
 rm -f "$WORK"/killed/.f.*.partial-*   # the temporaries the kills left (hidden, never a frame's name)

@@ -7,11 +7,11 @@
 
 #include "motion/analysis/motion_analysis.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 std::string analysisText(const motion::MotionReport& report);
 std::string analysisJson(const motion::MotionReport& report);
 // Writes DIR/analysis.png; throws UserError naming the file when it cannot be written.
 void writeAnalysisPlots(const std::string& dir, const motion::MotionReport& report);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -9,7 +9,7 @@
 
 #include "motion/analysis/gait_metrics.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 enum class SweepKind { kSpeed, kDistance };
 
@@ -28,4 +28,4 @@ struct SweepVariant {
 // Throws UserError naming the file when one cannot be written.
 void writeSweepReports(const std::string& dir, SweepKind kind, const std::vector<SweepVariant>& variants);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

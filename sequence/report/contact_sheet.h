@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 struct SheetTile {
   std::string label;                // e.g. "12.0 km/h"
@@ -19,4 +19,4 @@ struct SheetTile {
 // be written. `tileWidth` 0 = the first image's width, at most 480.
 void writeContactSheet(const std::string& path, const std::vector<SheetTile>& tiles, int columns, int tileWidth = 0);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

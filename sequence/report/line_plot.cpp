@@ -1,4 +1,4 @@
-#include "tools/report/line_plot.h"
+#include "sequence/report/line_plot.h"
 
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -18,7 +18,7 @@
 // Drawn with cairo: the same drawing goes to a PNG (an image surface) and to an SVG beside it. Cairo
 // antialiases, clips, dashes and lays out the text (DejaVu Sans through fontconfig).
 
-namespace hashire::tools {
+namespace hashire::sequence {
 namespace {
 
 constexpr double kFigureTitleSize = 18, kPanelTitleSize = 13, kLabelSize = 12, kTickSize = 11, kLegendSize = 11;
@@ -232,4 +232,4 @@ void writeLinePlots(const std::string& path, const std::string& title, const std
   writeSurface(svg, [&](const std::string& temporary) { return cairo_svg_surface_create(temporary.c_str(), width, height); }, draw, false);
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

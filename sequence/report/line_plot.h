@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 struct PlotSeries {
   std::vector<double> x, y;          // same length; NaN y values break the line
@@ -33,4 +33,4 @@ struct PlotPanel {
 void writeLinePlots(const std::string& path, const std::string& title, const std::vector<PlotPanel>& panels,
                     int columns, int panelWidth = 480, int panelHeight = 300);
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

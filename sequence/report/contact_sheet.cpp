@@ -1,4 +1,4 @@
-#include "tools/report/contact_sheet.h"
+#include "sequence/report/contact_sheet.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include "renderer/film.h"
 #include "renderer/image_output.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 namespace {
 
@@ -70,4 +70,4 @@ void writeContactSheet(const std::string& path, const std::vector<SheetTile>& ti
   render::writeImage(sheet, path, {}, {});
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -1,4 +1,4 @@
-#include "tools/report/analysis_report.h"
+#include "sequence/report/analysis_report.h"
 
 #include "base/atomic_file.h"
 
@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "base/user_error.h"
-#include "tools/report/line_plot.h"
+#include "sequence/report/line_plot.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 namespace {
 
@@ -132,4 +132,4 @@ void writeAnalysisPlots(const std::string& dir, const MotionReport& r) {
   }
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence

@@ -1,4 +1,4 @@
-#include "tools/report/sweep_report.h"
+#include "sequence/report/sweep_report.h"
 
 #include <cmath>
 #include <filesystem>
@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "base/user_error.h"
-#include "tools/report/line_plot.h"
+#include "sequence/report/line_plot.h"
 #include "base/atomic_file.h"
 
-namespace hashire::tools {
+namespace hashire::sequence {
 
 namespace {
 
@@ -130,4 +130,4 @@ void writeSweepReports(const std::string& dir, SweepKind kind, const std::vector
   writePlot((folder / "plot.png").string(), kind, variants);
 }
 
-}  // namespace hashire::tools
+}  // namespace hashire::sequence
