@@ -34,7 +34,8 @@ inline void ensureFolder(const std::filesystem::path& folder, const std::string&
   }
   if (!fs::is_directory(folder, status)) {
     fs::create_directories(folder, status);
-    if (status) throw UserError(SourceLocation{named, 0, 0, {}}, fmt::format("cannot create output folder '{}': {}", folder.string(), status.message()));
+    if (status)
+      throw UserError(SourceLocation{named, 0, 0, {}}, fmt::format("cannot create output folder '{}': {}", folder.string(), status.message()));
   }
   if (const std::string why = whyFolderIsNotWritable(folder); !why.empty())
     throw UserError(SourceLocation{named, 0, 0, {}}, fmt::format("output folder '{}' is not writable: {}", folder.string(), why));
@@ -54,8 +55,8 @@ class AtomicFile {
   // Checks (and creates) the folder; nothing is written yet.
   explicit AtomicFile(const std::string& target) : target_(target) {
     ensureOutputFolder(target);
-    temporary_ = target_.parent_path() / fmt::format(".{}.partial-{}{}", target_.stem().string(), static_cast<long>(::getpid()),
-                                                     target_.extension().string());
+    temporary_ =
+        target_.parent_path() / fmt::format(".{}.partial-{}{}", target_.stem().string(), static_cast<long>(::getpid()), target_.extension().string());
   }
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;

@@ -11,8 +11,8 @@ namespace hashire {
 // "file:line:column: field: message", the form compilers use so that editors can jump to it.
 struct SourceLocation {
   std::string file;
-  int line = 0;    // 1-based; 0 = unknown
-  int column = 0;  // 1-based; 0 = unknown
+  int line = 0;       // 1-based; 0 = unknown
+  int column = 0;     // 1-based; 0 = unknown
   std::string field;  // e.g. "capsules[3].radius" when the error is about a value, not a position
 };
 

@@ -18,8 +18,7 @@ namespace hashire {
 inline std::string whyFolderIsNotWritable(const std::filesystem::path& folder) {
   if (::access(folder.c_str(), W_OK) != 0) return std::strerror(errno);
   static std::atomic<long> probes{0};  // threads of one process (a writer and the frame loop) never share a name
-  const std::filesystem::path probe =
-      folder / (".hashire-probe-" + std::to_string(static_cast<long>(::getpid())) + "-" + std::to_string(probes++));
+  const std::filesystem::path probe = folder / (".hashire-probe-" + std::to_string(static_cast<long>(::getpid())) + "-" + std::to_string(probes++));
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
   if (fd < 0) return std::strerror(errno);
   ::close(fd);

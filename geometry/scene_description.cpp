@@ -12,12 +12,8 @@ namespace hashire {
 std::map<std::string, Material> defaultMaterials() {
   return {
       {"body", {{0.62, 0.34, 0.22}}},  // a warm running suit that reads against grey ground and blue sky
-      {"skin", {{0.61, 0.45, 0.36}}},
-      {"shirt", {{0.20, 0.33, 0.60}}},
-      {"shorts", {{0.10, 0.10, 0.12}}},
-      {"shoe", {{0.75, 0.75, 0.75}}},
-      {"hair", {{0.05, 0.04, 0.03}}},
-      {"white", {{1.0, 1.0, 1.0}}},  // for furnace-style checks
+      {"skin", {{0.61, 0.45, 0.36}}}, {"shirt", {{0.20, 0.33, 0.60}}}, {"shorts", {{0.10, 0.10, 0.12}}},
+      {"shoe", {{0.75, 0.75, 0.75}}}, {"hair", {{0.05, 0.04, 0.03}}},  {"white", {{1.0, 1.0, 1.0}}},  // for furnace-style checks
   };
 }
 
@@ -35,9 +31,7 @@ bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.
 
 struct Checker {
   const std::string& file;
-  void fail(const std::string& field, const std::string& message) const {
-    throw UserError(SourceLocation{file, 0, 0, field}, message);
-  }
+  void fail(const std::string& field, const std::string& message) const { throw UserError(SourceLocation{file, 0, 0, field}, message); }
   void point(const glm::dvec3& v, const std::string& field) const {
     if (!finite(v)) fail(field, "coordinates must be finite numbers");
   }
@@ -99,10 +93,8 @@ void validate(const SceneDescription& scene, const std::string& file) {
   check.positive(cam.view_height, "camera.view_height");
 
   check.point(scene.sun.direction, "sun.direction");
-  if (glm::dvec3 d = scene.sun.direction; d.x * d.x + d.y * d.y + d.z * d.z < 1e-12)
-    check.fail("sun.direction", "must not be the zero vector");
-  if (!std::isfinite(scene.sun.angular_diameter_deg) || scene.sun.angular_diameter_deg < 0.0 ||
-      scene.sun.angular_diameter_deg > 90.0)
+  if (glm::dvec3 d = scene.sun.direction; d.x * d.x + d.y * d.y + d.z * d.z < 1e-12) check.fail("sun.direction", "must not be the zero vector");
+  if (!std::isfinite(scene.sun.angular_diameter_deg) || scene.sun.angular_diameter_deg < 0.0 || scene.sun.angular_diameter_deg > 90.0)
     check.fail("sun.angular_diameter_deg", fmt::format("must be a finite number in [0, 90] (got {})", scene.sun.angular_diameter_deg));
   constexpr double kMaxLight = 1e6;  // far above any sane exposure; catches typos and overflow
   check.colour(scene.sun.irradiance, kMaxLight, "sun.irradiance");

@@ -41,7 +41,7 @@ struct ObliqueOrthographicCamera {
 // shadows without changing the exposure.
 struct Sun {
   glm::dvec3 direction{0.45, 1.0, 0.35};  // towards the sun; normalised on load
-  double angular_diameter_deg = 3.0;       // 0 = hard shadows
+  double angular_diameter_deg = 3.0;      // 0 = hard shadows
   glm::dvec3 irradiance{3.0, 2.85, 2.6};
 };
 

@@ -23,9 +23,7 @@ class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
-  [[noreturn]] void fail(const std::string& field, const std::string& message) const {
-    throw UserError(SourceLocation{file_, 0, 0, field}, message);
-  }
+  [[noreturn]] void fail(const std::string& field, const std::string& message) const { throw UserError(SourceLocation{file_, 0, 0, field}, message); }
 
   void expectObject(const json& j, const std::string& field, std::initializer_list<const char*> allowed) const {
     if (!j.is_object()) fail(field.empty() ? "(top level)" : field, "expected an object");
@@ -39,9 +37,7 @@ class Reader {
     }
   }
 
-  static std::string join(const std::string& field, const std::string& key) {
-    return field.empty() ? key : field + "." + key;
-  }
+  static std::string join(const std::string& field, const std::string& key) { return field.empty() ? key : field + "." + key; }
 
   double number(const json& j, const std::string& field) const {
     if (!j.is_number()) fail(field, "expected a number");
@@ -215,8 +211,7 @@ class DuplicateKeyCheck {
   }
   std::string path() const {
     std::string out;
-    for (const Level& level : stack_)
-      out += level.object ? (out.empty() ? "" : ".") + level.key : fmt::format("[{}]", level.index);
+    for (const Level& level : stack_) out += level.object ? (out.empty() ? "" : ".") + level.key : fmt::format("[{}]", level.index);
     return out;
   }
   std::string file_;
@@ -244,23 +239,19 @@ SceneDescription sceneFromJson(const std::string& text, const std::string& file)
   }
   const Reader r(file);
   r.expectObject(doc, "", {"units", "up", "capsules", "spheres", "camera", "sun", "sky", "ground", "materials"});
-  if (auto it = doc.find("units"); it != doc.end() && r.string(*it, "units") != "m")
-    r.fail("units", "only \"m\" (metres) is supported");
-  if (auto it = doc.find("up"); it != doc.end() && r.string(*it, "up") != "+Y")
-    r.fail("up", "only \"+Y\" is supported");
+  if (auto it = doc.find("units"); it != doc.end() && r.string(*it, "units") != "m") r.fail("units", "only \"m\" (metres) is supported");
+  if (auto it = doc.find("up"); it != doc.end() && r.string(*it, "up") != "+Y") r.fail("up", "only \"+Y\" is supported");
 
   SceneDescription scene;
   readLights(r, doc, scene);
   readSurfaces(r, doc, scene);  // materials first: capsules are validated against them
   if (auto it = doc.find("capsules"); it != doc.end()) {
     if (!it->is_array()) r.fail("capsules", "expected an array");
-    for (std::size_t i = 0; i < it->size(); ++i)
-      scene.capsules.push_back(readCapsule(r, (*it)[i], fmt::format("capsules[{}]", i)));
+    for (std::size_t i = 0; i < it->size(); ++i) scene.capsules.push_back(readCapsule(r, (*it)[i], fmt::format("capsules[{}]", i)));
   }
   if (auto it = doc.find("spheres"); it != doc.end()) {
     if (!it->is_array()) r.fail("spheres", "expected an array");
-    for (std::size_t i = 0; i < it->size(); ++i)
-      scene.spheres.push_back(readSphere(r, (*it)[i], fmt::format("spheres[{}]", i)));
+    for (std::size_t i = 0; i < it->size(); ++i) scene.spheres.push_back(readSphere(r, (*it)[i], fmt::format("spheres[{}]", i)));
   }
   if (auto it = doc.find("camera"); it != doc.end()) scene.camera = readCamera(r, *it);
   validate(scene, file);
@@ -275,12 +266,10 @@ std::string sceneToJson(const SceneDescription& scene) {
   doc["up"] = "+Y";
   doc["capsules"] = json::array();
   for (const auto& c : scene.capsules)
-    doc["capsules"].push_back(
-        {{"name", c.name}, {"a", write(c.a)}, {"b", write(c.b)}, {"radius", c.radius}, {"material", c.material}});
+    doc["capsules"].push_back({{"name", c.name}, {"a", write(c.a)}, {"b", write(c.b)}, {"radius", c.radius}, {"material", c.material}});
   doc["spheres"] = json::array();
   for (const auto& s : scene.spheres)
-    doc["spheres"].push_back(
-        {{"name", s.name}, {"center", write(s.center)}, {"radius", s.radius}, {"material", s.material}});
+    doc["spheres"].push_back({{"name", s.name}, {"center", write(s.center)}, {"radius", s.radius}, {"material", s.material}});
   const auto& cam = scene.camera;
   doc["camera"] = {{"projection", "oblique_orthographic"},
                    {"target", write(cam.target)},

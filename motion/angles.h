@@ -16,7 +16,6 @@ struct AngleRange {
   double min = 0.0, max = 0.0;  // degrees
 };
 
-constexpr std::array<std::string_view, kAngleCount> kAngleNames = {"head", "neck", "trunk", "upper_arm",
-                                                                   "forearm", "thigh", "shank", "foot"};
+constexpr std::array<std::string_view, kAngleCount> kAngleNames = {"head", "neck", "trunk", "upper_arm", "forearm", "thigh", "shank", "foot"};
 
 }  // namespace hashire::motion

@@ -21,13 +21,12 @@ FloorResult traceFloor(const EmbreeDevice& device, const SceneDescription& desc,
   const auto start = std::chrono::steady_clock::now();
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range2d<int>(0, settings.height, 16, 0, settings.width, 16),
-                      [&](const tbb::blocked_range2d<int>& tile) {
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, settings.height, 16, 0, settings.width, 16), [&](const tbb::blocked_range2d<int>& tile) {
       RayCounts local;
       for (int py = tile.rows().begin(); py < tile.rows().end(); ++py)
         for (int px = tile.cols().begin(); px < tile.cols().end(); ++px) {
-          const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame,
-                                     settings.seed, settings.spp, settings.bounces);
+          const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed, settings.spp,
+                                     settings.bounces);
           for (int s = 0; s < settings.spp; ++s) {
             const auto index = static_cast<std::uint32_t>(s);
             const glm::vec2 film = pixelCentre(px, py) + sampleFilterOffset(sampler.get2D(index, dims::kPixel));

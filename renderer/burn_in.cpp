@@ -18,9 +18,7 @@ namespace {
 
 constexpr char32_t kReplacement = 0xFFFD;
 
-[[noreturn]] void failFont(const std::string& path, const std::string& message) {
-  throw UserError(SourceLocation{path, 0, 0, {}}, message);
-}
+[[noreturn]] void failFont(const std::string& path, const std::string& message) { throw UserError(SourceLocation{path, 0, 0, {}}, message); }
 
 void check(bool ok, const char* field, const std::string& message) {
   if (!ok) throw UserError(SourceLocation{{}, 0, 0, fmt::format("burn-in {}", field)}, message);

@@ -46,12 +46,12 @@ inline constexpr const char* kDefaultBurnInFont = "/usr/share/fonts/opentype/ipa
 
 struct BurnInStyle {
   std::string fontPath = kDefaultBurnInFont;  // any font FreeType reads with a Unicode character map
-  float textHeightFraction = 0.055f;  // font size (the em) as a fraction of the image height, in (0, 1]
-  float lineSpacing = 1.3f;           // baseline-to-baseline distance in ems, in [1, 4]
-  float padding = 0.4f;               // box margin around the text in ems, in [0, 4]
-  float boxOpacity = 0.6f;            // how much of the film the box hides, in [0, 1]
-  float textLevel = 1.0f;             // linear radiance of the text, > 0 (display white at exposure 0;
-                                      // use 2^-EV to keep it white in a PNG written with --exposure EV)
+  float textHeightFraction = 0.055f;          // font size (the em) as a fraction of the image height, in (0, 1]
+  float lineSpacing = 1.3f;                   // baseline-to-baseline distance in ems, in [1, 4]
+  float padding = 0.4f;                       // box margin around the text in ems, in [0, 4]
+  float boxOpacity = 0.6f;                    // how much of the film the box hides, in [0, 1]
+  float textLevel = 1.0f;                     // linear radiance of the text, > 0 (display white at exposure 0;
+                                              // use 2^-EV to keep it white in a PNG written with --exposure EV)
 };
 
 // UTF-8 → code points, replacing each maximal invalid subpart with U+FFFD (see above).

@@ -37,7 +37,7 @@ class OrthographicCamera {
   glm::vec3 up() const { return up_; }
   float viewWidth() const { return viewWidth_; }
   float viewHeight() const { return viewHeight_; }
-  glm::vec3 planeOrigin() const { return planeOrigin_; }  // world position of the image centre's ray start
+  glm::vec3 planeOrigin() const { return planeOrigin_; }                                 // world position of the image centre's ray start
   float pixelArea() const { return viewWidth_ * invWidth_ * viewHeight_ * invHeight_; }  // m² per pixel
 
   // The standard OpenEXR attribute: camera space is x right, y up, looking down −z, origin at the

@@ -11,15 +11,14 @@ namespace hashire::render {
 class Film {
  public:
   // Standard OpenEXR names: colour and coverage, depth, world normal, first-hit albedo, object id.
-  static constexpr std::array<const char*, 12> kChannelNames = {
-      "R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B", "id"};
+  static constexpr std::array<const char*, 12> kChannelNames = {"R",   "G",   "B",        "A",        "Z",        "N.X",
+                                                                "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B", "id"};
   static constexpr int kChannels = static_cast<int>(kChannelNames.size());
   enum Channel { kR = 0, kG = 1, kB = 2, kA = 3, kZ = 4, kNormal = 5, kAlbedo = 8, kId = 11 };
   static constexpr float kBackgroundDepth = 1e10f;  // Z where nothing was hit (Blender's convention)
 
   Film() = default;  // empty, 0x0
-  Film(int width, int height)
-      : width_(width), height_(height), data_(static_cast<std::size_t>(width) * height * kChannels, 0.0f) {}
+  Film(int width, int height) : width_(width), height_(height), data_(static_cast<std::size_t>(width) * height * kChannels, 0.0f) {}
 
   int width() const { return width_; }
   int height() const { return height_; }

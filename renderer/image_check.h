@@ -9,9 +9,9 @@ namespace hashire::render {
 
 struct ImageCheck {
   bool exists = false;
-  bool complete = false;      // opened and read to the last pixel
-  std::string attribute;      // the value of the requested string attribute ("" when absent)
-  std::string problem;        // why it is not complete, for messages
+  bool complete = false;  // opened and read to the last pixel
+  std::string attribute;  // the value of the requested string attribute ("" when absent)
+  std::string problem;    // why it is not complete, for messages
 };
 
 ImageCheck checkImage(const std::string& path, const std::string& stringAttribute);

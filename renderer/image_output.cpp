@@ -32,9 +32,7 @@ std::string extensionOf(const std::string& path) {
   return ext;
 }
 
-[[noreturn]] void fail(const std::string& path, const std::string& message) {
-  throw UserError(SourceLocation{path, 0, 0, {}}, message);
-}
+[[noreturn]] void fail(const std::string& path, const std::string& message) { throw UserError(SourceLocation{path, 0, 0, {}}, message); }
 
 void addMetadata(OIIO::ImageSpec& spec, const ImageMetadata& metadata) {
   for (const auto& [k, v] : metadata.strings) spec.attribute(k, v);
@@ -168,9 +166,7 @@ void checkTarget(const std::string& path) {
     fail(path, "output needs a file name with an image extension (.exr, .png, .jpg, .tif)");
 }
 
-std::string unknownFormat(const fs::path& target) {
-  return fmt::format("no image format writes '{}' files", target.extension().string());
-}
+std::string unknownFormat(const fs::path& target) { return fmt::format("no image format writes '{}' files", target.extension().string()); }
 
 }  // namespace
 
@@ -194,8 +190,7 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
   }
 
   const bool linear = isLinearFormat(path);
-  OIIO::ImageSpec spec = linear ? linearSpec(film, options)
-                                : OIIO::ImageSpec(film.width(), film.height(), 3, OIIO::TypeDesc::UINT8);
+  OIIO::ImageSpec spec = linear ? linearSpec(film, options) : OIIO::ImageSpec(film.width(), film.height(), 3, OIIO::TypeDesc::UINT8);
   if (!linear) {
     spec.attribute("oiio:ColorSpace", "sRGB");
     // zlib level 3 instead of 6: 14 % larger files in 40 % of the time (BENCHMARKS.md).

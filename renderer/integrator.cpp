@@ -2,8 +2,7 @@
 
 namespace hashire::render {
 
-PathSample Integrator::trace(const Ray& cameraRay, const PixelSampler& sampler, std::uint32_t sampleIndex,
-                             RayCounts& counts) const {
+PathSample Integrator::trace(const Ray& cameraRay, const PixelSampler& sampler, std::uint32_t sampleIndex, RayCounts& counts) const {
   PathSample out;
   SurfaceHit hit;
   ++counts.camera;

@@ -25,8 +25,7 @@ OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, 
     const glm::vec3 back = -probe.forward();
     const glm::vec3 target(desc.target);
     for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 p((corner & 1) ? bounds.hi.x : bounds.lo.x, (corner & 2) ? bounds.hi.y : bounds.lo.y,
-                        (corner & 4) ? bounds.hi.z : bounds.lo.z);
+      const glm::vec3 p((corner & 1) ? bounds.hi.x : bounds.lo.x, (corner & 2) ? bounds.hi.y : bounds.lo.y, (corner & 4) ? bounds.hi.z : bounds.lo.z);
       distance = std::max(distance, glm::dot(p - target, back) + 1.0f);
     }
   }
@@ -35,10 +34,10 @@ OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, 
 
 namespace {
 
-void renderPixel(const Integrator& integrator, const OrthographicCamera& camera, const RenderSettings& settings,
-                 bool motionBlur, int px, int py, float* out, RayCounts& counts) {
-  const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed,
-                             settings.spp, settings.bounces);
+void renderPixel(const Integrator& integrator, const OrthographicCamera& camera, const RenderSettings& settings, bool motionBlur, int px, int py,
+                 float* out, RayCounts& counts) {
+  const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed, settings.spp,
+                             settings.bounces);
   glm::vec3 radiance(0.0f), normal(0.0f), albedo(0.0f);
   float coverage = 0.0f;
   // Z and id are not averaged (a mean depth or id across an edge is meaningless): they come from the
@@ -78,29 +77,30 @@ void renderPixel(const Integrator& integrator, const OrthographicCamera& camera,
 
 }  // namespace
 
-FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& desc, const RenderSettings& settings,
-                        const std::atomic<bool>* cancel, Film recycled) {
+FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& desc, const RenderSettings& settings, const std::atomic<bool>* cancel,
+                        Film recycled) {
   validate(settings);
   const auto start = std::chrono::steady_clock::now();
   const bool reusable = recycled.width() == settings.width && recycled.height() == settings.height;
   FrameResult result{reusable ? std::move(recycled) : Film(settings.width, settings.height),
-                     makeCamera(desc.camera, settings.width, settings.height, scene.bodyBounds()), {}, 0.0};
+                     makeCamera(desc.camera, settings.width, settings.height, scene.bodyBounds()),
+                     {},
+                     0.0};
   const Integrator integrator(scene, desc, settings.bounces);
   const bool motionBlur = scene.timeSteps() > 1;
   std::mutex countsMutex;
   constexpr int kTile = 16;
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range2d<int>(0, settings.height, kTile, 0, settings.width, kTile),
-                      [&](const tbb::blocked_range2d<int>& tile) {
-                        if (cancel && cancel->load(std::memory_order_relaxed)) return;
-                        RayCounts local;
-                        for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
-                          for (int x = tile.cols().begin(); x < tile.cols().end(); ++x)
-                            renderPixel(integrator, result.camera, settings, motionBlur, x, y, result.film.pixel(x, y), local);
-                        std::lock_guard lock(countsMutex);
-                        result.rays += local;
-                      });
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, settings.height, kTile, 0, settings.width, kTile), [&](const tbb::blocked_range2d<int>& tile) {
+      if (cancel && cancel->load(std::memory_order_relaxed)) return;
+      RayCounts local;
+      for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
+        for (int x = tile.cols().begin(); x < tile.cols().end(); ++x)
+          renderPixel(integrator, result.camera, settings, motionBlur, x, y, result.film.pixel(x, y), local);
+      std::lock_guard lock(countsMutex);
+      result.rays += local;
+    });
   });
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.cancelled = cancel && cancel->load();

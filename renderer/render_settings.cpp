@@ -13,8 +13,7 @@ std::uint64_t estimateImageBytes(int width, int height) {
 
 namespace {
 void checkRange(const char* name, long long value, long long lo, long long hi) {
-  if (value < lo || value > hi)
-    throw UserError(SourceLocation{{}, 0, 0, name}, fmt::format("must be in [{}, {}] (got {})", lo, hi, value));
+  if (value < lo || value > hi) throw UserError(SourceLocation{{}, 0, 0, name}, fmt::format("must be in [{}, {}] (got {})", lo, hi, value));
 }
 }  // namespace
 
@@ -26,14 +25,12 @@ void validate(const RenderSettings& s) {
   checkRange("threads", s.threads, 0, RenderLimits::kMaxThreads);
   if (const auto bytes = estimateImageBytes(s.width, s.height); bytes > RenderLimits::kMaxImageBytes)
     throw UserError(SourceLocation{{}, 0, 0, "resolution"},
-                    fmt::format("{}x{} needs about {:.1f} GB of image memory; the limit is {:.1f} GB", s.width,
-                                s.height, static_cast<double>(bytes) * 1e-9,
-                                static_cast<double>(RenderLimits::kMaxImageBytes) * 1e-9));
+                    fmt::format("{}x{} needs about {:.1f} GB of image memory; the limit is {:.1f} GB", s.width, s.height,
+                                static_cast<double>(bytes) * 1e-9, static_cast<double>(RenderLimits::kMaxImageBytes) * 1e-9));
   if (const double samples = static_cast<double>(s.width) * s.height * s.spp; samples > RenderLimits::kMaxFrameSamples)
     throw UserError(SourceLocation{{}, 0, 0, "spp"},
-                    fmt::format("{}x{} at {} spp is {:.2g} samples per frame, about {:.0f} hours on 2 cores; the limit is {:.0e}",
-                                s.width, s.height, s.spp, samples, samples / RenderLimits::kNominalSamplesPerSecond / 3600.0,
-                                RenderLimits::kMaxFrameSamples));
+                    fmt::format("{}x{} at {} spp is {:.2g} samples per frame, about {:.0f} hours on 2 cores; the limit is {:.0e}", s.width, s.height,
+                                s.spp, samples, samples / RenderLimits::kNominalSamplesPerSecond / 3600.0, RenderLimits::kMaxFrameSamples));
 }
 
 }  // namespace hashire::render

@@ -8,9 +8,9 @@ namespace hashire::render {
 struct RenderSettings {
   int width = 1280;
   int height = 720;
-  int spp = 16;      // samples per pixel; powers of two stratify best
-  int bounces = 1;   // diffuse bounces after the first hit; the sun is sampled at every vertex
-  int threads = 0;   // 0 = every core; the image does not depend on it
+  int spp = 16;             // samples per pixel; powers of two stratify best
+  int bounces = 1;          // diffuse bounces after the first hit; the sun is sampled at every vertex
+  int threads = 0;          // 0 = every core; the image does not depend on it
   std::uint32_t frame = 0;  // decorrelates noise between frames of a sequence
   std::uint64_t seed = 0;
 };

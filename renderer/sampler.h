@@ -68,13 +68,11 @@ class PixelSampler {
  public:
   static constexpr std::uint32_t kMaxPairs = dims::count(64);
 
-  PixelSampler(std::uint32_t px, std::uint32_t py, std::uint32_t frame, std::uint64_t seed, int spp, int bounces)
-      : pairs_(dims::count(bounces)) {
+  PixelSampler(std::uint32_t px, std::uint32_t py, std::uint32_t frame, std::uint64_t seed, int spp, int bounces) : pairs_(dims::count(bounces)) {
     const std::uint64_t key = hashKey(hashKey(seed, frame), (std::uint64_t{py} << 32) | px);
     for (std::uint32_t pair = 0; pair < pairs_; ++pair) {
       const std::uint64_t h = hashKey(key, pair);
-      seeds_[pair] = {static_cast<std::uint32_t>(h), static_cast<std::uint32_t>(h >> 32),
-                      static_cast<std::uint32_t>(mix64(h) >> 32)};
+      seeds_[pair] = {static_cast<std::uint32_t>(h), static_cast<std::uint32_t>(h >> 32), static_cast<std::uint32_t>(mix64(h) >> 32)};
     }
     // The shuffle permutes indices within the smallest power-of-two block holding every sample; keeping
     // the index small keeps the Sobol' loop short.

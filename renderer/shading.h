@@ -36,8 +36,8 @@ struct Frame {
 // sin(2πu) and cos(2πu) for any finite u, without a libm call (every angle the sampler makes is a
 // fraction of a turn). Reduced to an eighth of a turn, then Taylor to degree 9/8: error below 4e-7.
 inline glm::vec2 sinCosTurn(float u) {
-  const float x = u - std::nearbyint(u);          // [-1/2, 1/2] turn
-  const float quadrant = std::nearbyint(4.0f * x);  // -2..2
+  const float x = u - std::nearbyint(u);                // [-1/2, 1/2] turn
+  const float quadrant = std::nearbyint(4.0f * x);      // -2..2
   const float a = 2.0f * kPi * (x - 0.25f * quadrant);  // [-π/4, π/4]
   const float a2 = a * a;
   const float sn = a * (1.0f + a2 * (-1.0f / 6 + a2 * (1.0f / 120 + a2 * (-1.0f / 5040 + a2 * (1.0f / 362880)))));
@@ -98,9 +98,7 @@ class Skylight {
 class SurfaceAlbedo {
  public:
   explicit SurfaceAlbedo(const SceneDescription& scene)
-      : ground_(scene.ground.albedo),
-        checker_(scene.ground.checker_albedo),
-        invChecker_(static_cast<float>(1.0 / scene.ground.checker_size_m)) {
+      : ground_(scene.ground.albedo), checker_(scene.ground.checker_albedo), invChecker_(static_cast<float>(1.0 / scene.ground.checker_size_m)) {
     for (const auto& c : scene.capsules) objects_.emplace_back(scene.materials.at(c.material).albedo);
     for (const auto& s : scene.spheres) objects_.emplace_back(scene.materials.at(s.material).albedo);
   }

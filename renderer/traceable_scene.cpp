@@ -89,10 +89,9 @@ void TraceableScene::build(const std::vector<SceneDescription>& instants) {
     rtcSetGeometryTimeStepCount(capsules_, timeSteps_);
     for (unsigned k = 0; k < timeSteps_; ++k)
       rtcSetNewGeometryBuffer(capsules_, RTC_BUFFER_TYPE_VERTEX, k, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 2 * capsuleCount_);
-    auto* index = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(capsules_, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), capsuleCount_));
-    auto* flags = static_cast<unsigned char*>(
-        rtcSetNewGeometryBuffer(capsules_, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, 1, capsuleCount_));
+    auto* index =
+        static_cast<unsigned*>(rtcSetNewGeometryBuffer(capsules_, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), capsuleCount_));
+    auto* flags = static_cast<unsigned char*>(rtcSetNewGeometryBuffer(capsules_, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, 1, capsuleCount_));
     for (std::size_t i = 0; i < capsuleCount_; ++i) {
       index[i] = static_cast<unsigned>(2 * i);
       flags[i] = 0;  // no left or right neighbour: both ends capped
@@ -116,13 +115,11 @@ void TraceableScene::build(const std::vector<SceneDescription>& instants) {
   }
   if (!options_.analyticGround && scene.ground.enabled) {
     RTCGeometry quad = rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_QUAD);
-    auto* v = static_cast<float*>(
-        rtcSetNewGeometryBuffer(quad, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 4));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(quad, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 4));
     const float h = kGroundQuadHalfSize;
     const float corners[12] = {-h, 0, -h, -h, 0, h, h, 0, h, h, 0, -h};
     std::copy(corners, corners + 12, v);
-    auto* index = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(quad, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, 4 * sizeof(unsigned), 1));
+    auto* index = static_cast<unsigned*>(rtcSetNewGeometryBuffer(quad, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, 4 * sizeof(unsigned), 1));
     for (unsigned i = 0; i < 4; ++i) index[i] = i;
     rtcCommitGeometry(quad);
     rtcAttachGeometryByID(scene_, quad, kGroundGeomId);

@@ -7,7 +7,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev
   libglm-dev libtbb-dev libcli11-dev nlohmann-json3-dev libfmt-dev
-  libeigen3-dev libutf8proc-dev fonts-dejavu-core googletest libgtest-dev clang-14 libclang-rt-14-dev
+  libeigen3-dev libutf8proc-dev fonts-dejavu-core googletest libgtest-dev clang-14 libclang-rt-14-dev clang-format-14
   zlib1g-dev                            # CRCs of PNG chunks (renderer/image_check)
   libfreetype-dev fonts-ipafont-gothic  # the burn-in's Japanese text (OIIO's render_text cannot decode UTF-8)
   libcairo2-dev                         # report plots (PNG and SVG)

@@ -6,8 +6,8 @@
 
 namespace hashire::sequence {
 
-render::ImageMetadata describeRender(const render::RenderSettings& settings, const SceneDescription& scene,
-                                     const render::OrthographicCamera& camera, const std::string& source) {
+render::ImageMetadata describeRender(const render::RenderSettings& settings, const SceneDescription& scene, const render::OrthographicCamera& camera,
+                                     const std::string& source) {
   render::ImageMetadata m;
   const auto& c = scene.camera;
   std::string objects = "ground";
@@ -16,8 +16,8 @@ render::ImageMetadata describeRender(const render::RenderSettings& settings, con
       {"Software", "hashire " HASHIRE_VERSION},
       {"hashire:source", source},
       {"hashire:seed", fmt::format("{}", settings.seed)},
-      {"hashire:camera", fmt::format("oblique_orthographic target=({},{},{}) azimuth_deg={} elevation_deg={} view_height={}",
-                                     c.target.x, c.target.y, c.target.z, c.azimuth_deg, c.elevation_deg, c.view_height)},
+      {"hashire:camera", fmt::format("oblique_orthographic target=({},{},{}) azimuth_deg={} elevation_deg={} view_height={}", c.target.x, c.target.y,
+                                     c.target.z, c.azimuth_deg, c.elevation_deg, c.view_height)},
       {"hashire:filter", fmt::format("gaussian sigma={}px radius={}px", render::kFilterSigma, render::kFilterRadius)},
       {"hashire:objects", objects},  // the id channel indexes this list: 0 = ground, -1 = sky
   };

@@ -12,7 +12,7 @@
 namespace hashire::sequence {
 
 // The seed is written in full as decimal text (`hashire:seed`): an EXR int attribute has 32 bits.
-render::ImageMetadata describeRender(const render::RenderSettings& settings, const SceneDescription& scene,
-                                     const render::OrthographicCamera& camera, const std::string& source);
+render::ImageMetadata describeRender(const render::RenderSettings& settings, const SceneDescription& scene, const render::OrthographicCamera& camera,
+                                     const std::string& source);
 
 }  // namespace hashire::sequence

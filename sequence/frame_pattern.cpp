@@ -27,8 +27,7 @@ void checkFramePattern(const std::string& pattern) {
 
 std::string expandFramePattern(const std::string& pattern, int frame) {
   std::smatch m;
-  if (std::regex_search(pattern, m, kHashes))
-    return m.prefix().str() + fmt::format("{:0{}d}", frame, m.length(0)) + m.suffix().str();
+  if (std::regex_search(pattern, m, kHashes)) return m.prefix().str() + fmt::format("{:0{}d}", frame, m.length(0)) + m.suffix().str();
   if (std::regex_search(pattern, m, kPrintf)) {
     const int width = m[1].length() > 0 ? std::stoi(m[1].str()) : 0;
     return m.prefix().str() + fmt::format("{:0{}d}", frame, width) + m.suffix().str();

@@ -27,8 +27,7 @@ FrameRange parseFrameRange(const std::string& text, int lastFrame) {
   int a = 0, b = 0;
   if (!parsePair(text, '-', a, b) || a < 0 || b < a)
     throw UserError(SourceLocation{{}, 0, 0, "--frames"}, fmt::format("expected A-B with 0 <= A <= B (got '{}')", text));
-  if (b > lastFrame)
-    throw UserError(SourceLocation{{}, 0, 0, "--frames"}, fmt::format("the script has frames 0-{} (got '{}')", lastFrame, text));
+  if (b > lastFrame) throw UserError(SourceLocation{{}, 0, 0, "--frames"}, fmt::format("the script has frames 0-{} (got '{}')", lastFrame, text));
   return {a, b};
 }
 
@@ -36,8 +35,7 @@ Chunk parseChunk(const std::string& text) {
   if (text.empty()) return {};
   int i = 0, n = 0;
   if (!parsePair(text, '/', i, n) || n < 1 || n > kMaxChunks || i < 0 || i >= n)
-    throw UserError(SourceLocation{{}, 0, 0, "--chunk"},
-                    fmt::format("expected I/N with 0 <= I < N <= {} (got '{}')", kMaxChunks, text));
+    throw UserError(SourceLocation{{}, 0, 0, "--chunk"}, fmt::format("expected I/N with 0 <= I < N <= {} (got '{}')", kMaxChunks, text));
   return {i, n};
 }
 

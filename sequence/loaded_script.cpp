@@ -25,15 +25,20 @@ LoadedScript loadScript(const std::string& path, const std::string& modelsDir) {
   const std::filesystem::path dir(modelsDir);
   const std::string runningHash = fnv1a(readTextFile((dir / ("running_" + form + ".json")).string()));
   const std::string jumpingHash = fnv1a(readTextFile((dir / "jumping.json").string()));
-  return LoadedScript{path, std::move(text), modelsDir, form, runningHash, jumpingHash,
-                      motion::Timeline(std::move(script), std::move(running), std::move(jumping))};
+  return LoadedScript{
+      path, std::move(text), modelsDir, form, runningHash, jumpingHash, motion::Timeline(std::move(script), std::move(running), std::move(jumping))};
 }
 
 LoadedScript withSettings(const LoadedScript& base, const motion::ScriptSettings& settings) {
   motion::Script script = base.script();
   script.settings = settings;
   const motion::Timeline& t = base.timeline;
-  return LoadedScript{base.path, base.text, base.modelsDir, base.runningForm, base.runningModelHash, base.jumpingModelHash,
+  return LoadedScript{base.path,
+                      base.text,
+                      base.modelsDir,
+                      base.runningForm,
+                      base.runningModelHash,
+                      base.jumpingModelHash,
                       motion::Timeline(std::move(script), t.runningModel(), t.jumpingModel())};
 }
 

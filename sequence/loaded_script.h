@@ -11,10 +11,10 @@
 namespace hashire::sequence {
 
 struct LoadedScript {
-  std::string path;         // as given: stamped on frames, named in messages
-  std::string text;         // the script as read
+  std::string path;  // as given: stamped on frames, named in messages
+  std::string text;  // the script as read
   std::string modelsDir;
-  std::string runningForm;  // what the script's `model` resolved to: "sine" or "fourier"
+  std::string runningForm;                         // what the script's `model` resolved to: "sine" or "fourier"
   std::string runningModelHash, jumpingModelHash;  // FNV-1a 64 of each model file's bytes
   motion::Timeline timeline;
 

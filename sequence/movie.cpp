@@ -15,8 +15,8 @@
 
 #include <fmt/format.h>
 
-#include "base/user_error.h"
 #include "base/atomic_file.h"
+#include "base/user_error.h"
 #include "renderer/image_output.h"
 
 extern char** environ;
@@ -73,19 +73,38 @@ void checkMoviePath(const std::string& path) {
   }
 }
 
-void encodeMovie(const std::string& ffmpeg, const std::string& pattern, const FrameRange& range, double fps,
-                 const std::string& output) {
+void encodeMovie(const std::string& ffmpeg, const std::string& pattern, const FrameRange& range, double fps, const std::string& output) {
   const fs::path target(output);
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   AtomicFile file(output);  // ffmpeg writes the temporary; the extension tells it the container
   const fs::path& temporary = file.temporary();
   const fs::path log = folder / fmt::format(".{}.ffmpeg-{}.log", target.stem().string(), ::getpid());
   // Odd sizes are padded to even ones: yuv420p, which every player decodes, needs them.
-  std::vector<std::string> args = {ffmpeg, "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
-                                   "-framerate", fmt::format("{}", fps), "-start_number", std::to_string(range.first),
-                                   "-i", printfPattern(pattern), "-frames:v", std::to_string(range.count()),
-                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
-                                   "-crf", "18", "-movflags", "+faststart", temporary.string()};
+  std::vector<std::string> args = {ffmpeg,
+                                   "-nostdin",
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-framerate",
+                                   fmt::format("{}", fps),
+                                   "-start_number",
+                                   std::to_string(range.first),
+                                   "-i",
+                                   printfPattern(pattern),
+                                   "-frames:v",
+                                   std::to_string(range.count()),
+                                   "-vf",
+                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                   "-c:v",
+                                   "libx264",
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   "-crf",
+                                   "18",
+                                   "-movflags",
+                                   "+faststart",
+                                   temporary.string()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

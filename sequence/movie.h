@@ -19,7 +19,6 @@ std::string displayPattern(const std::vector<std::string>& patterns);
 void checkMoviePath(const std::string& path);
 // Runs ffmpeg over frames [range.first, range.last] of `pattern`. Throws UserError with ffmpeg's
 // last message when it fails; nothing is left under `output` then.
-void encodeMovie(const std::string& ffmpeg, const std::string& pattern, const FrameRange& range, double fps,
-                 const std::string& output);
+void encodeMovie(const std::string& ffmpeg, const std::string& pattern, const FrameRange& range, double fps, const std::string& output);
 
 }  // namespace hashire::sequence

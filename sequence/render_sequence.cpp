@@ -11,11 +11,11 @@
 
 #include <fmt/format.h>
 
-#include "renderer/render_frame.h"
 #include "base/atomic_file.h"
+#include "renderer/render_frame.h"
 #include "renderer/traceable_scene.h"
-#include "sequence/frame_pattern.h"
 #include "sequence/frame_metadata.h"
+#include "sequence/frame_pattern.h"
 #include "sequence/frame_scene.h"
 
 namespace hashire::sequence {
@@ -42,8 +42,8 @@ double compassDegrees(double radians) {
 
 namespace {
 
-render::ImageMetadata frameMetadata(const SequenceJob& job, const render::RenderSettings& settings,
-                                    const SceneDescription& scene, const render::OrthographicCamera& camera, int f, double t) {
+render::ImageMetadata frameMetadata(const SequenceJob& job, const render::RenderSettings& settings, const SceneDescription& scene,
+                                    const render::OrthographicCamera& camera, int f, double t) {
   const motion::Timeline& timeline = *job.timeline;
   render::ImageMetadata meta = describeRender(settings, scene, camera, job.scriptPath);
   const motion::MotionState s = timeline.stateAt(t);
@@ -76,13 +76,11 @@ std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t)
   const auto& events = timeline.script().events;
   const std::string command = s.event >= 0 ? events[static_cast<std::size_t>(s.event)].input : "";
   const double heading = compassDegrees(s.heading);
-  return {fmt::format("コマンド: {}", command),
-          fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", motion::japaneseName(s.state), s.speedKmh,
-                      heading)};
+  return {fmt::format("コマンド: {}", command), fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", motion::japaneseName(s.state), s.speedKmh, heading)};
 }
 
-SequenceJob filmJob(const LoadedScript& script, std::vector<std::string> patterns, FrameRange frames, const FilmLook& look,
-                    ExistingFrames existing, const render::BurnIn* burnIn) {
+SequenceJob filmJob(const LoadedScript& script, std::vector<std::string> patterns, FrameRange frames, const FilmLook& look, ExistingFrames existing,
+                    const render::BurnIn* burnIn) {
   SequenceJob job;
   job.timeline = &script.timeline;
   job.scriptPath = script.path;

@@ -26,8 +26,8 @@ namespace hashire::sequence {
 // One frame traced and handed to the writer.
 struct TracedFrame {
   int frame = 0;
-  int done = 0, count = 0;       // frames done so far (skipped ones included) of the job's
-  double elapsed = 0.0;          // seconds since the job began
+  int done = 0, count = 0;  // frames done so far (skipped ones included) of the job's
+  double elapsed = 0.0;     // seconds since the job began
   double traceSeconds = 0.0;
   double rays = 0.0;
   // Since the previous frame's hand-off (< 0 for the first): this frame's update and trace, with the
@@ -51,23 +51,23 @@ class SequenceObserver {
 
 struct SequenceJob {
   const motion::Timeline* timeline = nullptr;
-  std::string scriptPath;                 // stamped on every frame
-  std::vector<std::string> patterns;      // each frame is written to every one (EXR and/or PNG)
+  std::string scriptPath;             // stamped on every frame
+  std::vector<std::string> patterns;  // each frame is written to every one (EXR and/or PNG)
   FrameRange frames;
   double shutterDeg = 180.0;
-  render::RenderSettings settings;        // seed from the script; frame set per frame
+  render::RenderSettings settings;  // seed from the script; frame set per frame
   render::OutputOptions output;
-  std::string settingsHash;               // of the resolved settings (sequence/resolved_settings.h)
+  std::string settingsHash;  // of the resolved settings (sequence/resolved_settings.h)
   ExistingFrames existing = ExistingFrames::kOverwrite;
   bool placeholders = false;
   const render::BurnIn* burnIn = nullptr;  // the latest command at the top of the frame, when given
-  std::string settingsJson;               // the resolved settings (written beside the frames by writeSidecar)
+  std::string settingsJson;                // the resolved settings (written beside the frames by writeSidecar)
 };
 
 // A job for frames of a loaded script with a look: seeded from the script, stamped with the resolved
 // settings' hash. The script must outlive the job.
-SequenceJob filmJob(const LoadedScript& script, std::vector<std::string> patterns, FrameRange frames, const FilmLook& look,
-                    ExistingFrames existing, const render::BurnIn* burnIn = nullptr);
+SequenceJob filmJob(const LoadedScript& script, std::vector<std::string> patterns, FrameRange frames, const FilmLook& look, ExistingFrames existing,
+                    const render::BurnIn* burnIn = nullptr);
 // Writes the job's resolved settings beside its first pattern (run.####.exr → run.settings.json).
 void writeSidecar(const SequenceJob& job);
 

@@ -43,8 +43,7 @@ std::string toJson(const ResolvedSettings& r) {
       {"models", r.models},
       {"running_model", {{"form", r.runningForm}, {"fnv1a", r.runningModelHash}}},
       {"jumping_model_fnv1a", r.jumpingModelHash},
-      {"camera", {{"mode", s.camera}, {"azimuth_deg", s.cameraAzimuth}, {"elevation_deg", s.cameraElevation},
-                  {"view_height_m", s.cameraViewHeight}}},
+      {"camera", {{"mode", s.camera}, {"azimuth_deg", s.cameraAzimuth}, {"elevation_deg", s.cameraElevation}, {"view_height_m", s.cameraViewHeight}}},
       {"seed", s.seed},
       {"width", r.width},
       {"height", r.height},
@@ -54,8 +53,7 @@ std::string toJson(const ResolvedSettings& r) {
       {"exposure_ev", r.exposureEv},
       {"float_exr", r.floatExr},
       {"exr_compression", r.exrCompression},
-      {"burn_in", r.burnInFont ? nlohmann::ordered_json{{"font", *r.burnInFont}, {"fnv1a", r.burnInFontHash}}
-                               : nlohmann::ordered_json(false)},
+      {"burn_in", r.burnInFont ? nlohmann::ordered_json{{"font", *r.burnInFont}, {"fnv1a", r.burnInFontHash}} : nlohmann::ordered_json(false)},
       {"software", r.software},
   };
   return j.dump(1) + "\n";
@@ -88,9 +86,7 @@ class Fields {
     for (const auto& [name, value] : j_.items())
       if (!used_.count(name)) fail(name, "unknown field");
   }
-  [[noreturn]] void fail(const std::string& name, const std::string& why) const {
-    throw UserError(SourceLocation{file_, 0, 0, prefix_ + name}, why);
-  }
+  [[noreturn]] void fail(const std::string& name, const std::string& why) const { throw UserError(SourceLocation{file_, 0, 0, prefix_ + name}, why); }
 
  private:
   const nlohmann::json& j_;

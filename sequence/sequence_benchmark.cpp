@@ -11,8 +11,8 @@
 #include <fmt/format.h>
 
 #include "base/user_error.h"
-#include "sequence/loaded_script.h"
 #include "renderer/embree_device.h"
+#include "sequence/loaded_script.h"
 #include "sequence/model_loading.h"
 #include "sequence/render_sequence.h"
 
@@ -67,7 +67,8 @@ SequenceBenchResult benchSequence(const SequenceBenchArgs& a) {
   // Each pass needs a period after a frame with files and one after a frame without, whichever the
   // parity of its first frame.
   if (job.frames.count() < 4)
-    throw UserError(SourceLocation{{}, 0, 0, "--frames"}, fmt::format("the bench compares neighbouring frames: give at least 4 (got '{}')", a.frames));
+    throw UserError(SourceLocation{{}, 0, 0, "--frames"},
+                    fmt::format("the bench compares neighbouring frames: give at least 4 (got '{}')", a.frames));
   job.shutterDeg = a.shutterDeg;
   job.settings.threads = a.threads;  // the bench settings: 1280x720, 16 spp, 1 bounce
   job.settings.seed = loaded.script().settings.seed;

@@ -40,8 +40,7 @@ std::string checkSequenceLimits(const render::RenderSettings& s, int frames, con
     throw UserError(SourceLocation{{}, 0, 0, "sequence"},
                     fmt::format("{} frames at {}x{} and {} spp is {:.2g} samples, about {:.0f} days on 2 cores and {} of files; "
                                 "the limit is {:.0e} samples: lower --spp or the size, or render a --frames range",
-                                frames, s.width, s.height, s.spp, e.samples, e.hours / 24.0, humanBytes(e.diskBytes),
-                                kMaxSequenceSamples));
+                                frames, s.width, s.height, s.spp, e.samples, e.hours / 24.0, humanBytes(e.diskBytes), kMaxSequenceSamples));
   const std::filesystem::path folder = std::filesystem::path(patterns.front()).parent_path();
   const std::string where = folder.empty() ? "." : folder.string();
   std::error_code ec;

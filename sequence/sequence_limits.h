@@ -19,9 +19,9 @@ constexpr double kNominalSamplesPerSecond = render::RenderLimits::kNominalSample
 constexpr double kMaxSequenceSamples = 1.0e14;
 
 struct SequenceEstimate {
-  double samples = 0.0;   // camera samples over every frame
-  double hours = 0.0;     // at kNominalSamplesPerSecond
-  double diskBytes = 0.0; // every output file, at typical compression
+  double samples = 0.0;    // camera samples over every frame
+  double hours = 0.0;      // at kNominalSamplesPerSecond
+  double diskBytes = 0.0;  // every output file, at typical compression
 };
 
 SequenceEstimate estimateSequence(const render::RenderSettings& settings, int frames, const std::vector<std::string>& patterns);

@@ -47,6 +47,9 @@ hashire_gtests(renderer_tests)
 
 # The architecture as a test: motion/ and geometry/ never see Embree or OIIO; renderer/ never sees motion/.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+# The code as .clang-format formats it.
+find_program(CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
+add_test(NAME format COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/format.cmake)
 
 add_subdirectory(cli)
 # Unit tests of sequence/: frame selection, frame claims, sequence limits, frame patterns and the

@@ -77,7 +77,12 @@ int run(const Args& a) {
     throw UserError(SourceLocation{a.plot, 0, 0, "--plot"}, "is a file, not a folder");
   const bool bvh = isBvh(a.input);
   if (!bvh && (a.unitsGiven || a.skipGiven || a.frameTimeGiven))
-    throw UserError(SourceLocation{{}, 0, 0, a.unitsGiven ? "--metres-per-unit" : a.skipGiven ? "--skip-frames" : "--frame-time"},
+    throw UserError(SourceLocation{{},
+                                   0,
+                                   0,
+                                   a.unitsGiven  ? "--metres-per-unit"
+                                   : a.skipGiven ? "--skip-frames"
+                                                 : "--frame-time"},
                     "applies only to a BVH file");
   const MotionFrames frames = bvh ? captureFrames(a) : scriptFrames(a);
   const MotionReport report = analyseMotion(frames);

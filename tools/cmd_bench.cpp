@@ -41,8 +41,13 @@ struct Measurement {
 int printSequenceBench(const SequenceBenchArgs& a, bool json) {
   const SequenceBenchResult result = benchSequence(a);
   if (json) {
-    nlohmann::ordered_json out = {{"script", a.script}, {"frames", a.frames}, {"shutter_deg", a.shutterDeg}, {"png", a.png},
-                                  {"threads", result.threads}, {"repeat", a.repeat}, {"writing", nlohmann::ordered_json::array()}};
+    nlohmann::ordered_json out = {{"script", a.script},
+                                  {"frames", a.frames},
+                                  {"shutter_deg", a.shutterDeg},
+                                  {"png", a.png},
+                                  {"threads", result.threads},
+                                  {"repeat", a.repeat},
+                                  {"writing", nlohmann::ordered_json::array()}};
     for (const SequenceBenchVariant& v : result.variants)
       out["writing"].push_back({{"exr_compression", v.codec},
                                 {"median_overhead", median(v.overheads)},
@@ -54,8 +59,8 @@ int printSequenceBench(const SequenceBenchArgs& a, bool json) {
     fmt::print("{}\n", out.dump(1));
     return 0;
   }
-  fmt::print("bench --sequence: {} frames {}, 1280x720, 16 spp, 1 bounce, shutter {}°, {} threads, {} repeats\n", a.script, a.frames,
-             a.shutterDeg, result.threads, a.repeat);
+  fmt::print("bench --sequence: {} frames {}, 1280x720, 16 spp, 1 bounce, shutter {}°, {} threads, {} repeats\n", a.script, a.frames, a.shutterDeg,
+             result.threads, a.repeat);
   fmt::print("  a frame in the steady state, after a frame with files against one without, medians over the repeats:\n");
   for (const SequenceBenchVariant& v : result.variants) {
     const auto [lowest, highest] = std::minmax_element(v.overheads.begin(), v.overheads.end());
@@ -98,14 +103,8 @@ int run(const Args& args) {
   const double ratio = m[1].seconds / m[0].seconds;
   const unsigned threads = args.threads > 0 ? static_cast<unsigned>(args.threads) : std::thread::hardware_concurrency();
   if (args.json) {
-    nlohmann::json out = {{"scene", args.scene},
-                          {"width", settings.width},
-                          {"height", settings.height},
-                          {"spp", settings.spp},
-                          {"bounces", settings.bounces},
-                          {"threads", threads},
-                          {"repeat", args.repeat},
-                          {"ratio_frame_over_floor", ratio}};
+    nlohmann::json out = {{"scene", args.scene},         {"width", settings.width}, {"height", settings.height}, {"spp", settings.spp},
+                          {"bounces", settings.bounces}, {"threads", threads},      {"repeat", args.repeat},     {"ratio_frame_over_floor", ratio}};
     for (const auto& x : m)
       out["runs"].push_back({{"name", x.name},
                              {"seconds", x.seconds},
@@ -116,12 +115,12 @@ int run(const Args& args) {
     fmt::print("{}\n", out.dump(1));
     return 0;
   }
-  fmt::print("bench: {}\n  {}x{}, {} spp, {} bounce, {} threads, best of {}\n", args.scene, settings.width,
-             settings.height, settings.spp, settings.bounces, threads, args.repeat);
+  fmt::print("bench: {}\n  {}x{}, {} spp, {} bounce, {} threads, best of {}\n", args.scene, settings.width, settings.height, settings.spp,
+             settings.bounces, threads, args.repeat);
   for (const auto& x : m)
-    fmt::print("  {:<30} {:7.3f} s  {:6.2f} M rays (camera {:.2f}, shadow {:.2f}, bounce {:.2f})  {:6.1f} Mrays/s\n",
-               x.name, x.seconds, render::millions(x.rays.total()), render::millions(x.rays.camera),
-               render::millions(x.rays.shadow), render::millions(x.rays.bounce), x.mrays());
+    fmt::print("  {:<30} {:7.3f} s  {:6.2f} M rays (camera {:.2f}, shadow {:.2f}, bounce {:.2f})  {:6.1f} Mrays/s\n", x.name, x.seconds,
+               render::millions(x.rays.total()), render::millions(x.rays.camera), render::millions(x.rays.shadow), render::millions(x.rays.bounce),
+               x.mrays());
   fmt::print("  ratio frame/floor: {:.3f}\n", ratio);
   return 0;
 }
@@ -133,9 +132,7 @@ Runner addBench(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "time the reference frame against the bare Embree floor");
   cmd->add_option("--scene", args->scene, "geometry JSON to render")->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object instead of a table");
-  cmd->add_option("--repeat", args->repeat, "runs of each configuration; the best is kept")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 100));
+  cmd->add_option("--repeat", args->repeat, "runs of each configuration; the best is kept")->capture_default_str()->check(CLI::Range(1, 100));
   cmd->add_option("--threads", args->threads, "worker threads, 0 = all cores")->capture_default_str()->check(CLI::Range(0, 1024));
   cmd->add_option("--sequence", args->sequence.script, "instead: the per-frame overhead of rendering this script (sequence/sequence_benchmark.h)");
   cmd->add_option("--frames", args->sequence.frames, "with --sequence: the frames, A-B")->capture_default_str();

@@ -35,7 +35,8 @@ int run(const Args& a) {
   if (a.geometry.empty() && a.bvh.empty()) throw UserError("give --geometry OUT.json, --bvh OUT.bvh or both");
   // A BVH holds every frame: a --time for it alone would silently do nothing.
   if (a.timeGiven && a.geometry.empty()) throw UserError(SourceLocation{{}, 0, 0, "--time"}, "applies only to --geometry (a BVH holds every frame)");
-  if (!std::isfinite(a.time) || a.time < 0) throw UserError(SourceLocation{{}, 0, 0, "--time"}, fmt::format("must be a time in seconds >= 0 (got {})", a.time));
+  if (!std::isfinite(a.time) || a.time < 0)
+    throw UserError(SourceLocation{{}, 0, 0, "--time"}, fmt::format("must be a time in seconds >= 0 (got {})", a.time));
   const LoadedScript loaded = loadScript(a.script, a.models);
   const motion::Timeline& timeline = loaded.timeline;
   if (!a.geometry.empty() && a.time > timeline.duration())

@@ -6,11 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "base/atomic_file.h"
 #include "base/user_error.h"
 #include "motion/fit/fit_models.h"
 #include "sequence/report/line_plot.h"
 #include "tools/subcommands.h"
-#include "base/atomic_file.h"
 
 namespace hashire::tools {
 
@@ -27,18 +27,14 @@ struct Args {
   bool quiet = false;
 };
 
-constexpr std::array<std::array<float, 3>, 6> kClipColours = {{{0.12f, 0.35f, 0.75f},
-                                                               {0.80f, 0.25f, 0.10f},
-                                                               {0.10f, 0.55f, 0.20f},
-                                                               {0.55f, 0.20f, 0.65f},
-                                                               {0.85f, 0.55f, 0.05f},
-                                                               {0.20f, 0.60f, 0.65f}}};
+constexpr std::array<std::array<float, 3>, 6> kClipColours = {
+    {{0.12f, 0.35f, 0.75f}, {0.80f, 0.25f, 0.10f}, {0.10f, 0.55f, 0.20f}, {0.55f, 0.20f, 0.65f}, {0.85f, 0.55f, 0.05f}, {0.20f, 0.60f, 0.65f}}};
 
 std::string clipName(const std::string& file) { return std::filesystem::path(file).stem().string(); }
 
 // Measured samples (dots) and the model at the clip's speed (line), per angle, against stride phase.
-void plotRunning(const std::string& path, const std::string& title, const RunningModel& model,
-                 const std::vector<RunClipFit>& runs, const ModelProvenance& prov) {
+void plotRunning(const std::string& path, const std::string& title, const RunningModel& model, const std::vector<RunClipFit>& runs,
+                 const ModelProvenance& prov) {
   std::vector<PlotPanel> panels(kAngleCount);
   for (int i = 0; i < kAngleCount; ++i) {
     panels[i].title = fmt::format("theta{} {}", i + 1, kAngleNames[i]);
@@ -70,8 +66,7 @@ void plotRunning(const std::string& path, const std::string& title, const Runnin
   writeLinePlots(path, title, panels, 4);
 }
 
-void plotJumping(const std::string& path, const JumpingModel& model, const std::vector<JumpClipFit>& jumps,
-                 const ModelProvenance& prov) {
+void plotJumping(const std::string& path, const JumpingModel& model, const std::vector<JumpClipFit>& jumps, const ModelProvenance& prov) {
   std::vector<PlotPanel> panels(kAngleCount);
   for (int i = 0; i < kAngleCount; ++i) {
     panels[i].title = fmt::format("theta{} {}", i + 1, kAngleNames[i]);
@@ -133,26 +128,31 @@ int run(const Args& args) {
   plotRunning(rep("running_sine.png"), "Running, paper's sine model (eq. 1-2): measured (dots) vs model at each clip's speed (lines)",
               RunningModel(r.sine), r.runs, r.sineProvenance);
   plotRunning(rep("running_fourier.png"),
-              fmt::format("Running, Fourier model with {} harmonics: measured (dots) vs model (lines)", r.fourier.harmonics),
-              RunningModel(r.fourier), r.runs, r.fourierProvenance);
+              fmt::format("Running, Fourier model with {} harmonics: measured (dots) vs model (lines)", r.fourier.harmonics), RunningModel(r.fourier),
+              r.runs, r.fourierProvenance);
   plotJumping(rep("jumping.png"), JumpingModel(r.jumping), r.jumps, r.jumpingProvenance);
 
-  std::string table = "# Fit report\n\nRMSE in degrees of each model against each clip (in sample), and of the model fitted "
-                      "without any clip of that clip's subject (held out). Written by `hashire fit`.\n\n";
+  std::string table =
+      "# Fit report\n\nRMSE in degrees of each model against each clip (in sample), and of the model fitted "
+      "without any clip of that clip's subject (held out). Written by `hashire fit`.\n\n";
   table += rmseTable("Running, sine (the paper's model)", "km/h", r.sineProvenance);
   table += rmseTable(fmt::format("Running, Fourier, K = {}", r.fourier.harmonics).c_str(), "km/h", r.fourierProvenance);
-  table += fmt::format("Mean held-out RMSE: sine {:.2f}°; Fourier by harmonics K and speed-slope shrinkage s:\n\n| K | s | held-out RMSE ° |\n|---:|---:|---:|\n",
-                       r.sineProvenance.heldOutMeanRmseDeg);
+  table += fmt::format(
+      "Mean held-out RMSE: sine {:.2f}°; Fourier by harmonics K and speed-slope shrinkage s:\n\n| K | s | held-out RMSE ° |\n|---:|---:|---:|\n",
+      r.sineProvenance.heldOutMeanRmseDeg);
   for (const auto& c : r.fourierHeldOut) table += fmt::format("| {} | {:.2f} | {:.2f} |\n", c.harmonics, c.slopeShrink, c.heldOutRmseDeg);
   table += fmt::format("\nKept: K = {}, s = {:.2f}. The default running model is the {} form.\n\n", r.fourier.harmonics, r.fourierSlopeShrink,
                        r.defaultForm);
-  table += fmt::format("## Real runners as models of each other\n\nOne clip made periodic (its own {} harmonics) against another within "
-                       "{:.1f} km/h, mean RMSE over the eight angles:\n\n| model clip | other clip | same subject | RMSE ° |\n|---|---|---|---:|\n",
-                       r.fourier.harmonics, kRealVsRealMaxSpeedGapKmh);
-  for (const auto& x : r.realVsReal) table += fmt::format("| {} | {} | {} | {:.1f} |\n", x.model, x.other, x.sameSubject ? "yes" : "no", x.meanRmseDeg);
+  table += fmt::format(
+      "## Real runners as models of each other\n\nOne clip made periodic (its own {} harmonics) against another within "
+      "{:.1f} km/h, mean RMSE over the eight angles:\n\n| model clip | other clip | same subject | RMSE ° |\n|---|---|---|---:|\n",
+      r.fourier.harmonics, kRealVsRealMaxSpeedGapKmh);
+  for (const auto& x : r.realVsReal)
+    table += fmt::format("| {} | {} | {} | {:.1f} |\n", x.model, x.other, x.sameSubject ? "yes" : "no", x.meanRmseDeg);
   if (!r.starts.empty()) {
-    table += "\n## Starts from standing\n\n| clip | sets off s | steady from s | steady km/h | mean acceleration m/s² | trunk lean up to ° |\n"
-             "|---|---:|---:|---:|---:|---:|\n";
+    table +=
+        "\n## Starts from standing\n\n| clip | sets off s | steady from s | steady km/h | mean acceleration m/s² | trunk lean up to ° |\n"
+        "|---|---:|---:|---:|---:|---:|\n";
     for (const auto& st : r.starts)
       table += fmt::format("| {} | {:.2f} | {:.2f} | {:.1f} | {:.2f} | {:.1f} |\n", st.file, st.setOff, st.steadyFrom, st.steadySpeedKmh,
                            st.accelerationMs2, st.maxTrunkLeanDeg);

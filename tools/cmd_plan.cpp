@@ -101,8 +101,8 @@ int planScript(const Args& a) {
     fmt::print("]}}\n");
     return 0;
   }
-  fmt::print("{}: {} events, {:.2f} s at {} fps ({} frames), model {}\n", a.script, script.events.size(), timeline.duration(), fps,
-             frames, script.settings.model);
+  fmt::print("{}: {} events, {:.2f} s at {} fps ({} frames), model {}\n", a.script, script.events.size(), timeline.duration(), fps, frames,
+             script.settings.model);
   for (const auto& e : script.events) fmt::print("  line {:>3}  {:7.2f} s  {}  →  {}\n", e.line, e.time, e.input, canonicalText(e.commands));
   for (const auto& w : timeline.warnings()) fmt::print("  warning (line {}): {}\n", w.line, w.message);
   fmt::print("  {:>7} {:>9} {:>8} {:>8} {:>8} {:>8}\n", "time", "state", "km/h", "heading", "x", "z");

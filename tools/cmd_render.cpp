@@ -12,15 +12,15 @@
 #include "motion/timeline/timeline.h"
 #include "renderer/embree_device.h"
 #include "sequence/frame_pattern.h"
-#include "tools/interruption.h"
+#include "sequence/loaded_script.h"
 #include "sequence/model_loading.h"
 #include "sequence/movie.h"
-#include "tools/render_options.h"
-#include "sequence/loaded_script.h"
+#include "sequence/render_sequence.h"
 #include "sequence/resolved_settings.h"
 #include "sequence/sequence_limits.h"
-#include "sequence/render_sequence.h"
+#include "tools/interruption.h"
 #include "tools/progress_printer.h"
+#include "tools/render_options.h"
 #include "tools/subcommands.h"
 
 namespace hashire::tools {
@@ -59,8 +59,7 @@ void checkShutter(double degrees) {
 int run(const Args& a) {
   // Everything the user gave is checked before the first frame: a typo costs nothing.
   checkFramePattern(a.pattern);
-  if (const std::string ext = std::filesystem::path(a.pattern).extension().string();
-      ext.find_first_of("#%") != std::string::npos || ext.empty())
+  if (const std::string ext = std::filesystem::path(a.pattern).extension().string(); ext.find_first_of("#%") != std::string::npos || ext.empty())
     throw UserError(SourceLocation{a.pattern, 0, 0, {}}, "the pattern needs an image extension after the frame number, like run.####.exr");
   checkShutter(a.shutterDeg);
   render::validate(a.render.settings);
@@ -104,9 +103,10 @@ int run(const Args& a) {
   const SequenceReport report = renderSequence(device, job, &interruption.flag(), &progress);
   const int count = job.frames.count();
   if (report.interrupted) {
-    fmt::print(stderr, "hashire: interrupted by {}: {} of frames {}-{} done ({} rendered, {} skipped), nothing partial left; "
-               "finish with --resume\n", interruption.signalName(), report.rendered + report.skipped, job.frames.first,
-               job.frames.last, report.rendered, report.skipped);
+    fmt::print(stderr,
+               "hashire: interrupted by {}: {} of frames {}-{} done ({} rendered, {} skipped), nothing partial left; "
+               "finish with --resume\n",
+               interruption.signalName(), report.rendered + report.skipped, job.frames.first, job.frames.last, report.rendered, report.skipped);
     return interruption.exitCode();
   }
   if (!a.quiet) {
@@ -114,10 +114,11 @@ int run(const Args& a) {
     const std::string stale = report.stale > 0 ? fmt::format(", {} redone (made with other settings)", report.stale) : "";
     const double perFrame = report.rendered > 0 ? report.seconds / report.rendered : 0.0;
     const double tracing = report.seconds > 0 ? 100.0 * report.tracingSeconds / report.seconds : 0.0;
-    if (count == 0) fmt::print("chunk {}/{} has no frames\n", chunk.index, chunk.count);
+    if (count == 0)
+      fmt::print("chunk {}/{} has no frames\n", chunk.index, chunk.count);
     else
-      fmt::print("rendered {} of frames {}-{} in {:.1f} s ({:.2f} s per frame, {:.0f} % tracing{}{}): {}\n", report.rendered,
-                 job.frames.first, job.frames.last, report.seconds, perFrame, tracing, skipped, stale,
+      fmt::print("rendered {} of frames {}-{} in {:.1f} s ({:.2f} s per frame, {:.0f} % tracing{}{}): {}\n", report.rendered, job.frames.first,
+                 job.frames.last, report.seconds, perFrame, tracing, skipped, stale,
                  expandFramePattern(patterns.front(), job.frames.first));  // the pattern given, not the PNG beside it
   }
   if (!a.movie.empty()) {
@@ -139,8 +140,7 @@ Runner addRender(CLI::App& app) {
   cmd->add_option("--chunk", args->chunk, "render the I-th of N contiguous parts of the frames (0 <= I < N), e.g. 3/16");
   auto* resume = cmd->add_flag("--resume", args->resume, "skip frames whose files are complete images made with the same settings");
   cmd->add_flag("--no-overwrite", args->noOverwrite, "skip frames whose file exists (Blender's Overwrite off)")->excludes(resume);
-  cmd->add_flag("--placeholders", args->placeholders,
-                "create each frame's empty file before tracing it, so other --no-overwrite processes skip it");
+  cmd->add_flag("--placeholders", args->placeholders, "create each frame's empty file before tracing it, so other --no-overwrite processes skip it");
   cmd->add_option("--shutter", args->shutterDeg, "shutter angle in degrees (motion blur); 0 for none")->capture_default_str();
   auto* burnIn = cmd->add_flag("--burn-in", args->burnIn, "draw the latest command (in Japanese) and the state in a box at the top of each frame");
   cmd->add_option("--burn-in-font", args->burnInFont, "font for --burn-in")->capture_default_str()->needs(burnIn);

@@ -40,9 +40,8 @@ int run(const Args& args) {
     if (!args.quiet) fmt::print("wrote {}\n", out);
   }
   if (!args.quiet)
-    fmt::print("{}x{}, {} spp: {:.2f} s, {:.1f} M rays ({:.1f} Mrays/s)\n", args.render.settings.width,
-               args.render.settings.height, args.render.settings.spp, frame.seconds, render::millions(frame.rays.total()),
-               render::millions(frame.rays.total()) / frame.seconds);
+    fmt::print("{}x{}, {} spp: {:.2f} s, {:.1f} M rays ({:.1f} Mrays/s)\n", args.render.settings.width, args.render.settings.height,
+               args.render.settings.spp, frame.seconds, render::millions(frame.rays.total()), render::millions(frame.rays.total()) / frame.seconds);
   return 0;
 }
 
@@ -52,8 +51,7 @@ Runner addRenderGeometry(CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("render-geometry", "render a static capsule/sphere scene (docs/geometry.md)");
   cmd->add_option("geometry", args->geometry, "scene JSON file")->required();
-  cmd->add_option("-o,--output", args->outputs, "output image (.exr linear with AOVs, .png/.jpg/.tif display); repeatable")
-      ->required();
+  cmd->add_option("-o,--output", args->outputs, "output image (.exr linear with AOVs, .png/.jpg/.tif display); repeatable")->required();
   addRenderOptions(*cmd, args->render, /*frameOption=*/true);
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
   return [cmd, args] { return cmd->parsed() ? run(*args) : -1; };

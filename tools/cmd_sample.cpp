@@ -21,7 +21,7 @@ using namespace hashire::motion;
 struct Args {
   double run = 0.0, jump = 0.0;
   bool running = false, jumping = false;  // which of --run / --jump was given
-  double seconds = 0.0;  // default (not given): two strides, or the whole jump
+  double seconds = 0.0;                   // default (not given): two strides, or the whole jump
   bool secondsGiven = false;
   double fps = 24.0;
   bool csv = false;
@@ -33,8 +33,7 @@ struct Args {
 double clampWithWarning(double value, double lo, double hi, const char* what, const char* unit) {
   if (value >= lo && value <= hi) return value;
   const double clamped = std::clamp(value, lo, hi);
-  fmt::print(stderr, "hashire: warning: {} {} {} is outside the model's valid range [{}, {}]; using {}\n", what,
-             value, unit, lo, hi, clamped);
+  fmt::print(stderr, "hashire: warning: {} {} {} is outside the model's valid range [{}, {}]; using {}\n", what, value, unit, lo, hi, clamped);
   return clamped;
 }
 
@@ -106,8 +105,9 @@ Runner addSample(CLI::App& app) {
   auto* cmd = app.add_subcommand("sample", "print the models' angles over time (right side; degrees, metres)");
   auto* runSpeed = cmd->add_option("--run", args->run, "running speed in km/h");
   cmd->add_option("--jump", args->jump, "jump distance in metres")->excludes(runSpeed);
-  cmd->add_option("--seconds", args->seconds, "how long (default: two strides, or the whole jump)")
-      ->each([args](const std::string&) { args->secondsGiven = true; });
+  cmd->add_option("--seconds", args->seconds, "how long (default: two strides, or the whole jump)")->each([args](const std::string&) {
+    args->secondsGiven = true;
+  });
   cmd->add_option("--fps", args->fps, "samples per second")->capture_default_str();
   cmd->add_flag("--csv", args->csv, "comma-separated with a header line");
   cmd->add_option("--models", args->models, "folder of fitted model files")->capture_default_str();

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "base/atomic_file.h"
 #include "base/text_file.h"
 #include "base/user_error.h"
 #include "base/writable_folder.h"
@@ -18,19 +19,18 @@
 #include "motion/timeline/timeline.h"
 #include "renderer/embree_device.h"
 #include "sequence/frame_pattern.h"
-#include "tools/interruption.h"
+#include "sequence/loaded_script.h"
 #include "sequence/model_loading.h"
-#include "tools/render_options.h"
+#include "sequence/render_sequence.h"
 #include "sequence/report/contact_sheet.h"
 #include "sequence/report/sweep_report.h"
-#include "sequence/loaded_script.h"
 #include "sequence/resolved_settings.h"
 #include "sequence/sequence_limits.h"
-#include "sequence/render_sequence.h"
+#include "tools/interruption.h"
 #include "tools/progress_printer.h"
+#include "tools/render_options.h"
 #include "tools/subcommands.h"
 #include "tools/sweep_values.h"
-#include "base/atomic_file.h"
 
 namespace hashire::tools {
 
@@ -68,7 +68,8 @@ void refuseFixedValues(const Script& script, SweepKind kind) {
     for (const auto& c : e.commands) {
       const SourceLocation at{script.file, e.line, 0, {}};
       if (kind == SweepKind::kDistance && c.kind == CommandKind::kJump && c.distanceM > 0.0)
-        throw UserError(at, fmt::format("--distances: '{}' gives its own distance, which the sweep would not change (write 跳躍 without one)", e.input));
+        throw UserError(at,
+                        fmt::format("--distances: '{}' gives its own distance, which the sweep would not change (write 跳躍 without one)", e.input));
       if (kind == SweepKind::kSpeed && c.kind == CommandKind::kSetSpeed)
         throw UserError(at, fmt::format("--speeds: '{}' sets its own speed, which the sweep would not change (use the speed setting)", e.input));
     }
@@ -77,8 +78,7 @@ void refuseFixedValues(const Script& script, SweepKind kind) {
 // Why `value` cannot be rendered with these models, or "".
 std::string outOfRange(SweepKind kind, double value, const RunningModel& running, const JumpingModel& jumping, const std::string& form) {
   if (kind == SweepKind::kSpeed && (value < running.minSpeed() - 1e-9 || value > running.maxSpeed() + 1e-9))
-    return fmt::format("{} km/h is outside the {} running model's valid range {}-{} km/h", value, form, running.minSpeed(),
-                       running.maxSpeed());
+    return fmt::format("{} km/h is outside the {} running model's valid range {}-{} km/h", value, form, running.minSpeed(), running.maxSpeed());
   if (kind == SweepKind::kDistance && (value < jumping.minDistance() - 1e-9 || value > jumping.maxDistance() + 1e-9))
     return fmt::format("{} m is outside the jumping model's valid range {}-{} m", value, jumping.minDistance(), jumping.maxDistance());
   return "";
@@ -87,10 +87,12 @@ std::string outOfRange(SweepKind kind, double value, const RunningModel& running
 int run(const Args& a) {
   if (a.speeds.empty() == a.distances.empty()) throw UserError("sweep needs one of --speeds FIRST:LAST:STEP or --distances FIRST:LAST:STEP");
   const SweepKind kind = a.speeds.empty() ? SweepKind::kDistance : SweepKind::kSpeed;
-  const std::vector<double> values = kind == SweepKind::kSpeed ? parseSweepValues(a.speeds, "--speeds") : parseSweepValues(a.distances, "--distances");
+  const std::vector<double> values =
+      kind == SweepKind::kSpeed ? parseSweepValues(a.speeds, "--speeds") : parseSweepValues(a.distances, "--distances");
   if (!(a.shutterDeg >= 0.0 && a.shutterDeg <= 360.0))
     throw UserError(SourceLocation{{}, 0, 0, "--shutter"}, fmt::format("must be from 0 to 360 degrees (got {})", a.shutterDeg));
-  if (a.sheetColumns < 1 || a.sheetColumns > 64) throw UserError(SourceLocation{{}, 0, 0, "--sheet-columns"}, fmt::format("must be from 1 to 64 (got {})", a.sheetColumns));
+  if (a.sheetColumns < 1 || a.sheetColumns > 64)
+    throw UserError(SourceLocation{{}, 0, 0, "--sheet-columns"}, fmt::format("must be from 1 to 64 (got {})", a.sheetColumns));
   render::validate(a.render.settings);
   render::validate(a.render.output);
   parseFrameRange(a.frames, std::numeric_limits<int>::max());  // its form now; the range per variant
@@ -143,14 +145,16 @@ int run(const Args& a) {
       ProgressPrinter progress(ProgressPrinter::modeFor(a.quiet), v.label);
       const SequenceReport report = renderSequence(device, job, &interruption.flag(), &progress);
       if (report.interrupted) {
-        fmt::print(stderr, "hashire: interrupted by {} during {}: {} variants done; finish with --resume\n", interruption.signalName(),
-                   v.label, variants.size());
+        fmt::print(stderr, "hashire: interrupted by {} during {}: {} variants done; finish with --resume\n", interruption.signalName(), v.label,
+                   variants.size());
         return interruption.exitCode();
       }
       v.ok = true;
       v.framesRendered = report.rendered, v.framesSkipped = report.skipped, v.renderSeconds = report.seconds;
-      if (kind == SweepKind::kSpeed) v.running = runningMetrics(running, jumping, body.height, value);
-      else v.jump = jumpMetrics(running, jumping, body.height, value);
+      if (kind == SweepKind::kSpeed)
+        v.running = runningMetrics(running, jumping, body.height, value);
+      else
+        v.jump = jumpMetrics(running, jumping, body.height, value);
       const int frame = a.sheetFrame >= 0 ? std::clamp(a.sheetFrame, job.frames.first, job.frames.last) : (job.frames.first + job.frames.last) / 2;
       tile.image = expandFramePattern(job.patterns.back(), frame);
     } catch (const UserError& e) {
@@ -166,8 +170,8 @@ int run(const Args& a) {
   writeContactSheet((dir / "contact_sheet.png").string(), tiles, a.sheetColumns);
   writeSweepReports(dir.string(), kind, variants);
   if (!a.quiet)
-    fmt::print("swept {} variants ({} failed) into {}: contact_sheet.png, metrics.csv, metrics.json, plot.png and plot.svg\n", variants.size(), failed,
-               dir.string());
+    fmt::print("swept {} variants ({} failed) into {}: contact_sheet.png, metrics.csv, metrics.json, plot.png and plot.svg\n", variants.size(),
+               failed, dir.string());
   return failed > 0 ? kSomeVariantsFailed : 0;
 }
 

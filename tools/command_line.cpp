@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "base/user_error.h"
 #include "tools/subcommands.h"
@@ -71,15 +71,15 @@ int runCommandLine(int argc, char** argv) {
   CLI::App app("hashire: ray-traced film renderer for procedurally generated running and jumping", "hashire");
   app.set_version_flag("--version", "hashire " HASHIRE_VERSION);
   app.require_subcommand(1);
-  const std::vector<Runner> runners = {addRenderGeometry(app), addBench(app), addFit(app),    addSample(app),
-                                       addPlan(app),           addRender(app), addExport(app), addSweep(app),
-                                       addAnalyze(app)};
+  const std::vector<Runner> runners = {addRenderGeometry(app), addBench(app),  addFit(app),   addSample(app), addPlan(app),
+                                       addRender(app),         addExport(app), addSweep(app), addAnalyze(app)};
   // CLI11 answers a mistyped subcommand, or an unknown option before it, with "A subcommand is
   // required", which hides the typo.
   if (argc > 1 && argv[1][0] == '-') {
     const std::string option = std::string(argv[1]).substr(0, std::string(argv[1]).find('='));
     if (option != "-h" && option != "--help" && option != "--version") {
-      fmt::print(stderr, "hashire: error: unknown option '{}' (before a subcommand, only --help and --version; a subcommand's options come after it)\n",
+      fmt::print(stderr,
+                 "hashire: error: unknown option '{}' (before a subcommand, only --help and --version; a subcommand's options come after it)\n",
                  option);
       return kUserError;
     }

@@ -11,7 +11,8 @@ namespace {
 std::atomic<bool> gRaised{false};
 std::atomic<int> gSignal{0};
 std::atomic<bool> gInstalled{false};
-struct sigaction gPreviousInt {}, gPreviousTerm {};
+struct sigaction gPreviousInt {
+}, gPreviousTerm{};
 
 static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
 

@@ -17,7 +17,7 @@ class InterruptionGuard {
 
   const std::atomic<bool>& flag() const;
   bool raised() const { return flag().load(); }
-  int signal() const;             // the signal received, or 0
+  int signal() const;              // the signal received, or 0
   const char* signalName() const;  // "SIGINT", "SIGTERM" or ""
   // The conventional exit code of a process stopped by signal(): 128 + its number.
   int exitCode() const { return 128 + signal(); }

@@ -50,8 +50,8 @@ Angles drawnAngles(const SideMarkers& m, const LegPose& leg, const BodyDimension
 }
 
 RunningMetrics runningMetrics(const RunningModel& running, const JumpingModel& jumping, double bodyHeight, double v) {
-  const Script script = parseScript(fmt::format("speed = {}\nbody_height = {}\nduration = {}\n0 走れ\n", v, bodyHeight, kSteadyAfterSeconds + 3.0),
-                                    "steady.txt");
+  const Script script =
+      parseScript(fmt::format("speed = {}\nbody_height = {}\nduration = {}\n0 走れ\n", v, bodyHeight, kSteadyAfterSeconds + 3.0), "steady.txt");
   const Timeline timeline(script, running, jumping);
   const MotionReport report = analyseMotion(framesFromTimeline(timeline, kRate));
   RunningMetrics m;

@@ -19,8 +19,8 @@ struct RunningMetrics {
   double cadenceStepsPerMinute = 0.0;
   double strideLengthM = 0.0, stepLengthM = 0.0;
   double strideSeconds = 0.0;
-  double flightSecondsPerStride = 0.0;  // both flights of the cycle together
-  double contactSecondsPerStep = 0.0;   // one foot's stance
+  double flightSecondsPerStride = 0.0;           // both flights of the cycle together
+  double contactSecondsPerStep = 0.0;            // one foot's stance
   std::array<AngleRange, kAngleCount> ranges{};  // right side, as drawn (legs on their footprints)
 };
 

@@ -95,13 +95,15 @@ double gmdSkatingRatio(const MotionFrames& m) {
   for (int s = 0; s < 2; ++s) {
     std::vector<double> velocity(static_cast<std::size_t>(n - 1));
     for (int k = 0; k + 1 < n; ++k)
-      velocity[static_cast<std::size_t>(k)] = horizontalDistance(balls[static_cast<std::size_t>(k + 1)][s], balls[static_cast<std::size_t>(k)][s]) * kFps;
+      velocity[static_cast<std::size_t>(k)] =
+          horizontalDistance(balls[static_cast<std::size_t>(k + 1)][s], balls[static_cast<std::size_t>(k)][s]) * kFps;
     for (int k = 0; k + 1 < n; ++k) {
       double sum = 0.0;  // scipy's uniform_filter1d(size 5, mode 'constant'): centred, zeros outside
       for (int d = -kWindow / 2; d <= kWindow / 2; ++d)
         if (k + d >= 0 && k + d < n - 1) sum += velocity[static_cast<std::size_t>(k + d)];
       const double average = sum / kWindow;
-      const double h0 = balls[static_cast<std::size_t>(k)][s].y - floor.ballHeight, h1 = balls[static_cast<std::size_t>(k + 1)][s].y - floor.ballHeight;
+      const double h0 = balls[static_cast<std::size_t>(k)][s].y - floor.ballHeight,
+                   h1 = balls[static_cast<std::size_t>(k + 1)][s].y - floor.ballHeight;
       const bool contact = h0 < kHeight && h1 < kHeight;
       if (contact && velocity[static_cast<std::size_t>(k)] > kVelocity && average > kVelocity) skating[static_cast<std::size_t>(k)] = true;
     }
@@ -209,8 +211,10 @@ MotionReport analyseMotion(const MotionFrames& m) {
     p.waistSpeed = hi > lo ? horizontalDistance(f[hi].waist, f[lo].waist) / ((hi - lo) * dt) : 0.0;
     if (i - h >= 0 && i + h < n) {
       p.waistVerticalAcceleration = (f[i + h].waist.y - 2.0 * a.waist.y + f[i - h].waist.y) / ((h * dt) * (h * dt));
-      r.waistVerticalAccelerationMin = anyAcceleration ? std::min(r.waistVerticalAccelerationMin, p.waistVerticalAcceleration) : p.waistVerticalAcceleration;
-      r.waistVerticalAccelerationMax = anyAcceleration ? std::max(r.waistVerticalAccelerationMax, p.waistVerticalAcceleration) : p.waistVerticalAcceleration;
+      r.waistVerticalAccelerationMin =
+          anyAcceleration ? std::min(r.waistVerticalAccelerationMin, p.waistVerticalAcceleration) : p.waistVerticalAcceleration;
+      r.waistVerticalAccelerationMax =
+          anyAcceleration ? std::max(r.waistVerticalAccelerationMax, p.waistVerticalAcceleration) : p.waistVerticalAcceleration;
       anyAcceleration = true;
     }
     for (int s = 0; s < 2; ++s) p.clearance[s] = clearance[s][i].lowest(), p.contact[s] = contact[s][i];
@@ -250,8 +254,10 @@ MotionReport analyseMotion(const MotionFrames& m) {
       const double y = f[i].waist.y;
       lowY = std::min(lowY, y);
       if (y > highY) highY = y, highAt = i;
-      if (!contact[0][i] && !contact[1][i]) flightSum += y, ++flightCount;
-      else contactSum += y, ++contactCount;
+      if (!contact[0][i] && !contact[1][i])
+        flightSum += y, ++flightCount;
+      else
+        contactSum += y, ++contactCount;
     }
     step.flightSeconds = flightCount * dt;
     step.waistRange = highY - lowY;
@@ -289,7 +295,8 @@ MotionReport analyseMotion(const MotionFrames& m) {
           stride.minSpeed = *std::min_element(speeds.begin(), speeds.end());
           stride.maxSpeed = *std::max_element(speeds.begin(), speeds.end());
           if (stride.meanSpeed > 0.0)
-            r.waistSpeedDeviation = std::max({r.waistSpeedDeviation, stride.maxSpeed / stride.meanSpeed - 1.0, 1.0 - stride.minSpeed / stride.meanSpeed});
+            r.waistSpeedDeviation =
+                std::max({r.waistSpeedDeviation, stride.maxSpeed / stride.meanSpeed - 1.0, 1.0 - stride.minSpeed / stride.meanSpeed});
         }
         r.strides.push_back(stride);
         lengths.push_back(stride.length);
@@ -305,7 +312,8 @@ MotionReport analyseMotion(const MotionFrames& m) {
   for (std::size_t i = 1; i < m.rotations.size(); ++i)
     for (std::size_t j = 0; j < m.rotations[i].size(); ++j) {
       const double a = angleBetween(m.rotations[i - 1][j], m.rotations[i][j]);
-      if (a > r.largestJointChangeDeg) r.largestJointChangeDeg = a, r.largestJointChangeJoint = m.jointNames[j], r.largestJointChangeTime = static_cast<double>(i) * dt;
+      if (a > r.largestJointChangeDeg)
+        r.largestJointChangeDeg = a, r.largestJointChangeJoint = m.jointNames[j], r.largestJointChangeTime = static_cast<double>(i) * dt;
     }
   return r;
 }

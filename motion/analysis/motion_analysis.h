@@ -37,32 +37,32 @@ constexpr double kMaxStepSeconds = 1.0, kMaxStrideSeconds = 2.0, kMinStepSeconds
 constexpr double kFloorWindowSeconds = 0.6;
 
 struct StanceReport {
-  int side = 0;                      // 0 right, 1 left
-  double start = 0.0, end = 0.0;     // seconds: first and last frame in contact
-  bool whole = false;                // neither end is cut by the clip's start or end
-  bool planted = false;              // the ankle or the ball was planted at some point
+  int side = 0;                                           // 0 right, 1 left
+  double start = 0.0, end = 0.0;                          // seconds: first and last frame in contact
+  bool whole = false;                                     // neither end is cut by the clip's start or end
+  bool planted = false;                                   // the ankle or the ball was planted at some point
   double ankleSlide = 0.0, ballSlide = 0.0, slide = 0.0;  // metres; slide = the larger
-  glm::dvec3 ballAtTouch{0.0};       // where the ball was when the stance began
+  glm::dvec3 ballAtTouch{0.0};                            // where the ball was when the stance began
 };
 
 struct StepReport {
-  double start = 0.0, seconds = 0.0;  // from one foot's strike to the other's
-  double flightSeconds = 0.0;         // neither foot in contact
-  double waistRange = 0.0;            // highest minus lowest waist height (m)
+  double start = 0.0, seconds = 0.0;             // from one foot's strike to the other's
+  double flightSeconds = 0.0;                    // neither foot in contact
+  double waistRange = 0.0;                       // highest minus lowest waist height (m)
   std::optional<double> waistFlightMinusStance;  // mean waist height in flight minus in contact (m)
-  double highestAt = 0.0;             // when the waist is highest, as a fraction of the step
+  double highestAt = 0.0;                        // when the waist is highest, as a fraction of the step
 };
 
 struct StrideReport {
   int side = 0;
-  double start = 0.0, seconds = 0.0, length = 0.0;  // strike to strike of one foot; ball to ball (m)
+  double start = 0.0, seconds = 0.0, length = 0.0;         // strike to strike of one foot; ball to ball (m)
   double meanSpeed = 0.0, minSpeed = 0.0, maxSpeed = 0.0;  // waist, horizontal (m/s)
 };
 
 struct SeriesPoint {
   double time = 0.0;
   double waistHeight = 0.0, waistSpeed = 0.0, waistVerticalAcceleration = 0.0;  // m, m/s, m/s²
-  double clearance[2] = {0.0, 0.0};  // each foot's lowest point above the floor (m)
+  double clearance[2] = {0.0, 0.0};                                             // each foot's lowest point above the floor (m)
   bool contact[2] = {false, false};
   double trunkForwardDeg = 0.0, trunkLateralDeg = 0.0;
 };
@@ -77,19 +77,19 @@ struct MotionReport {
   std::vector<StrideReport> strides;
   // Over whole stances:
   double slideMean = 0.0, slideMax = 0.0;
-  int unplantedStances = 0;  // touched the ground (a scuff) without planting ankle or ball
-  double skatingRatio = 0.0;  // GMD's, 0..1
+  int unplantedStances = 0;           // touched the ground (a scuff) without planting ankle or ball
+  double skatingRatio = 0.0;          // GMD's, 0..1
   std::optional<double> penetration;  // deepest point of a foot below the ground (m), exact floors only
   // Over steps and strides (0 when there are none):
-  double cadence = 0.0;            // steps per minute
-  double strideLength = 0.0;       // m
-  double contactSeconds = 0.0;     // mean whole stance
-  double flightSeconds = 0.0;      // mean per step
+  double cadence = 0.0;         // steps per minute
+  double strideLength = 0.0;    // m
+  double contactSeconds = 0.0;  // mean whole stance
+  double flightSeconds = 0.0;   // mean per step
   int stepsWithFlight = 0;
-  double waistRange = 0.0;         // mean per step (m)
-  std::optional<double> waistFlightMinusStance;  // mean over steps with a flight (m)
-  double waistHighestAt = 0.0;     // mean fraction of the step
-  double waistSpeedDeviation = 0.0;  // largest |speed/mean − 1| within any stride
+  double waistRange = 0.0;                                                        // mean per step (m)
+  std::optional<double> waistFlightMinusStance;                                   // mean over steps with a flight (m)
+  double waistHighestAt = 0.0;                                                    // mean fraction of the step
+  double waistSpeedDeviation = 0.0;                                               // largest |speed/mean − 1| within any stride
   double waistVerticalAccelerationMin = 0.0, waistVerticalAccelerationMax = 0.0;  // m/s², whole clip
   double trunkForwardMeanDeg = 0.0, trunkForwardMinDeg = 0.0, trunkForwardMaxDeg = 0.0, trunkLateralMaxDeg = 0.0;
   double largestJointChangeDeg = 0.0;  // per frame, at the clip's own rate

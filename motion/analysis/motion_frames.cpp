@@ -36,7 +36,8 @@ MotionFrames framesFromBvh(const BvhClip& clip, const FramesFromBvh& options) {
   const int rHeel = endSiteOf(rAnkle), lHeel = endSiteOf(lAnkle);
   const int rTip = endSiteOf(rBall), lTip = endSiteOf(lBall);
   if (rTip < 0 || lTip < 0)
-    throw UserError(SourceLocation{clip.source, 0, 0, {}}, fmt::format("joint '{}' has no End Site (the toe tip)", rTip < 0 ? j.rightBall : j.leftBall));
+    throw UserError(SourceLocation{clip.source, 0, 0, {}},
+                    fmt::format("joint '{}' has no End Site (the toe tip)", rTip < 0 ? j.rightBall : j.leftBall));
   const int count = clip.frameCount() - options.skipFrames;
   if (count < 3)
     throw UserError(SourceLocation{clip.source, 0, 0, {}},

@@ -24,7 +24,7 @@ struct FootPoints {
 };
 
 struct AnalysisFrame {
-  glm::dvec3 waist{0.0};           // midpoint of the hip joints
+  glm::dvec3 waist{0.0};  // midpoint of the hip joints
   glm::dvec3 rightHip{0.0}, leftHip{0.0};
   glm::dvec3 shoulderCentre{0.0};  // midpoint of the shoulder joints
   std::array<FootPoints, 2> feet;  // [0] right, [1] left
@@ -49,7 +49,7 @@ struct MotionFrames {
   double frameTime = 0.0;  // seconds
   std::vector<AnalysisFrame> frames;
   Floor floor;
-  std::vector<std::string> jointNames;           // joints with rotation channels
+  std::vector<std::string> jointNames;             // joints with rotation channels
   std::vector<std::vector<glm::dmat3>> rotations;  // [frame][joint]: rotation relative to the parent
 };
 
@@ -63,8 +63,8 @@ struct AnalysisJoints {
 
 struct FramesFromBvh {
   double metresPerUnit = 1.0;
-  int skipFrames = 0;        // CMU files start with a reference T-pose
-  double frameTime = 0.0;    // > 0 overrides the file's (75_03 is labelled 120 fps but was captured at 60)
+  int skipFrames = 0;      // CMU files start with a reference T-pose
+  double frameTime = 0.0;  // > 0 overrides the file's (75_03 is labelled 120 fps but was captured at 60)
   AnalysisJoints joints;
 };
 

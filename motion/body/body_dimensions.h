@@ -17,8 +17,8 @@ struct BodyDimensions {
   // Lateral offsets of joint centres from the midline (m).
   double shoulderHalfWidth = 0, hipHalfWidth = 0;
   // Capsule radii (m).
-  double trunkRadius = 0, neckRadius = 0, headRadius = 0, upperArmRadius = 0, forearmRadius = 0, handRadius = 0,
-         thighRadius = 0, shankRadius = 0, footRadius = 0, pelvisRadius = 0, shoulderRadius = 0;
+  double trunkRadius = 0, neckRadius = 0, headRadius = 0, upperArmRadius = 0, forearmRadius = 0, handRadius = 0, thighRadius = 0, shankRadius = 0,
+         footRadius = 0, pelvisRadius = 0, shoulderRadius = 0;
 
   double legLength() const { return thigh + shank; }  // hip to ankle
   // Throws UserError unless 0.5 m ≤ height ≤ 2.5 m.

@@ -37,18 +37,23 @@ struct Part {
 };
 // The legs are written from their world positions (legChannels), not from angles: inverse kinematics
 // takes them out of the sagittal plane. The ball (ToeBase) is rigid on the foot: its rotation is 0.
-constexpr std::array<Part, 6> kLeg = {{{"UpLeg", -1, kThighSeg}, {"Leg", 0, kShankSeg}, {"Foot", 1, kFootSeg},
-                                       {nullptr, 2, kFootSeg} /* heel */, {"ToeBase", 2, kFootSeg} /* the ball */,
+constexpr std::array<Part, 6> kLeg = {{{"UpLeg", -1, kThighSeg},
+                                       {"Leg", 0, kShankSeg},
+                                       {"Foot", 1, kFootSeg},
+                                       {nullptr, 2, kFootSeg} /* heel */,
+                                       {"ToeBase", 2, kFootSeg} /* the ball */,
                                        {nullptr, 4, kFootSeg} /* the toes' tip */}};
-constexpr std::array<Part, 8> kUpper = {{{"Spine", -1, kTrunkSeg}, {"Neck", 0, kNeckSeg}, {"Head", 1, kHeadSeg},
-                                         {nullptr, 2, kHeadSeg} /* top */, {"Arm", 0, kUpperArmSeg},
-                                         {"ForeArm", 4, kForearmSeg}, {"Hand", 5, kForearmSeg},
+constexpr std::array<Part, 8> kUpper = {{{"Spine", -1, kTrunkSeg},
+                                         {"Neck", 0, kNeckSeg},
+                                         {"Head", 1, kHeadSeg},
+                                         {nullptr, 2, kHeadSeg} /* top */,
+                                         {"Arm", 0, kUpperArmSeg},
+                                         {"ForeArm", 4, kForearmSeg},
+                                         {"Hand", 5, kForearmSeg},
                                          {nullptr, 6, kForearmSeg} /* fingertips */}};
 
 // Rest positions of one side's parts, from markers() of the all-zero pose at the origin.
-std::array<glm::dvec3, kLeg.size()> legRest(const SideMarkers& m) {
-  return {m.hipJoint, m.p[kKnee], m.ankle, m.p[kHeel], m.p[kToe], m.toeTip};
-}
+std::array<glm::dvec3, kLeg.size()> legRest(const SideMarkers& m) { return {m.hipJoint, m.p[kKnee], m.ankle, m.p[kHeel], m.p[kToe], m.toeTip}; }
 std::array<glm::dvec3, kUpper.size()> upperRest(const SideMarkers& m, const BodyDimensions& b) {
   // The fingertips: the whole hand (Winter's wrist to fingertip) along the forearm, through the hand
   // sphere's centre.
@@ -60,8 +65,7 @@ constexpr std::array<BvhChannel, 3> kRotations = {BvhChannel::Zrotation, BvhChan
 
 // Appends one side's parts; returns the joint index of each.
 template <std::size_t N>
-std::array<int, N> addParts(BvhClip& clip, const std::array<Part, N>& parts, const std::array<glm::dvec3, N>& rest,
-                            const std::string& side) {
+std::array<int, N> addParts(BvhClip& clip, const std::array<Part, N>& parts, const std::array<glm::dvec3, N>& rest, const std::string& side) {
   std::array<int, N> index{};
   for (std::size_t i = 0; i < N; ++i) {
     const Part& part = parts[i];
@@ -156,10 +160,13 @@ void unwrapAgainst(double* v, const double* previous) {
 BvhBody bvhBody(const BodyDimensions& body) {
   BvhBody bvh;
   bvh.clip.source = "hashire";
-  bvh.clip.joints.push_back(BvhJoint{"Hips", -1, glm::dvec3(0.0),
-                                     {BvhChannel::Xposition, BvhChannel::Yposition, BvhChannel::Zposition,
-                                      BvhChannel::Zrotation, BvhChannel::Xrotation, BvhChannel::Yrotation},
-                                     0, false});
+  bvh.clip.joints.push_back(BvhJoint{
+      "Hips",
+      -1,
+      glm::dvec3(0.0),
+      {BvhChannel::Xposition, BvhChannel::Yposition, BvhChannel::Zposition, BvhChannel::Zrotation, BvhChannel::Xrotation, BvhChannel::Yrotation},
+      0,
+      false});
   bvh.clip.channelCount = kRootChannels;
   // The rest pose at the origin, heading 0: the body frame is the world frame.
   const BodyMarkers rest = markers(BodyPose{}, body);

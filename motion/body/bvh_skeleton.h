@@ -34,8 +34,8 @@ namespace hashire::motion {
 // Where the points markers() places are in the skeleton: indices into BvhBody::clip.joints.
 struct BvhSideJoints {
   int hipJoint = -1, knee = -1, ankle = -1, heel = -1, toe = -1, tip = -1;  // UpLeg, Leg, Foot, its End Site, ToeBase, its End Site
-  int spine = -1, shoulderCentre = -1, headJoint = -1, headTop = -1;  // Spine (at the waist), Neck, Head, its End Site
-  int shoulder = -1, elbow = -1, wrist = -1, fingertips = -1;         // Arm, ForeArm, Hand, its End Site
+  int spine = -1, shoulderCentre = -1, headJoint = -1, headTop = -1;        // Spine (at the waist), Neck, Head, its End Site
+  int shoulder = -1, elbow = -1, wrist = -1, fingertips = -1;               // Arm, ForeArm, Hand, its End Site
 };
 
 struct BvhBody {

@@ -14,7 +14,7 @@ constexpr double kRadians = 3.14159265358979323846 / 180.0;
 // The foot frame pitched by `pitchDeg` from flat, for a flat foot `flat`.
 LegPose pitched(const LegPose& flat, glm::dvec3 forward, double pitchDeg, glm::dvec3 pivot) {
   const glm::dvec3 lateral = glm::cross(forward, glm::dvec3(0.0, 1.0, 0.0));  // the foot's right
-  const double a = pitchDeg * kRadians;  // toe up turns forward towards up: positive about the right
+  const double a = pitchDeg * kRadians;                                       // toe up turns forward towards up: positive about the right
   LegPose leg = flat;
   leg.ankle = pivot + rotateAbout(flat.ankle - pivot, lateral, a);
   leg.footForward = rotateAbout(flat.footForward, lateral, a);

@@ -13,7 +13,9 @@ constexpr double kG = 9.81;
 struct Step {
   double contact, flight, takeOffSpeed, peakForce;  // s, s, m/s, m/s² (force per mass)
   Step(double contactSeconds, double stepSeconds)
-      : contact(std::clamp(contactSeconds, 1e-3, stepSeconds)), flight(stepSeconds - contact), takeOffSpeed(0.5 * kG * flight),
+      : contact(std::clamp(contactSeconds, 1e-3, stepSeconds)),
+        flight(stepSeconds - contact),
+        takeOffSpeed(0.5 * kG * flight),
         peakForce(kPi * kG * (flight + contact) / (2.0 * contact)) {}
   // Height relative to the height at touch-down, τ seconds after it.
   double height(double tau) const {

@@ -91,9 +91,7 @@ FootMarkers footMarkers(const LegPose& leg, const BodyDimensions& b) {
   return m;
 }
 
-double flatFootDeg(const BodyDimensions& b) {
-  return -std::atan2(b.ankleHeight - b.footRadius, b.ankleToToe + b.heelBehindAnkle) / kRadians;
-}
+double flatFootDeg(const BodyDimensions& b) { return -std::atan2(b.ankleHeight - b.footRadius, b.ankleToToe + b.heelBehindAnkle) / kRadians; }
 
 LegPose flatFootOnGround(glm::dvec3 ground, glm::dvec3 forward, const BodyDimensions& b) {
   const double flat = flatFootDeg(b) * kRadians;
@@ -117,8 +115,7 @@ BodyMarkers markers(const BodyPose& pose, const BodyDimensions& body) {
   return m;
 }
 
-void appendBodyGeometry(const BodyMarkers& m, const BodyDimensions& b, std::vector<Capsule>& capsules,
-                        std::vector<Sphere>& spheres) {
+void appendBodyGeometry(const BodyMarkers& m, const BodyDimensions& b, std::vector<Capsule>& capsules, std::vector<Sphere>& spheres) {
   auto limb = [&](const char* name, glm::dvec3 a, glm::dvec3 c, double r, const char* material) {
     capsules.push_back(Capsule{name, a, c, r, material});
   };
@@ -147,8 +144,7 @@ void appendBodyGeometry(const BodyMarkers& m, const BodyDimensions& b, std::vect
 
 double lowestFootPoint(const BodyMarkers& m, const BodyDimensions& b) {
   double low = 1e30;
-  for (const SideMarkers* x : {&m.right, &m.left})
-    low = std::min({low, x->p[kHeel].y - b.footRadius, x->p[kToe].y - b.footRadius});
+  for (const SideMarkers* x : {&m.right, &m.left}) low = std::min({low, x->p[kHeel].y - b.footRadius, x->p[kToe].y - b.footRadius});
   return low;
 }
 

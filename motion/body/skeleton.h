@@ -86,8 +86,7 @@ struct BodyMarkers {
 BodyMarkers markers(const BodyPose& pose, const BodyDimensions& body);
 
 // The capsules and spheres of the body, named r_thigh, l_shank, trunk, head, … (docs/motion.md).
-void appendBodyGeometry(const BodyMarkers& m, const BodyDimensions& body, std::vector<Capsule>& capsules,
-                        std::vector<Sphere>& spheres);
+void appendBodyGeometry(const BodyMarkers& m, const BodyDimensions& body, std::vector<Capsule>& capsules, std::vector<Sphere>& spheres);
 
 // The lowest point of either foot's capsule (m above the ground).
 double lowestFootPoint(const BodyMarkers& m, const BodyDimensions& body);

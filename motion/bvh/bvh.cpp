@@ -67,8 +67,7 @@ class Tokens {
     const Token t = next(what);
     int v = 0;
     auto [ptr, ec] = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
-    if (ec != std::errc() || ptr != t.text.data() + t.text.size() || v < 0)
-      fail(t, fmt::format("expected {}, found '{}'", what, t.text));
+    if (ec != std::errc() || ptr != t.text.data() + t.text.size() || v < 0) fail(t, fmt::format("expected {}, found '{}'", what, t.text));
     return v;
   }
 
@@ -85,9 +84,7 @@ class Tokens {
   }
 
   [[noreturn]] void fail(const Token& t, const std::string& message) const { fail(t.line, t.column, message); }
-  [[noreturn]] void fail(int line, int col, const std::string& message) const {
-    throw UserError(SourceLocation{file_, line, col, {}}, message);
-  }
+  [[noreturn]] void fail(int line, int col, const std::string& message) const { throw UserError(SourceLocation{file_, line, col, {}}, message); }
   int line() const { return line_; }
   int column() const { return static_cast<int>(pos_ - lineStart_) + 1; }
 
@@ -114,9 +111,9 @@ class Tokens {
 
 BvhChannel channelFromName(Tokens& tokens) {
   const auto t = tokens.next("a channel name");
-  static const std::pair<const char*, BvhChannel> names[] = {
-      {"Xposition", BvhChannel::Xposition}, {"Yposition", BvhChannel::Yposition}, {"Zposition", BvhChannel::Zposition},
-      {"Xrotation", BvhChannel::Xrotation}, {"Yrotation", BvhChannel::Yrotation}, {"Zrotation", BvhChannel::Zrotation}};
+  static const std::pair<const char*, BvhChannel> names[] = {{"Xposition", BvhChannel::Xposition}, {"Yposition", BvhChannel::Yposition},
+                                                             {"Zposition", BvhChannel::Zposition}, {"Xrotation", BvhChannel::Xrotation},
+                                                             {"Yrotation", BvhChannel::Yrotation}, {"Zrotation", BvhChannel::Zrotation}};
   for (const auto& [name, channel] : names)
     if (t.text == name) return channel;
   tokens.fail(t, fmt::format("unknown channel '{}' (expected X/Y/Z position or rotation)", t.text));
@@ -149,8 +146,7 @@ void parseJointBody(Tokens& tokens, BvhClip& clip, int index, int depth) {
     child.parent = index;
     if (t.text == "JOINT") {
       child.name = std::string(tokens.restOfLine("a joint name").text);
-      if (depth + 1 >= kMaxBvhDepth)
-        tokens.fail(t, fmt::format("joints nest deeper than {} levels (a skeleton is a few dozen deep)", kMaxBvhDepth));
+      if (depth + 1 >= kMaxBvhDepth) tokens.fail(t, fmt::format("joints nest deeper than {} levels (a skeleton is a few dozen deep)", kMaxBvhDepth));
     } else if (t.text == "End") {
       tokens.expect("Site");
       child.name = clip.joints[index].name + "_End";
@@ -209,18 +205,19 @@ BvhClip parseBvh(const std::string& text, const std::string& file) {
     int frameLine = 0;
     for (int c = 0; c < clip.channelCount; ++c) {
       if (tokens.atEnd())
-        tokens.fail(tokens.line(), tokens.column(), fmt::format("the file declares {} frames of {} channels but ends in frame {}", frames, clip.channelCount, f + 1));
+        tokens.fail(tokens.line(), tokens.column(),
+                    fmt::format("the file declares {} frames of {} channels but ends in frame {}", frames, clip.channelCount, f + 1));
       const auto [value, line] = tokens.numberWithLine("a channel value");
       if (c == 0) frameLine = line;
       if (line != frameLine)
-        tokens.fail(frameLine, 1, fmt::format("frame {} has {} value{}; every frame needs {} on one line", f + 1, c, c == 1 ? "" : "s", clip.channelCount));
+        tokens.fail(frameLine, 1,
+                    fmt::format("frame {} has {} value{}; every frame needs {} on one line", f + 1, c, c == 1 ? "" : "s", clip.channelCount));
       clip.values.push_back(value);
     }
     // ...nor lend an extra value to the next: atEnd() moves to the next token, whose line we compare.
     if (!tokens.atEnd() && tokens.line() == frameLine)
       tokens.fail(frameLine, tokens.column(),
-                  fmt::format("frame {} has more than {} values; every frame needs {} on one line", f + 1, clip.channelCount,
-                              clip.channelCount));
+                  fmt::format("frame {} has more than {} values; every frame needs {} on one line", f + 1, clip.channelCount, clip.channelCount));
   }
   if (!tokens.atEnd()) {
     const auto extra = tokens.next("");

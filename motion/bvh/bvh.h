@@ -26,7 +26,7 @@ struct BvhClip {
   std::string source;            // file name, for messages
   std::vector<BvhJoint> joints;  // parents always precede children
   int channelCount = 0;
-  double frameTime = 0.0;  // seconds
+  double frameTime = 0.0;      // seconds
   std::vector<double> values;  // frameCount() × channelCount, row-major
 
   int frameCount() const { return channelCount > 0 ? static_cast<int>(values.size()) / channelCount : 0; }

@@ -77,9 +77,12 @@ class Writer {
   void joint(std::size_t j, int depth) {
     const BvhJoint& joint = clip_.joints[j];
     const std::string indent(static_cast<std::size_t>(depth), '\t');
-    if (j == 0) out_ += "ROOT " + joint.name + "\n";
-    else if (joint.endSite) out_ += indent + "End Site\n";
-    else out_ += indent + "JOINT " + joint.name + "\n";
+    if (j == 0)
+      out_ += "ROOT " + joint.name + "\n";
+    else if (joint.endSite)
+      out_ += indent + "End Site\n";
+    else
+      out_ += indent + "JOINT " + joint.name + "\n";
     out_ += indent + "{\n" + indent + "\tOFFSET";
     for (int i = 0; i < 3; ++i) appendNumber(out_ += ' ', joint.offset[i]);
     out_ += '\n';

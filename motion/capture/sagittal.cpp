@@ -130,10 +130,8 @@ SagittalClip analyseClip(const BvhClip& clip, const CaptureSettings& settings) {
     const glm::dvec3 shoulders = 0.5 * (p[rShoulder] + p[lShoulder]);
     SagittalFrame s;
     s.time = clip.frameTime * i;
-    const std::array<glm::dvec3, kAngleCount> segments = {p[headTop] - p[head],     p[head] - shoulders,
-                                                          shoulders - p[root],       p[rElbow] - p[rShoulder],
-                                                          p[rWrist] - p[rElbow],     p[rKnee] - p[rHip],
-                                                          p[rAnkle] - p[rKnee],      p[rToe] - p[rAnkle]};
+    const std::array<glm::dvec3, kAngleCount> segments = {p[headTop] - p[head],  p[head] - shoulders, shoulders - p[root],  p[rElbow] - p[rShoulder],
+                                                          p[rWrist] - p[rElbow], p[rKnee] - p[rHip],  p[rAnkle] - p[rKnee], p[rToe] - p[rAnkle]};
     for (int a = 0; a < kAngleCount; ++a) {
       const glm::dvec3 seg = segments[a];
       s.angles[a] = a <= kTrunk ? fromUp(seg, f) : a == kFoot ? fromForward(seg, f) : fromDown(seg, f);

@@ -16,8 +16,8 @@ namespace hashire::motion {
 
 // Which joints of the capture stand for the paper's nine markers (defaults: the CMU skeleton).
 struct MarkerJoints {
-  std::string root = "Hips";                  // the capture's root (checked to exist)
-  std::string head = "Head";                  // head joint; its End Site is the top of the head
+  std::string root = "Hips";  // the capture's root (checked to exist)
+  std::string head = "Head";  // head joint; its End Site is the top of the head
   std::string rightShoulder = "RightArm", leftShoulder = "LeftArm";
   std::string rightElbow = "RightForeArm", rightWrist = "RightHand";
   // The waist marker is the midpoint of the hip joints (CMU's Hips joint sits ~10 cm above them).
@@ -33,8 +33,8 @@ struct CaptureSettings {
 };
 
 struct SagittalFrame {
-  double time = 0.0;  // seconds from the first analysed frame
-  Angles angles{};    // degrees, right side; the foot's pitch from flat (see SagittalClip::footFlatDeg)
+  double time = 0.0;         // seconds from the first analysed frame
+  Angles angles{};           // degrees, right side; the foot's pitch from flat (see SagittalClip::footFlatDeg)
   double rootForward = 0.0;  // waist (hip-joint midpoint), metres along travel from its first position
   double rootHeight = 0.0;   // waist, metres above the ground
   double rightAnkleHeight = 0.0, rightToeHeight = 0.0, leftAnkleHeight = 0.0, leftToeHeight = 0.0;

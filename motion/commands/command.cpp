@@ -51,10 +51,8 @@ std::string canonicalText(const Command& c) {
     case CommandKind::kJump: {
       if (c.distanceM <= 0) return "跳躍";
       // The paper form takes exactly three characters: 2.0, 1.5, .75; other distances in metres.
-      if (const std::string one = fmt::format("{:.1f}", c.distanceM); one.size() == 3 && std::stod(one) == c.distanceM)
-        return one + "跳躍";
-      if (const std::string two = fmt::format("{:.2f}", c.distanceM); c.distanceM < 1 && std::stod(two) == c.distanceM)
-        return two.substr(1) + "跳躍";
+      if (const std::string one = fmt::format("{:.1f}", c.distanceM); one.size() == 3 && std::stod(one) == c.distanceM) return one + "跳躍";
+      if (const std::string two = fmt::format("{:.2f}", c.distanceM); c.distanceM < 1 && std::stod(two) == c.distanceM) return two.substr(1) + "跳躍";
       return number(c.distanceM) + "m跳躍";
     }
   }

@@ -11,10 +11,10 @@ enum class CommandKind { kRun, kStop, kTurn, kSpeed, kSetSpeed, kJump };
 
 struct Command {
   CommandKind kind = CommandKind::kRun;
-  double degrees = 0.0;   // kTurn: positive = left, negative = right
-  double deltaKmh = 0.0;  // kSpeed
-  double speedKmh = 0.0;  // kSetSpeed
-  double distanceM = 0.0; // kJump; 0 = the script's default distance
+  double degrees = 0.0;    // kTurn: positive = left, negative = right
+  double deltaKmh = 0.0;   // kSpeed
+  double speedKmh = 0.0;   // kSetSpeed
+  double distanceM = 0.0;  // kJump; 0 = the script's default distance
   bool operator==(const Command&) const = default;
 };
 

@@ -39,8 +39,7 @@ bool isDigit(char32_t c) { return c >= U'0' && c <= U'9'; }
 // these is an attempt at the paper's form, and gets the paper's strict rules.
 bool subcommandLike(std::u32string_view prefix) {
   for (char32_t c : prefix)
-    if (!(isDigit(c) || c == U'.' || c == U'+' || c == U'-' || std::u32string_view(U"大きく小さ").find(c) != std::u32string_view::npos))
-      return false;
+    if (!(isDigit(c) || c == U'.' || c == U'+' || c == U'-' || std::u32string_view(U"大きく小さ").find(c) != std::u32string_view::npos)) return false;
   return !prefix.empty();
 }
 
@@ -103,8 +102,7 @@ std::vector<std::string> nearestPaperCommands(std::u32string_view input, std::si
   std::vector<std::u32string> forms;
   for (auto& f : allPaperForms(input))
     if (std::find(forms.begin(), forms.end(), f) == forms.end()) forms.push_back(std::move(f));
-  std::stable_sort(forms.begin(), forms.end(),
-                   [&](const auto& a, const auto& b) { return editDistance(input, a) < editDistance(input, b); });
+  std::stable_sort(forms.begin(), forms.end(), [&](const auto& a, const auto& b) { return editDistance(input, a) < editDistance(input, b); });
   std::vector<std::string> out;
   for (std::size_t i = 0; i < forms.size() && out.size() < count; ++i)
     if (forms[i] != input) out.push_back(toUtf8(forms[i]));

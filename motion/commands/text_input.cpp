@@ -19,16 +19,14 @@ std::u32string normaliseInput(std::string_view text, const std::string& file, in
   // Validate first, so that the error can name the byte.
   for (std::size_t i = 0; i < text.size();) {
     utf8proc_int32_t cp = 0;
-    const auto n = utf8proc_iterate(reinterpret_cast<const utf8proc_uint8_t*>(text.data() + i),
-                                    static_cast<utf8proc_ssize_t>(text.size() - i), &cp);
+    const auto n = utf8proc_iterate(reinterpret_cast<const utf8proc_uint8_t*>(text.data() + i), static_cast<utf8proc_ssize_t>(text.size() - i), &cp);
     if (n < 1)  // the column counts bytes from 1, as compilers do
       throw UserError(SourceLocation{file, line, static_cast<int>(i) + 1, {}},
                       fmt::format("invalid UTF-8 (byte 0x{:02X})", static_cast<unsigned char>(text[i])));
     i += static_cast<std::size_t>(n);
   }
   utf8proc_uint8_t* out = nullptr;
-  const auto length = utf8proc_map(reinterpret_cast<const utf8proc_uint8_t*>(text.data()),
-                                   static_cast<utf8proc_ssize_t>(text.size()), &out,
+  const auto length = utf8proc_map(reinterpret_cast<const utf8proc_uint8_t*>(text.data()), static_cast<utf8proc_ssize_t>(text.size()), &out,
                                    static_cast<utf8proc_option_t>(UTF8PROC_STABLE | UTF8PROC_COMPOSE | UTF8PROC_COMPAT));
   if (length < 0) throw UserError(SourceLocation{file, line, 0, {}}, std::string("cannot normalise: ") + utf8proc_errmsg(length));
   const std::unique_ptr<utf8proc_uint8_t, decltype(&std::free)> owned(out, &std::free);

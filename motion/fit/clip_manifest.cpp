@@ -58,11 +58,16 @@ ClipManifest loadManifest(const std::string& folder) {
     const std::string kind = c["kind"].get<std::string>();
     ClipEntry entry;
     entry.file = c["file"].get<std::string>();
-    if (kind == "run") entry.kind = ClipKind::kRun;
-    else if (kind == "jump") entry.kind = ClipKind::kJump;
-    else if (kind == "start") entry.kind = ClipKind::kStart;
-    else if (kind == "running_jump") entry.kind = ClipKind::kRunningJump;
-    else fail(at + ".kind", fmt::format("expected {}, found \"{}\"", kKinds, kind));
+    if (kind == "run")
+      entry.kind = ClipKind::kRun;
+    else if (kind == "jump")
+      entry.kind = ClipKind::kJump;
+    else if (kind == "start")
+      entry.kind = ClipKind::kStart;
+    else if (kind == "running_jump")
+      entry.kind = ClipKind::kRunningJump;
+    else
+      fail(at + ".kind", fmt::format("expected {}, found \"{}\"", kKinds, kind));
     if (c.contains("subject")) {
       if (!c["subject"].is_string() || c["subject"].get<std::string>().empty()) fail(at + ".subject", "expected a non-empty string");
       entry.subject = c["subject"].get<std::string>();

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
+#include <Eigen/Dense>
 
 #include "base/user_error.h"
 #include "motion/fit/least_squares.h"
@@ -51,9 +51,7 @@ JumpEvents findJumpEvents(const SagittalClip& clip) {
     rLow = std::min(rLow, s.rightToeHeight), lLow = std::min(lLow, s.leftToeHeight);
     rAnkleLow = std::min(rAnkleLow, s.rightAnkleHeight), lAnkleLow = std::min(lAnkleLow, s.leftAnkleHeight);
   }
-  auto airborne = [&](const SagittalFrame& s) {
-    return s.rightToeHeight > rLow + kAirborneClearance && s.leftToeHeight > lLow + kAirborneClearance;
-  };
+  auto airborne = [&](const SagittalFrame& s) { return s.rightToeHeight > rLow + kAirborneClearance && s.leftToeHeight > lLow + kAirborneClearance; };
   // The longest run of frames with both feet off the ground is the flight.
   std::size_t bestStart = 0, bestLength = 0;
   for (std::size_t i = 0; i < f.size();) {
@@ -79,9 +77,7 @@ JumpEvents findJumpEvents(const SagittalClip& clip) {
   e.crouch = f[crouch].time;
 
   // Ground contacts of the ankles around the flight: within 1 cm of their lowest height.
-  auto grounded = [&](const SagittalFrame& s) {
-    return s.rightAnkleHeight < rAnkleLow + 0.01 && s.leftAnkleHeight < lAnkleLow + 0.01;
-  };
+  auto grounded = [&](const SagittalFrame& s) { return s.rightAnkleHeight < rAnkleLow + 0.01 && s.leftAnkleHeight < lAnkleLow + 0.01; };
   std::size_t before = bestStart, after = bestStart + bestLength;
   while (before > 0 && !grounded(f[before])) --before;
   while (after + 1 < f.size() && !grounded(f[after])) ++after;
@@ -130,8 +126,7 @@ JumpingModelParameters fitJumping(std::vector<JumpClipFit>& clips, const std::ve
     const double x0 = sampleAt(src, keys[0], [](const SagittalFrame& s) { return s.rootForward; });
     for (double tau : p.tau) {
       const double t = clipTime(keys, tau);
-      for (int i = 0; i < kAngleCount; ++i)
-        clip.angles[i].push_back(sampleAt(src, t, [i](const SagittalFrame& s) { return s.angles[i]; }));
+      for (int i = 0; i < kAngleCount; ++i) clip.angles[i].push_back(sampleAt(src, t, [i](const SagittalFrame& s) { return s.angles[i]; }));
       clip.rootForward.push_back(sampleAt(src, t, [](const SagittalFrame& s) { return s.rootForward; }) - x0);
       clip.rootHeight.push_back(sampleAt(src, t, [](const SagittalFrame& s) { return s.rootHeight; }) / src.legLength);
     }

@@ -19,10 +19,10 @@ constexpr int kSamplesPerJumpPhase = 32;
 constexpr double kMaxCountermovementSeconds = 1.0, kMaxRecoverySeconds = 1.0;
 
 struct JumpEvents {
-  double crouch = 0.0;  // seconds (clip time): the root's lowest point before take-off
+  double crouch = 0.0;                  // seconds (clip time): the root's lowest point before take-off
   double takeOff = 0.0, landing = 0.0;  // both toes leave the ground / the first toe returns
-  double distance = 0.0;  // metres: ankles' displacement between their last ground contact before
-                          // take-off and their first after landing, along the direction of travel
+  double distance = 0.0;                // metres: ankles' displacement between their last ground contact before
+                                        // take-off and their first after landing, along the direction of travel
 };
 
 // Throws UserError naming the clip when no flight phase (both feet off the ground) is found.

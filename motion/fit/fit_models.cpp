@@ -45,8 +45,8 @@ std::vector<std::string> subjectsOf(const std::vector<RunClipFit>& runs) {
 
 // Fills per-clip RMSE in sample and held out (the model fitted without the clip's subject) for a
 // running form; returns the mean held-out RMSE over subjects.
-double reportRunning(const std::vector<RunClipFit>& runs, const std::vector<std::string>& files, RunningForm form, int k,
-                     double shrink, const RunningModelParameters& all, ModelProvenance& provenance) {
+double reportRunning(const std::vector<RunClipFit>& runs, const std::vector<std::string>& files, RunningForm form, int k, double shrink,
+                     const RunningModelParameters& all, ModelProvenance& provenance) {
   const RunningModel model(all);
   const std::vector<std::string> subjects = subjectsOf(runs);
   provenance.clips.clear();
@@ -193,8 +193,8 @@ FitResults fitModels(const ClipManifest& manifest) {
   for (std::size_t i = 0; i < out.runs.size(); ++i)
     for (std::size_t j = 0; j < out.runs.size(); ++j) {
       if (i == j || std::abs(out.runs[i].speedKmh - out.runs[j].speedKmh) > kRealVsRealMaxSpeedGapKmh) continue;
-      out.realVsReal.push_back({out.runFiles[i], out.runFiles[j], out.runs[i].subject == out.runs[j].subject,
-                                meanOf(realVsRealRmse(out.runs[i], out.runs[j], bestK))});
+      out.realVsReal.push_back(
+          {out.runFiles[i], out.runFiles[j], out.runs[i].subject == out.runs[j].subject, meanOf(realVsRealRmse(out.runs[i], out.runs[j], bestK))});
     }
 
   // Jumping: eq. (3)-(6), the angles' slopes in d shrunk as held-out error says.
@@ -228,10 +228,11 @@ FitResults fitModels(const ClipManifest& manifest) {
     ModelProvenance prov;
     JumpingModelParameters p = reportJumping(shrink, prov);
     out.jumpingHeldOut.push_back({0, shrink, prov.heldOutMeanRmseDeg});
-    if (prov.heldOutMeanRmseDeg < bestJump - 1e-9) bestJump = prov.heldOutMeanRmseDeg, out.jumping = p, out.jumpingProvenance = prov, out.jumpingSlopeShrink = shrink;
+    if (prov.heldOutMeanRmseDeg < bestJump - 1e-9)
+      bestJump = prov.heldOutMeanRmseDeg, out.jumping = p, out.jumpingProvenance = prov, out.jumpingSlopeShrink = shrink;
   }
   reportJumping(out.jumpingSlopeShrink, out.jumpingProvenance);  // leaves the clips resampled as the kept fit has them
-  const JumpingModel validated(out.jumping);  // refuses an inconsistent fit before anything is written
+  const JumpingModel validated(out.jumping);                     // refuses an inconsistent fit before anything is written
   return out;
 }
 

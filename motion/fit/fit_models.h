@@ -36,7 +36,7 @@ struct RealVsReal {
 // A start from standing (kind "start"): when the runner set off and what the capture shows of it.
 struct StartReport {
   std::string file;
-  double steadyFrom = 0.0;       // s (clip time): from here on the clip fits the running model
+  double steadyFrom = 0.0;  // s (clip time): from here on the clip fits the running model
   double steadySpeedKmh = 0.0;
   double accelerationMs2 = 0.0;  // mean horizontal acceleration from setting off to steady speed
   double setOff = 0.0;           // s: when the waist first moved faster than 0.3 m/s
@@ -52,7 +52,7 @@ struct FitResults {
   };
   std::vector<Candidate> fourierHeldOut;  // every (K, shrinkage) tried, with its mean held-out RMSE over subjects
   double fourierSlopeShrink = 1.0;
-  std::string defaultForm;                             // "sine" or "fourier": the lower held-out error
+  std::string defaultForm;  // "sine" or "fourier": the lower held-out error
   JumpingModelParameters jumping;
   ModelProvenance jumpingProvenance;
   std::vector<Candidate> jumpingHeldOut;  // every shrinkage tried (harmonics 0)

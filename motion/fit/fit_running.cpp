@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
+#include <Eigen/Dense>
 
 #include "base/user_error.h"
 #include "motion/fit/gait_events.h"
@@ -46,8 +46,7 @@ RunClipFit fitRunClip(const SagittalClip& clip, const std::vector<double>& touch
   const double duration = time.back();
   double period = kTwoPi / all.omega;
   int strides = static_cast<int>(std::floor(duration / period + 1e-6));
-  if (strides < 1)
-    fail(fmt::format("the clip lasts {:.2f} s, less than one stride ({:.2f} s)", duration, period));
+  if (strides < 1) fail(fmt::format("the clip lasts {:.2f} s, less than one stride ({:.2f} s)", duration, period));
   RunClipFit fit;
   fit.source = clip.source;
   fit.speedKmh = clip.speedKmh;
@@ -63,9 +62,8 @@ RunClipFit fitRunClip(const SagittalClip& clip, const std::vector<double>& touch
   fit.windowEnd = fit.windowStart + strides * period;
   fit.strides = strides;
   // The phase reference: the strike nearest the window start.
-  fit.strikeTime = *std::min_element(strikes.begin(), strikes.end(), [&](double a, double b) {
-    return std::abs(a - fit.windowStart) < std::abs(b - fit.windowStart);
-  });
+  fit.strikeTime = *std::min_element(strikes.begin(), strikes.end(),
+                                     [&](double a, double b) { return std::abs(a - fit.windowStart) < std::abs(b - fit.windowStart); });
 
   std::size_t from = 0, to = clip.frames.size();
   while (from < to && time[from] < fit.windowStart - 1e-9) ++from;
@@ -149,7 +147,8 @@ RunningModelParameters regressRunning(const std::vector<RunClipFit>& clips, Runn
   for (int i = 0; i < kAngleCount; ++i) {
     p.capturedRange[i] = {1e30, -1e30};
     for (const auto& c : clips)
-      for (double a : c.angles[i]) p.capturedRange[i].min = std::min(p.capturedRange[i].min, a), p.capturedRange[i].max = std::max(p.capturedRange[i].max, a);
+      for (double a : c.angles[i])
+        p.capturedRange[i].min = std::min(p.capturedRange[i].min, a), p.capturedRange[i].max = std::max(p.capturedRange[i].max, a);
   }
 
   // Valid speeds: a jog to a fast run, 7–20 km/h, or wider where the captures reach further (from

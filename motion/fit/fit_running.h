@@ -21,16 +21,16 @@ constexpr double kSlowestRunKmh = 7.0, kFastestRunKmh = 20.0;
 struct RunClipFit {
   std::string source;
   double speedKmh = 0.0;
-  double strikeTime = 0.0;           // the right foot strike taken as phase 0 (s, clip time)
+  double strikeTime = 0.0;                    // the right foot strike taken as phase 0 (s, clip time)
   double windowStart = 0.0, windowEnd = 0.0;  // whole strides fitted (s, clip time)
   int strides = 0;
-  std::vector<double> time;          // window samples, seconds from the strike
+  std::vector<double> time;                 // window samples, seconds from the strike
   std::vector<std::vector<double>> angles;  // [angle][sample], degrees
-  std::vector<double> rootHeight;    // [sample], in leg lengths (hip to ankle) so that it fits any body
-  std::vector<double> rootSurge;     // [sample], leg lengths ahead of steady travel over the window
-  SharedFrequencyFit sine;           // K = 1
-  SharedFrequencyFit rootFit;        // one sine at 2ω
-  SharedFrequencyFit surgeFit;       // one sine at 2ω
+  std::vector<double> rootHeight;           // [sample], in leg lengths (hip to ankle) so that it fits any body
+  std::vector<double> rootSurge;            // [sample], leg lengths ahead of steady travel over the window
+  SharedFrequencyFit sine;                  // K = 1
+  SharedFrequencyFit rootFit;               // one sine at 2ω
+  SharedFrequencyFit surgeFit;              // one sine at 2ω
   // One foot's ground contact as a fraction of the stride, as `hashire analyze` measures it (set by
   // fitModels, which has the capture's joints).
   double stanceFraction = 0.0;

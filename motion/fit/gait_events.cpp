@@ -23,12 +23,8 @@ std::vector<double> crossings(const std::vector<double>& time, const std::vector
 
 }  // namespace
 
-std::vector<double> footStrikes(const std::vector<double>& time, const std::vector<double>& height) {
-  return crossings(time, height, true);
-}
+std::vector<double> footStrikes(const std::vector<double>& time, const std::vector<double>& height) { return crossings(time, height, true); }
 
-std::vector<double> footLiftOffs(const std::vector<double>& time, const std::vector<double>& height) {
-  return crossings(time, height, false);
-}
+std::vector<double> footLiftOffs(const std::vector<double>& time, const std::vector<double>& height) { return crossings(time, height, false); }
 
 }  // namespace hashire::motion

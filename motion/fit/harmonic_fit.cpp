@@ -19,8 +19,7 @@ double FourierSeries::operator()(double omega, double t) const {
 double FourierSeries::amplitude() const { return std::hypot(a.at(0), b.at(0)); }
 double FourierSeries::phase() const { return std::atan2(-b.at(0), a.at(0)); }
 
-SharedFrequencyFit fitAtFrequency(const std::vector<double>& t, const std::vector<std::vector<double>>& signals,
-                                  double omega, int harmonics) {
+SharedFrequencyFit fitAtFrequency(const std::vector<double>& t, const std::vector<std::vector<double>>& signals, double omega, int harmonics) {
   const auto n = static_cast<Eigen::Index>(t.size());
   const Eigen::Index columns = 1 + 2 * harmonics;
   Eigen::MatrixXd design(n, columns);
@@ -50,8 +49,8 @@ SharedFrequencyFit fitAtFrequency(const std::vector<double>& t, const std::vecto
   return fit;
 }
 
-SharedFrequencyFit fitSharedFrequency(const std::vector<double>& t, const std::vector<std::vector<double>>& signals,
-                                      double omegaMin, double omegaMax, int harmonics) {
+SharedFrequencyFit fitSharedFrequency(const std::vector<double>& t, const std::vector<std::vector<double>>& signals, double omegaMin, double omegaMax,
+                                      int harmonics) {
   auto rss = [&](double w) { return fitAtFrequency(t, signals, w, 1).rss; };
   constexpr int kSteps = 400;
   const double step = (omegaMax - omegaMin) / kSteps;

@@ -29,11 +29,10 @@ struct SharedFrequencyFit {
 };
 
 // The linear fit at a given ω.
-SharedFrequencyFit fitAtFrequency(const std::vector<double>& t, const std::vector<std::vector<double>>& signals,
-                                  double omega, int harmonics);
+SharedFrequencyFit fitAtFrequency(const std::vector<double>& t, const std::vector<std::vector<double>>& signals, double omega, int harmonics);
 
 // ω searched in [omegaMin, omegaMax] with K = 1, then the series refitted with `harmonics`.
-SharedFrequencyFit fitSharedFrequency(const std::vector<double>& t, const std::vector<std::vector<double>>& signals,
-                                      double omegaMin, double omegaMax, int harmonics);
+SharedFrequencyFit fitSharedFrequency(const std::vector<double>& t, const std::vector<std::vector<double>>& signals, double omegaMin, double omegaMax,
+                                      int harmonics);
 
 }  // namespace hashire::motion

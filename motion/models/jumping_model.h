@@ -17,11 +17,11 @@ namespace hashire::motion {
 enum JumpPhase { kCountermovement = 0, kPushOff, kFlight, kLanding, kJumpPhaseCount };
 
 struct JumpingModelParameters {
-  std::array<Linear, kJumpPhaseCount> phaseSeconds{};  // duration of each phase, in d (metres)
-  std::vector<double> tau;                  // sample positions in [0, kJumpPhaseCount], increasing
+  std::array<Linear, kJumpPhaseCount> phaseSeconds{};   // duration of each phase, in d (metres)
+  std::vector<double> tau;                              // sample positions in [0, kJumpPhaseCount], increasing
   std::array<std::vector<Linear>, kAngleCount> angles;  // [angle][sample]: α·d + β, degrees
-  std::vector<Linear> rootForward;  // [sample]: metres along the jump from the root's start
-  std::vector<Linear> rootHeight;   // [sample]: above the ground, in leg lengths (hip to ankle)
+  std::vector<Linear> rootForward;                      // [sample]: metres along the jump from the root's start
+  std::vector<Linear> rootHeight;                       // [sample]: above the ground, in leg lengths (hip to ankle)
   double minDistance = 0.0, maxDistance = 0.0;          // valid d (metres)
 };
 

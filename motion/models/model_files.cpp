@@ -49,9 +49,7 @@ class Reader {
     }
   }
   const ordered_json& doc() const { return doc_; }
-  [[noreturn]] void fail(const std::string& field, const std::string& m) const {
-    throw UserError(SourceLocation{file_, 0, 0, field}, m);
-  }
+  [[noreturn]] void fail(const std::string& field, const std::string& m) const { throw UserError(SourceLocation{file_, 0, 0, field}, m); }
   const ordered_json& at(const ordered_json& j, const std::string& key, const std::string& field) const {
     if (!j.is_object() || !j.contains(key)) fail(field + (field.empty() ? "" : ".") + key, "missing");
     return j.at(key);
@@ -168,9 +166,12 @@ RunningModelParameters runningModelFromJson(const std::string& text, const std::
   const auto& d = r.doc();
   RunningModelParameters p;
   const auto& form = r.at(d, "form", "");
-  if (form == "sine") p.form = RunningForm::kSine;
-  else if (form == "fourier") p.form = RunningForm::kFourier;
-  else r.fail("form", "expected \"sine\" or \"fourier\"");
+  if (form == "sine")
+    p.form = RunningForm::kSine;
+  else if (form == "fourier")
+    p.form = RunningForm::kFourier;
+  else
+    r.fail("form", "expected \"sine\" or \"fourier\"");
   const auto& h = r.at(d, "harmonics", "");
   if (!h.is_number_integer() || h.get<int>() < 1 || h.get<int>() > 16) r.fail("harmonics", "expected an integer from 1 to 16");
   p.harmonics = h.get<int>();

@@ -15,11 +15,11 @@
 namespace hashire::motion {
 
 struct ClipReport {
-  std::string file;      // as listed in the clip manifest
-  std::string subject;   // who was captured
-  double measure = 0.0;  // speed (km/h) or distance (m)
-  std::string detail;    // e.g. "1 stride, 0.80 s from the right foot strike at 0.42 s"
-  Angles rmseDeg{};      // the model at this clip's speed/distance against the clip
+  std::string file;         // as listed in the clip manifest
+  std::string subject;      // who was captured
+  double measure = 0.0;     // speed (km/h) or distance (m)
+  std::string detail;       // e.g. "1 stride, 0.80 s from the right foot strike at 0.42 s"
+  Angles rmseDeg{};         // the model at this clip's speed/distance against the clip
   Angles heldOutRmseDeg{};  // the model fitted without any clip of this subject
 };
 

@@ -62,10 +62,10 @@ class RunningModel {
   // Right-side angles (degrees) at stride phase `phase` (radians; 0 = right foot strike), saturated
   // into the captured ranges.
   Angles angles(double speedKmh, double phase) const;
-  double rootHeight(double speedKmh, double phase) const;  // leg lengths: the fitted sine
+  double rootHeight(double speedKmh, double phase) const;                           // leg lengths: the fitted sine
   double rootMeanHeight(double speedKmh) const { return p_.rootOffset(speedKmh); }  // leg lengths
-  double rootSurge(double speedKmh, double phase) const;   // leg lengths, zero mean over a stride
-  double stanceFraction(double speedKmh) const;            // clamped to [0.15, 0.6]
+  double rootSurge(double speedKmh, double phase) const;                            // leg lengths, zero mean over a stride
+  double stanceFraction(double speedKmh) const;                                     // clamped to [0.15, 0.6]
 
   // Speed range within which every amplitude is positive and ω > 0, intersected with the range
   // stored when fitting.

@@ -111,7 +111,8 @@ SettingReader choice(std::string ScriptSettings::*field, std::vector<std::string
 const std::map<std::string, SettingReader, std::less<>>& settingReaders() {
   static const std::map<std::string, SettingReader, std::less<>> readers = {
       {"fps", number(&ScriptSettings::fps, 1, 240, " frames per second")},
-      {"duration", [](ScriptSettings& s, std::string_view v) {
+      {"duration",
+       [](ScriptSettings& s, std::string_view v) {
          const auto x = parseNumber(v);
          if (!x || *x <= 0 || *x > kMaxDuration) throw std::runtime_error(fmt::format("expected seconds, more than 0 and at most {}", kMaxDuration));
          s.duration = *x;
@@ -124,7 +125,8 @@ const std::map<std::string, SettingReader, std::less<>>& settingReaders() {
       {"camera_azimuth", number(&ScriptSettings::cameraAzimuth, -360, 360, " degrees")},
       {"camera_elevation", number(&ScriptSettings::cameraElevation, -89, 89, " degrees")},
       {"camera_view_height", number(&ScriptSettings::cameraViewHeight, 0.1, 1000, " m")},
-      {"seed", [](ScriptSettings& s, std::string_view v) {
+      {"seed",
+       [](ScriptSettings& s, std::string_view v) {
          std::uint64_t x = 0;
          auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
          if (ec != std::errc() || ptr != v.data() + v.size()) throw std::runtime_error("expected a whole number >= 0");
@@ -151,10 +153,8 @@ void readSetting(const Line& line, std::size_t eq, std::map<std::string, int>& s
   std::size_t valueEnd = line.text.size();
   while (valueEnd > valueStart && isBlank(line.text[valueEnd - 1])) --valueEnd;
   const auto reader = settingReaders().find(name);
-  if (reader == settingReaders().end())
-    line.fail(nameStart, fmt::format("unknown setting '{}' (known: {})", name, knownSettings()));
-  if (auto it = seen.find(name); it != seen.end())
-    line.fail(nameStart, fmt::format("'{}' is already set on line {}", name, it->second));
+  if (reader == settingReaders().end()) line.fail(nameStart, fmt::format("unknown setting '{}' (known: {})", name, knownSettings()));
+  if (auto it = seen.find(name); it != seen.end()) line.fail(nameStart, fmt::format("'{}' is already set on line {}", name, it->second));
   seen[name] = line.number;
   if (valueStart >= valueEnd) line.fail(eq, fmt::format("'{}' needs a value", name));
   try {
@@ -179,8 +179,10 @@ Script parseScript(const std::string& rawText, const std::string& file) {
   if (text.find('\r') != std::string_view::npos) {
     unified.reserve(text.size());
     for (std::size_t i = 0; i < text.size(); ++i) {
-      if (text[i] != '\r') unified.push_back(text[i]);
-      else if (i + 1 >= text.size() || text[i + 1] != '\n') unified.push_back('\n');
+      if (text[i] != '\r')
+        unified.push_back(text[i]);
+      else if (i + 1 >= text.size() || text[i + 1] != '\n')
+        unified.push_back('\n');
     }
     text = unified;
   }
@@ -214,7 +216,9 @@ Script parseScript(const std::string& rawText, const std::string& file) {
     const std::string_view timeText = body.substr(first, timeEnd - first);
     const bool relative = timeText.front() == '+';
     const auto t = parseNumber(relative ? timeText.substr(1) : timeText);
-    if (!t) line.fail(first, fmt::format("expected a time in seconds (2.5) or after the previous command (+1.5), or a setting 'name = value'; found '{}'", timeText));
+    if (!t)
+      line.fail(first, fmt::format("expected a time in seconds (2.5) or after the previous command (+1.5), or a setting 'name = value'; found '{}'",
+                                   timeText));
     if (relative && previous < 0) line.fail(first, "a relative time (+…) needs a command before it");
     const double time = relative ? previous + *t : *t;
     if (time < 0) line.fail(first, fmt::format("time {} is negative", time));
@@ -244,9 +248,9 @@ Script parseScript(const std::string& rawText, const std::string& file) {
     throw UserError(SourceLocation{file, number, 1, {}},
                     "the script has no commands: give at least one, as a time and a command (0 走れ, or 0 停止 to stand)");
   if (script.settings.duration && script.events.back().time > *script.settings.duration)
-    throw UserError(SourceLocation{file, script.events.back().line, 1, {}},
-                    fmt::format("command at {} s is after the end of the script (duration = {})", script.events.back().time,
-                                *script.settings.duration));
+    throw UserError(
+        SourceLocation{file, script.events.back().line, 1, {}},
+        fmt::format("command at {} s is after the end of the script (duration = {})", script.events.back().time, *script.settings.duration));
   return script;
 }
 

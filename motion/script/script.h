@@ -10,9 +10,9 @@
 // Every mistake is a UserError at file:line:column.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
-#include <map>
 #include <vector>
 
 #include "motion/commands/command.h"
@@ -24,9 +24,9 @@ struct ScriptSettings {
   std::optional<double> duration;  // seconds; default: the last command + 3 s (or the end of its jump)
   double speedKmh = 10.0;          // the speed 走れ starts at
   double bodyHeight = 1.70;
-  double jumpDistance = 1.0;       // metres, for 跳躍 without a distance
-  std::string model = "default";   // running model form: default (the lower held-out error), sine (the paper's) or fourier
-  std::string camera = "tracking"; // tracking or fixed
+  double jumpDistance = 1.0;        // metres, for 跳躍 without a distance
+  std::string model = "default";    // running model form: default (the lower held-out error), sine (the paper's) or fourier
+  std::string camera = "tracking";  // tracking or fixed
   double cameraAzimuth = -45.0, cameraElevation = 30.0, cameraViewHeight = 3.0;
   std::uint64_t seed = 0;
 };

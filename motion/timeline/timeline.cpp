@@ -81,7 +81,9 @@ const char* japaneseName(Activity a) {
 }
 
 Timeline::Timeline(Script script, RunningModel running, JumpingModel jumping)
-    : script_(std::move(script)), running_(std::move(running)), jumping_(std::move(jumping)),
+    : script_(std::move(script)),
+      running_(std::move(running)),
+      jumping_(std::move(jumping)),
       body_(BodyDimensions::fromHeight(script_.settings.bodyHeight)) {
   stand_ = jumpingPose(jumping_, body_, std::clamp(script_.settings.jumpDistance, jumping_.minDistance(), jumping_.maxDistance()), 0.0);
   targetSpeed_ = script_.settings.speedKmh;
@@ -89,8 +91,8 @@ Timeline::Timeline(Script script, RunningModel running, JumpingModel jumping)
     const double clamped = std::clamp(targetSpeed_, running_.minSpeed(), running_.maxSpeed());
     const auto line = script_.settingLines.find("speed");
     warnings_.push_back({line != script_.settingLines.end() ? line->second : 0,
-                         fmt::format("speed = {} km/h is outside the running model's valid range [{}, {}]; using {}",
-                                        targetSpeed_, running_.minSpeed(), running_.maxSpeed(), clamped)});
+                         fmt::format("speed = {} km/h is outside the running model's valid range [{}, {}]; using {}", targetSpeed_,
+                                     running_.minSpeed(), running_.maxSpeed(), clamped)});
     targetSpeed_ = clamped;
   }
   simulate();
@@ -114,8 +116,9 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
   auto warn = [&](const std::string& m) { warnings_.push_back({event.line, m}); };
   auto clampSpeed = [&](double v) {
     const double c = std::clamp(v, running_.minSpeed(), running_.maxSpeed());
-    if (c != v) warn(fmt::format("speed {} km/h is outside the running model's valid range [{}, {}]; using {}", v,
-                                 running_.minSpeed(), running_.maxSpeed(), c));
+    if (c != v)
+      warn(
+          fmt::format("speed {} km/h is outside the running model's valid range [{}, {}]; using {}", v, running_.minSpeed(), running_.maxSpeed(), c));
     return c;
   };
   for (const Command& c : event.commands) {
@@ -130,12 +133,15 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
         resumeAfterJump_ = false;
         break;
       case CommandKind::kTurn:
-        if (!wantRunning_ && !s.stepping) warn(fmt::format("{} while standing turns at the next 走れ (the feet turn with the steps)", canonicalText(c)));
+        if (!wantRunning_ && !s.stepping)
+          warn(fmt::format("{} while standing turns at the next 走れ (the feet turn with the steps)", canonicalText(c)));
         targetHeading_ += radians(c.degrees);
         break;
       case CommandKind::kSpeed:
-        if (!wantRunning_) warn(fmt::format("{} has no effect while standing", canonicalText(c)));
-        else targetSpeed_ = clampSpeed(targetSpeed_ + c.deltaKmh);
+        if (!wantRunning_)
+          warn(fmt::format("{} has no effect while standing", canonicalText(c)));
+        else
+          targetSpeed_ = clampSpeed(targetSpeed_ + c.deltaKmh);
         break;
       case CommandKind::kSetSpeed: targetSpeed_ = clampSpeed(c.speedKmh); break;
       case CommandKind::kJump: {
@@ -149,8 +155,8 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
         }
         const double clamped = std::clamp(d, jumping_.minDistance(), jumping_.maxDistance());
         if (clamped != d)
-          warn(fmt::format("jump distance {} m is outside the jumping model's valid range [{}, {}]; using {}", d,
-                           jumping_.minDistance(), jumping_.maxDistance(), clamped));
+          warn(fmt::format("jump distance {} m is outside the jumping model's valid range [{}, {}]; using {}", d, jumping_.minDistance(),
+                           jumping_.maxDistance(), clamped));
         d = clamped;
         // Not running (yet, or any more): a standing jump, then running on if it was wanted.
         if (wantRunning_) wantRunning_ = false, resumeAfterJump_ = true;
@@ -298,8 +304,10 @@ void Timeline::beginLeap(MotionState& s, int side) {
     l.vOut = 0.5 * kGravity * l.flight - kLeapTakeOffRiseMetres / l.flight;
     l.vLand = kGravity * l.flight - l.vOut;
     l.contact = l.landingContact = l.runContact;
-    while (peakContactAcceleration(l.contact, l.vIn, l.vOut, kLeapTakeOffRiseMetres) > kMaxLegThrustMs2 && l.contact < longestStance) l.contact += 0.005;
-    while (peakContactAcceleration(l.landingContact, l.vLand, l.vIn) > kMaxLegThrustMs2 && l.landingContact < longestStance) l.landingContact += 0.005;
+    while (peakContactAcceleration(l.contact, l.vIn, l.vOut, kLeapTakeOffRiseMetres) > kMaxLegThrustMs2 && l.contact < longestStance)
+      l.contact += 0.005;
+    while (peakContactAcceleration(l.landingContact, l.vLand, l.vIn) > kMaxLegThrustMs2 && l.landingContact < longestStance)
+      l.landingContact += 0.005;
     return l.contact < longestStance && l.landingContact < longestStance;
   };
   double longest = kMaxLeapFlightSeconds;
@@ -382,6 +390,19 @@ void Timeline::simulate() {
     if (t > duration_ + 1e-9) {
       // Without a fixed end, a jump or stop under way at the end is allowed to finish.
       const bool settled = s.jump < 0 && pendingJump_ < 0 && s.leap < 0 && pendingLeap_ < 0 && !glide_.active && !(s.stepping && !wantRunning_);
+      if (fixedEnd && (s.jump >= 0 || s.leap >= 0 || pendingJump_ > 0.0 || pendingLeap_ > 0.0)) {
+        // The film ends in the middle of a jump: say so, on the jump's line, with when it would land.
+        double ends = t;
+        if (s.jump >= 0)
+          ends = jumps_[static_cast<std::size_t>(s.jump)].start + jumping_.durationSeconds(jumps_[static_cast<std::size_t>(s.jump)].distance);
+        if (s.leap >= 0) {
+          const LeapInstance& l = leaps_[static_cast<std::size_t>(s.leap)];
+          ends = l.takeOff + l.contact + l.flight + l.landingContact;
+        }
+        const int line = s.event >= 0 ? events[static_cast<std::size_t>(s.event)].line : 0;
+        warnings_.push_back({line, ends > t ? fmt::format("the jump is cut by duration = {} s (it lands and recovers by {:.2f} s)", duration_, ends)
+                                            : fmt::format("the jump is cut by duration = {} s (it has not begun)", duration_)});
+      }
       if (fixedEnd || (settled && waiting.empty() && next >= events.size())) break;
       duration_ = t;
     }
@@ -393,8 +414,10 @@ void Timeline::simulate() {
       waiting.pop_front();
     }
     while (next < events.size() && events[next].time <= t + 1e-9) {
-      if (busy() || !waiting.empty()) waiting.push_back(static_cast<int>(next));
-      else apply(events[next], s, static_cast<int>(next));
+      if (busy() || !waiting.empty())
+        waiting.push_back(static_cast<int>(next));
+      else
+        apply(events[next], s, static_cast<int>(next));
       ++next;
     }
 
@@ -433,7 +456,8 @@ void Timeline::simulate() {
       // acceleration stays at its limit while more than that is left to go, and tapers after.
       const double target = s.leap >= 0 ? v : wantRunning_ ? targetSpeed_ / 3.6 : (s.stepping ? 0.9 * kGatherSpeedMs : 0.0);
       const double error = target - v;
-      const double wanted = std::copysign(std::min(error > 0.0 ? kMaxAccelerationMs2 : kMaxBrakingMs2, std::sqrt(2.0 * kMaxJerkMs3 * std::abs(error))), error);
+      const double wanted =
+          std::copysign(std::min(error > 0.0 ? kMaxAccelerationMs2 : kMaxBrakingMs2, std::sqrt(2.0 * kMaxJerkMs3 * std::abs(error))), error);
       double& acceleration = s.forwardAcceleration;  // the controller's state is the state's
       acceleration = approach(acceleration, wanted, kMaxJerkMs3 * step);
       double nv = v + acceleration * step;
@@ -466,10 +490,14 @@ void Timeline::simulate() {
     }
     if (s.stepping) stepGait(s);
 
-    if (s.leap >= 0) s.state = Activity::kJumping;
-    else if (glide_.active || (s.stepping && !wantRunning_)) s.state = Activity::kStopping;
-    else if (!s.stepping) s.state = Activity::kStanding;
-    else s.state = std::abs(s.yawRate) > radians(1.0) ? Activity::kTurning : Activity::kRunning;
+    if (s.leap >= 0)
+      s.state = Activity::kJumping;
+    else if (glide_.active || (s.stepping && !wantRunning_))
+      s.state = Activity::kStopping;
+    else if (!s.stepping)
+      s.state = Activity::kStanding;
+    else
+      s.state = std::abs(s.yawRate) > radians(1.0) ? Activity::kTurning : Activity::kRunning;
     steps_.push_back(s);
   }
 }

@@ -91,18 +91,18 @@ const char* japaneseName(Activity activity);  // 停止中, 走行中, 旋回中
 struct MotionState {
   double time = 0.0;
   Activity state = Activity::kStanding;
-  double speedKmh = 0.0;           // the waist's speed along its path
-  double runWeight = 0.0;          // the posture: 0 standing … 1 running
-  double phase = 0.0;              // stride phase, radians (0 = right foot touch-down)
-  bool stepping = false;           // the feet follow the stride phase
-  double heading = 0.0;            // radians
-  double yawRate = 0.0;            // radians per second
-  double lean = 0.0;               // into the turn, radians (positive = to the left)
+  double speedKmh = 0.0;             // the waist's speed along its path
+  double runWeight = 0.0;            // the posture: 0 standing … 1 running
+  double phase = 0.0;                // stride phase, radians (0 = right foot touch-down)
+  bool stepping = false;             // the feet follow the stride phase
+  double heading = 0.0;              // radians
+  double yawRate = 0.0;              // radians per second
+  double lean = 0.0;                 // into the turn, radians (positive = to the left)
   double forwardAcceleration = 0.0;  // m/s², along the heading
-  glm::dvec3 position{0.0};        // the path: the waist's ground point before the lean (y = 0)
-  int jump = -1;                   // index into jumps() while jumping from standing
-  int leap = -1;                   // index into leaps while jumping out of a run
-  int event = -1;                  // the script event most recently applied
+  glm::dvec3 position{0.0};          // the path: the waist's ground point before the lean (y = 0)
+  int jump = -1;                     // index into jumps() while jumping from standing
+  int leap = -1;                     // index into leaps while jumping out of a run
+  int event = -1;                    // the script event most recently applied
 };
 
 struct JumpInstance {
@@ -115,14 +115,14 @@ struct JumpInstance {
 // in which the stride phase slows so that the swinging leg reaches forward for the landing, and the
 // landing stance; the waist's height follows contactHeight / the parabola over them.
 struct LeapInstance {
-  int side = -1;               // the take-off foot
-  double takeOff = 0.0;        // its touch-down (s)
-  double phase = 0.0;          // the stride phase then
-  double stanceFraction = 0.0, runContact = 0.0;  // the run's
+  int side = -1;                                             // the take-off foot
+  double takeOff = 0.0;                                      // its touch-down (s)
+  double phase = 0.0;                                        // the stride phase then
+  double stanceFraction = 0.0, runContact = 0.0;             // the run's
   double contact = 0.0, flight = 0.0, landingContact = 0.0;  // s
-  double vIn = 0.0, vOut = 0.0;  // vertical speeds (m/s) into the take-off and out of it
-  double vLand = 0.0;            // downwards, into the landing
-  double landingRise = 0.0;      // the waist's lift-off above its touch-down on the landing stance
+  double vIn = 0.0, vOut = 0.0;                              // vertical speeds (m/s) into the take-off and out of it
+  double vLand = 0.0;                                        // downwards, into the landing
+  double landingRise = 0.0;                                  // the waist's lift-off above its touch-down on the landing stance
   double speedKmh = 0.0;
 };
 
@@ -201,10 +201,10 @@ class Timeline {
   std::vector<JumpInstance> jumps_;
   std::vector<LeapInstance> leaps_;
   std::vector<Footstep> footsteps_;
-  std::array<int, 2> openStep_{-1, -1};  // each foot's footstep while it is planted
+  std::array<int, 2> openStep_{-1, -1};            // each foot's footstep while it is planted
   std::array<bool, 2> liftedEarly_{false, false};  // out of reach before its stance was over
-  std::vector<double> flightCorrection_;  // per simulation step (m), added
-  std::vector<double> rootDrop_;         // per simulation step (m), taken off
+  std::vector<double> flightCorrection_;           // per simulation step (m), added
+  std::vector<double> rootDrop_;                   // per simulation step (m), taken off
   std::vector<TimelineWarning> warnings_;
   // Targets the commands set.
   double targetSpeed_ = 0.0, targetHeading_ = 0.0;
@@ -212,7 +212,7 @@ class Timeline {
   double pendingJump_ = -1.0;  // distance of a jump waiting for the stop to finish
   double pendingLeap_ = -1.0;  // distance of a jump out of a run waiting for the next touch-down
   int pendingLeapLine_ = 0;
-  double startedAt_ = 0.0;     // when the current run began (its posture blend)
+  double startedAt_ = 0.0;  // when the current run began (its posture blend)
   // A stop's last steps: the waist glides from where it was when the first foot planted to rest
   // above both feet.
   struct Glide {

@@ -81,10 +81,8 @@ void Timeline::planFlights() {
     auto match = [](double u, double dv, double span) { return dv * span * u * (1.0 - u) * (1.0 - u); };
     const double before = std::min(kFlightMatchSeconds, 0.5 * contactLength(i, -1));
     const double after = std::min(kFlightMatchSeconds, 0.5 * contactLength(j, +1));
-    for (std::size_t k = i; k > 0 && steps_[k].time > ta - before; --k)
-      flightCorrection_[k] -= match((ta - steps_[k].time) / before, dvOut, before);
-    for (std::size_t k = j; k < n && steps_[k].time < tb + after; ++k)
-      flightCorrection_[k] += match((steps_[k].time - tb) / after, dvIn, after);
+    for (std::size_t k = i; k > 0 && steps_[k].time > ta - before; --k) flightCorrection_[k] -= match((ta - steps_[k].time) / before, dvOut, before);
+    for (std::size_t k = j; k < n && steps_[k].time < tb + after; ++k) flightCorrection_[k] += match((steps_[k].time - tb) / after, dvIn, after);
     a = b + 1;
   }
 }

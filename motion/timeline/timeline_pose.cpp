@@ -20,7 +20,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDropSmoothingSeconds = 0.08;
 // How long after lift-off the swing takes to hand the foot's pitch back to the model.
 constexpr double kPitchHandBackSeconds = 0.12;
-constexpr double kLiftHandBack = 0.5;  // of the swing
+constexpr double kLiftHandBack = 0.5;    // of the swing
 constexpr double kClearanceRise = 0.12;  // of the swing
 constexpr double kOpenSwingSeconds = 0.45;
 
@@ -250,7 +250,8 @@ void Timeline::planRootDrop() {
   std::vector<double> wide(need.size(), 0.0);
   for (int k = 0; k < n; ++k)
     for (int d = -r; d <= r; ++d)
-      if (k + d >= 0 && k + d < n) wide[static_cast<std::size_t>(k)] = std::max(wide[static_cast<std::size_t>(k)], need[static_cast<std::size_t>(k + d)]);
+      if (k + d >= 0 && k + d < n)
+        wide[static_cast<std::size_t>(k)] = std::max(wide[static_cast<std::size_t>(k)], need[static_cast<std::size_t>(k + d)]);
   rootDrop_.assign(need.size(), 0.0);
   for (int k = 0; k < n; ++k) {
     double sum = 0.0, weights = 0.0;
@@ -267,7 +268,8 @@ bool Timeline::outOfReach(const Footstep& step, const BodyPose& model) const {
   double pitch = 0.0;
   const LegPose foot = plantedFoot(step, model, &pitch);
   // A little short of the reach the waist would come down for, so that it need not.
-  return pitch <= kDeepestPushOffDeg + 1e-9 && dropToReach(hipJoint(pelvisFrame(model), body_, step.side), foot.ankle, body_, kLiftReachFraction) > 0.0;
+  return pitch <= kDeepestPushOffDeg + 1e-9 &&
+         dropToReach(hipJoint(pelvisFrame(model), body_, step.side), foot.ankle, body_, kLiftReachFraction) > 0.0;
 }
 
 namespace {

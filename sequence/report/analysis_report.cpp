@@ -35,13 +35,14 @@ std::string analysisText(const MotionReport& r) {
   out += fmt::format("  stances            {} ({} without a planted ankle or ball)\n", r.stances.size(), r.unplantedStances);
   out += fmt::format("  slide per stance   mean {:.1f} cm, max {:.1f} cm\n", r.slideMean * 100, r.slideMax * 100);
   out += fmt::format("  GMD skating ratio  {:.3f}\n", r.skatingRatio);
-  out += fmt::format("  penetration        {}\n", r.penetration ? fmt::format("{:.2f} cm", *r.penetration * 100) : std::string("n/a (floor calibrated)"));
+  out += fmt::format("  penetration        {}\n",
+                     r.penetration ? fmt::format("{:.2f} cm", *r.penetration * 100) : std::string("n/a (floor calibrated)"));
   out += fmt::format("  cadence            {:.0f} steps/min over {} steps\n", r.cadence, r.steps.size());
   out += fmt::format("  stride             {:.2f} m over {} strides\n", r.strideLength, r.strides.size());
   out += fmt::format("  contact            {:.3f} s per stance\n", r.contactSeconds);
   out += fmt::format("  flight             {:.3f} s per step ({} of {} steps have one)\n", r.flightSeconds, r.stepsWithFlight, r.steps.size());
-  out += fmt::format("  waist oscillation  {:.1f} cm per step; flight minus stance {}; highest at {:.0f} % of the step\n",
-                     r.waistRange * 100, optionalCm(r.waistFlightMinusStance), r.waistHighestAt * 100);
+  out += fmt::format("  waist oscillation  {:.1f} cm per step; flight minus stance {}; highest at {:.0f} % of the step\n", r.waistRange * 100,
+                     optionalCm(r.waistFlightMinusStance), r.waistHighestAt * 100);
   out += fmt::format("  waist speed        within ±{:.0f} % of each stride's mean\n", r.waistSpeedDeviation * 100);
   out += fmt::format("  waist vertical acc {:.1f} to {:+.1f} m/s²\n", r.waistVerticalAccelerationMin, r.waistVerticalAccelerationMax);
   out += fmt::format("  trunk lean         forward {:.1f}° (from {:.1f} to {:.1f}), sideways up to {:.1f}°\n", r.trunkForwardMeanDeg,
@@ -80,26 +81,38 @@ std::string analysisJson(const MotionReport& r) {
   j["waist_highest_at_step_fraction"] = rounded(r.waistHighestAt, 3);
   j["waist_speed_deviation"] = rounded(r.waistSpeedDeviation, 4);
   j["waist_vertical_acceleration_m_s2"] = {rounded(r.waistVerticalAccelerationMin, 3), rounded(r.waistVerticalAccelerationMax, 3)};
-  j["trunk_forward_deg"] = {{"mean", rounded(r.trunkForwardMeanDeg, 2)}, {"min", rounded(r.trunkForwardMinDeg, 2)}, {"max", rounded(r.trunkForwardMaxDeg, 2)}};
+  j["trunk_forward_deg"] = {
+      {"mean", rounded(r.trunkForwardMeanDeg, 2)}, {"min", rounded(r.trunkForwardMinDeg, 2)}, {"max", rounded(r.trunkForwardMaxDeg, 2)}};
   j["trunk_lateral_max_deg"] = rounded(r.trunkLateralMaxDeg, 2);
-  j["largest_joint_change"] = {{"deg_per_frame", rounded(r.largestJointChangeDeg, 3)}, {"joint", r.largestJointChangeJoint},
-                               {"time_s", rounded(r.largestJointChangeTime, 4)}};
+  j["largest_joint_change"] = {
+      {"deg_per_frame", rounded(r.largestJointChangeDeg, 3)}, {"joint", r.largestJointChangeJoint}, {"time_s", rounded(r.largestJointChangeTime, 4)}};
   j["stances"] = ordered_json::array();
   for (const auto& s : r.stances)
-    j["stances"].push_back({{"foot", s.side == 0 ? "right" : "left"}, {"start_s", rounded(s.start, 4)}, {"end_s", rounded(s.end, 4)},
-                            {"whole", s.whole}, {"planted", s.planted}, {"ankle_slide_m", rounded(s.ankleSlide, 5)},
-                            {"ball_slide_m", rounded(s.ballSlide, 5)}, {"slide_m", rounded(s.slide, 5)}});
+    j["stances"].push_back({{"foot", s.side == 0 ? "right" : "left"},
+                            {"start_s", rounded(s.start, 4)},
+                            {"end_s", rounded(s.end, 4)},
+                            {"whole", s.whole},
+                            {"planted", s.planted},
+                            {"ankle_slide_m", rounded(s.ankleSlide, 5)},
+                            {"ball_slide_m", rounded(s.ballSlide, 5)},
+                            {"slide_m", rounded(s.slide, 5)}});
   j["steps"] = ordered_json::array();
   for (const auto& s : r.steps)
-    j["steps"].push_back({{"start_s", rounded(s.start, 4)}, {"seconds", rounded(s.seconds, 4)}, {"flight_s", rounded(s.flightSeconds, 4)},
+    j["steps"].push_back({{"start_s", rounded(s.start, 4)},
+                          {"seconds", rounded(s.seconds, 4)},
+                          {"flight_s", rounded(s.flightSeconds, 4)},
                           {"waist_range_m", rounded(s.waistRange, 4)},
                           {"waist_flight_minus_stance_m", optionalJson(s.waistFlightMinusStance, 4)},
                           {"highest_at", rounded(s.highestAt, 3)}});
   j["strides"] = ordered_json::array();
   for (const auto& s : r.strides)
-    j["strides"].push_back({{"foot", s.side == 0 ? "right" : "left"}, {"start_s", rounded(s.start, 4)}, {"seconds", rounded(s.seconds, 4)},
-                            {"length_m", rounded(s.length, 4)}, {"mean_speed_m_s", rounded(s.meanSpeed, 4)},
-                            {"min_speed_m_s", rounded(s.minSpeed, 4)}, {"max_speed_m_s", rounded(s.maxSpeed, 4)}});
+    j["strides"].push_back({{"foot", s.side == 0 ? "right" : "left"},
+                            {"start_s", rounded(s.start, 4)},
+                            {"seconds", rounded(s.seconds, 4)},
+                            {"length_m", rounded(s.length, 4)},
+                            {"mean_speed_m_s", rounded(s.meanSpeed, 4)},
+                            {"min_speed_m_s", rounded(s.minSpeed, 4)},
+                            {"max_speed_m_s", rounded(s.maxSpeed, 4)}});
   return j.dump() + "\n";
 }
 

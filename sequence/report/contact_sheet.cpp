@@ -59,7 +59,8 @@ void writeContactSheet(const std::string& path, const std::vector<SheetTile>& ti
       labels.draw(tile, {tiles[i].label});
     } else {
       for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) tile.pixel(x, y)[render::Film::kR] = tile.pixel(x, y)[render::Film::kG] = tile.pixel(x, y)[render::Film::kB] = 0.02f;
+        for (int x = 0; x < w; ++x)
+          tile.pixel(x, y)[render::Film::kR] = tile.pixel(x, y)[render::Film::kG] = tile.pixel(x, y)[render::Film::kB] = 0.02f;
       labels.draw(tile, {tiles[i].label, tiles[i].note});
     }
     const int ox = static_cast<int>(i % static_cast<std::size_t>(cols)) * (w + kGap);

@@ -10,9 +10,9 @@
 namespace hashire::sequence {
 
 struct SheetTile {
-  std::string label;                // e.g. "12.0 km/h"
-  std::optional<std::string> image; // the frame file; none for a failed variant
-  std::string note;                 // shown under the label when there is no image
+  std::string label;                 // e.g. "12.0 km/h"
+  std::optional<std::string> image;  // the frame file; none for a failed variant
+  std::string note;                  // shown under the label when there is no image
 };
 
 // Throws UserError naming a tile's file when it cannot be read, or the sheet's path when it cannot

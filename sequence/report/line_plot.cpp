@@ -200,8 +200,8 @@ void drawFigure(cairo_t* cr, const std::string& title, const std::vector<PlotPan
 }
 
 // Draws into a cairo surface made for the temporary file, and moves it into place when complete.
-void writeSurface(const std::string& path, const std::function<cairo_surface_t*(const std::string&)>& make,
-                  const std::function<void(cairo_t*)>& draw, bool png) {
+void writeSurface(const std::string& path, const std::function<cairo_surface_t*(const std::string&)>& make, const std::function<void(cairo_t*)>& draw,
+                  bool png) {
   AtomicFile file(path);
   cairo_surface_t* surface = make(file.temporary().string());
   cairo_t* cr = cairo_create(surface);
@@ -217,19 +217,21 @@ void writeSurface(const std::string& path, const std::function<cairo_surface_t*(
 
 }  // namespace
 
-void writeLinePlots(const std::string& path, const std::string& title, const std::vector<PlotPanel>& panels, int columns,
-                    int panelWidth, int panelHeight) {
+void writeLinePlots(const std::string& path, const std::string& title, const std::vector<PlotPanel>& panels, int columns, int panelWidth,
+                    int panelHeight) {
   if (columns < 1) throw std::invalid_argument(fmt::format("{}: plot grid needs at least one column (got {})", path, columns));
   if (panelWidth < kMinPanelWidth || panelHeight < kMinPanelHeight)
-    throw std::invalid_argument(fmt::format("{}: plot panels must be at least {}x{} pixels (got {}x{})", path, kMinPanelWidth,
-                                            kMinPanelHeight, panelWidth, panelHeight));
+    throw std::invalid_argument(
+        fmt::format("{}: plot panels must be at least {}x{} pixels (got {}x{})", path, kMinPanelWidth, kMinPanelHeight, panelWidth, panelHeight));
   const int used = std::max(1, std::min(columns, static_cast<int>(panels.size())));
   const int rows = std::max(1, (static_cast<int>(panels.size()) + columns - 1) / columns);
   const int width = used * panelWidth, height = static_cast<int>(kFigureTitleHeight) + rows * panelHeight;
   const auto draw = [&](cairo_t* cr) { drawFigure(cr, title, panels, columns, panelWidth, panelHeight, width, height); };
-  writeSurface(path, [&](const std::string&) { return cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height); }, draw, true);
+  writeSurface(
+      path, [&](const std::string&) { return cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height); }, draw, true);
   const std::string svg = std::filesystem::path(path).replace_extension(".svg").string();
-  writeSurface(svg, [&](const std::string& temporary) { return cairo_svg_surface_create(temporary.c_str(), width, height); }, draw, false);
+  writeSurface(
+      svg, [&](const std::string& temporary) { return cairo_svg_surface_create(temporary.c_str(), width, height); }, draw, false);
 }
 
 }  // namespace hashire::sequence

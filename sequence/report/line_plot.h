@@ -9,11 +9,11 @@
 namespace hashire::sequence {
 
 struct PlotSeries {
-  std::vector<double> x, y;          // same length; NaN y values break the line
+  std::vector<double> x, y;                       // same length; NaN y values break the line
   std::array<float, 3> colour{0.1f, 0.3f, 0.8f};  // linear 0..1 RGB
   bool dashed = false;
-  bool markers = false;               // small dots at each point (for measured samples)
-  std::string label;                  // shown in the legend when not empty
+  bool markers = false;  // small dots at each point (for measured samples)
+  std::string label;     // shown in the legend when not empty
 };
 // A series with `markers` is drawn as dots only (no connecting line, `dashed` is ignored); to get a
 // line through the dots as well, add the same data a second time without markers and without a label.
@@ -30,7 +30,7 @@ struct PlotPanel {
 // ticks, its title, axis labels and a legend. Each file is written whole or not at all (AtomicFile).
 // Throws std::runtime_error (with the path) if a file cannot be written, and std::invalid_argument
 // for columns < 1 or panels smaller than 160 × 120 pixels. Colours are linear, written as sRGB.
-void writeLinePlots(const std::string& path, const std::string& title, const std::vector<PlotPanel>& panels,
-                    int columns, int panelWidth = 480, int panelHeight = 300);
+void writeLinePlots(const std::string& path, const std::string& title, const std::vector<PlotPanel>& panels, int columns, int panelWidth = 480,
+                    int panelHeight = 300);
 
 }  // namespace hashire::sequence

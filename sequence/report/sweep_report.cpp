@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "base/atomic_file.h"
 #include "base/user_error.h"
 #include "sequence/report/line_plot.h"
-#include "base/atomic_file.h"
 
 namespace hashire::sequence {
 
@@ -84,9 +84,8 @@ void writeSweepReports(const std::string& dir, SweepKind kind, const std::vector
     const std::array<motion::AngleRange, kAngleCount>* ranges = nullptr;
     if (speed) {
       const auto& r = v.running;
-      csv += r ? fmt::format(",{},{},{},{},{},{}", number(r->cadenceStepsPerMinute, 1), number(r->strideLengthM, 3),
-                             number(r->stepLengthM, 3), number(r->strideSeconds, 4), number(r->flightSecondsPerStride, 4),
-                             number(r->contactSecondsPerStep, 4))
+      csv += r ? fmt::format(",{},{},{},{},{},{}", number(r->cadenceStepsPerMinute, 1), number(r->strideLengthM, 3), number(r->stepLengthM, 3),
+                             number(r->strideSeconds, 4), number(r->flightSecondsPerStride, 4), number(r->contactSecondsPerStep, 4))
                : ",,,,,,";
       if (r) {
         ranges = &r->ranges;
@@ -110,8 +109,9 @@ void writeSweepReports(const std::string& dir, SweepKind kind, const std::vector
       }
     }
     for (int i = 0; i < kAngleCount; ++i)
-      csv += ranges ? fmt::format(",{},{}", number((*ranges)[static_cast<std::size_t>(i)].min, 2), number((*ranges)[static_cast<std::size_t>(i)].max, 2))
-                    : ",,";
+      csv += ranges
+                 ? fmt::format(",{},{}", number((*ranges)[static_cast<std::size_t>(i)].min, 2), number((*ranges)[static_cast<std::size_t>(i)].max, 2))
+                 : ",,";
     csv += fmt::format(",{},{},{},{}\n", v.framesRendered, v.framesSkipped, number(v.renderSeconds, 2), v.ok ? v.pattern : "");
     row["frames_rendered"] = v.framesRendered;
     row["frames_skipped"] = v.framesSkipped;
@@ -122,9 +122,10 @@ void writeSweepReports(const std::string& dir, SweepKind kind, const std::vector
   const std::filesystem::path folder(dir);
   writeFileAtomically((folder / "metrics.csv").string(), csv);
   nlohmann::ordered_json doc = {{"kind", speed ? "speed" : "distance"},
-                                {"definitions", "a stride is one gait cycle (two steps); a foot is on the ground while its "
-                                                "capsule's lowest point is within 1 cm of it; angles are the right side's, "
-                                                "degrees (docs/motion.md)"},
+                                {"definitions",
+                                 "a stride is one gait cycle (two steps); a foot is on the ground while its "
+                                 "capsule's lowest point is within 1 cm of it; angles are the right side's, "
+                                 "degrees (docs/motion.md)"},
                                 {"variants", rows}};
   writeFileAtomically((folder / "metrics.json").string(), doc.dump(1) + "\n");
   writePlot((folder / "plot.png").string(), kind, variants);

@@ -14,10 +14,10 @@ namespace hashire::sequence {
 enum class SweepKind { kSpeed, kDistance };
 
 struct SweepVariant {
-  double value = 0.0;             // km/h or metres
+  double value = 0.0;  // km/h or metres
   std::string label, folder, pattern;
   bool ok = false;
-  std::string failure;            // why it did not render, when !ok
+  std::string failure;  // why it did not render, when !ok
   std::vector<std::string> warnings;
   std::optional<motion::RunningMetrics> running;
   std::optional<motion::JumpMetrics> jump;

@@ -39,12 +39,18 @@ std::vector<Case> readManifest(const std::string& path) {
     const auto space = line.find(' ');
     const std::string key = line.substr(0, space);
     const std::string value = space == std::string::npos ? "" : line.substr(space + 1);
-    if (key == "case") current = Case{value, {}, {}, {}};
-    else if (key == "folder") current.folder = value;
-    else if (key == "expect") current.expect = value;
-    else if (key == "arg") current.args.push_back(value);
-    else if (key == "end") cases.push_back(current);
-    else throw std::runtime_error(path + ": unexpected line '" + line + "'");
+    if (key == "case")
+      current = Case{value, {}, {}, {}};
+    else if (key == "folder")
+      current.folder = value;
+    else if (key == "expect")
+      current.expect = value;
+    else if (key == "arg")
+      current.args.push_back(value);
+    else if (key == "end")
+      cases.push_back(current);
+    else
+      throw std::runtime_error(path + ": unexpected line '" + line + "'");
   }
   return cases;
 }
@@ -108,8 +114,7 @@ std::string runCase(const Case& c, const fs::path& scratch) {
     failed += "stderr was '" + err + "', expected '" + c.expect + "'; ";
   }
   if (const std::string out = readAll(outFile); !out.empty()) failed += "stdout was '" + out + "'; ";
-  for (const auto& left : fs::directory_iterator(c.folder))
-    failed += "left behind " + left.path().filename().string() + "; ";
+  for (const auto& left : fs::directory_iterator(c.folder)) failed += "left behind " + left.path().filename().string() + "; ";
   return failed;
 }
 

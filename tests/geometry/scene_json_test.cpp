@@ -75,10 +75,8 @@ TEST(SceneJson, RejectsBadValuesNamingTheField) {
   EXPECT_EQ(errorOf(R"({"capsules": [{"a":[0,0,0],"b":[1,0,0],"radius":-0.1}]})"),
             "t.json: capsules[0].radius: must be a finite number > 0 (got -0.1)");
   EXPECT_EQ(errorOf(R"({"capsules": [{"a":[0,0,0],"b":[1,0,0]}]})"), "t.json: capsules[0].radius: missing required field");
-  EXPECT_EQ(errorOf(R"({"capsules": [{"a":[0,0],"b":[1,0,0],"radius":1}]})"),
-            "t.json: capsules[0].a: expected an array of 3 numbers");
-  EXPECT_EQ(errorOf("{\n \"spheres\": [{\"center\":[0,1e999,0],\"radius\":1}]}"),
-            "t.json:2:27: invalid JSON: number 1e999 is out of range");
+  EXPECT_EQ(errorOf(R"({"capsules": [{"a":[0,0],"b":[1,0,0],"radius":1}]})"), "t.json: capsules[0].a: expected an array of 3 numbers");
+  EXPECT_EQ(errorOf("{\n \"spheres\": [{\"center\":[0,1e999,0],\"radius\":1}]}"), "t.json:2:27: invalid JSON: number 1e999 is out of range");
   EXPECT_EQ(errorOf(R"({"spheres": [{"center":[0,"1",0],"radius":1}]})"), "t.json: spheres[0].center[1]: expected a number");
   EXPECT_EQ(errorOf(R"({"spheres": [{"center":[0,1,0],"radius":1,"material":"gold"}]})"),
             "t.json: spheres[0].material: unknown material 'gold' (known: body, hair, shirt, shoe, shorts, skin, white)");
@@ -95,15 +93,14 @@ TEST(SceneJson, RejectsBadValuesNamingTheField) {
             "t.json: spheres[1].radius: appears twice in the same object (JSON would keep the last silently)");
   EXPECT_EQ(errorOf(R"({"materials": {"x": {"albedo": [1,0,0]}, "x": {"albedo": [0,1,0]}}})"),
             "t.json: materials.x: appears twice in the same object (JSON would keep the last silently)");
-  EXPECT_EQ(errorOf(R"({"capsules": [{"name":"arm","a":[0,1,0],"b":[1,1,0],"radius":0.1}], "spheres": [{"name":"arm","center":[0,1,0],"radius":1}]})"),
-            "t.json: spheres[0].name: 'arm' is already the name of capsules[0]");
+  EXPECT_EQ(
+      errorOf(R"({"capsules": [{"name":"arm","a":[0,1,0],"b":[1,1,0],"radius":0.1}], "spheres": [{"name":"arm","center":[0,1,0],"radius":1}]})"),
+      "t.json: spheres[0].name: 'arm' is already the name of capsules[0]");
   EXPECT_EQ(errorOf(R"({"units": "cm"})"), "t.json: units: only \"m\" (metres) is supported");
   EXPECT_EQ(errorOf(R"([1,2])"), "t.json: (top level): expected an object");
 }
 
-TEST(SceneJson, MissingFileIsAUserError) {
-  EXPECT_THROW(loadScene("/nonexistent/scene.json"), UserError);
-}
+TEST(SceneJson, MissingFileIsAUserError) { EXPECT_THROW(loadScene("/nonexistent/scene.json"), UserError); }
 
 }  // namespace
 }  // namespace hashire

@@ -3,11 +3,11 @@
 
 #include <cmath>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
-#include "motion/body/model_poses.h"
 #include "base/user_error.h"
+#include "motion/body/model_poses.h"
 #include "motion/models/model_files.h"
 
 namespace hashire::motion {
@@ -52,8 +52,7 @@ TEST(Body, BoneLengthsAreConstantWhileRunningJumpingAndTurning) {
   for (int i = 0; i < 300; ++i) {
     const auto body = BodyDimensions::fromHeight(1.5 + 0.4 * rnd());
     BodyPose pose = i % 2 ? runningPose(run, body, run.minSpeed() + rnd() * (run.maxSpeed() - run.minSpeed()), 6.3 * rnd())
-                          : jumpingPose(jump, body, jump.minDistance() + rnd() * (jump.maxDistance() - jump.minDistance()),
-                                        rnd() * 3.0);
+                          : jumpingPose(jump, body, jump.minDistance() + rnd() * (jump.maxDistance() - jump.minDistance()), rnd() * 3.0);
     pose.heading = 6.3 * rnd();
     pose.lean = 0.3 * (rnd() - 0.5);
     expectBonesHaveTheirLengths(markers(pose, body), body, "seed 2024, sample " + std::to_string(i));
@@ -110,8 +109,8 @@ TEST(Body, CapsulesAreNamedAndSized) {
   appendBodyGeometry(markers(runningPose(runningModel("sine"), body, 13.0, 1.0), body), body, capsules, spheres);
   std::vector<std::string> names;
   for (const auto& c : capsules) names.push_back(c.name);
-  for (const char* n : {"r_thigh", "r_shank", "r_foot", "l_thigh", "l_shank", "l_foot", "r_upper_arm", "r_forearm",
-                        "l_upper_arm", "l_forearm", "trunk", "pelvis", "shoulders", "neck"})
+  for (const char* n : {"r_thigh", "r_shank", "r_foot", "l_thigh", "l_shank", "l_foot", "r_upper_arm", "r_forearm", "l_upper_arm", "l_forearm",
+                        "trunk", "pelvis", "shoulders", "neck"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
   ASSERT_EQ(spheres.size(), 3u);  // two hands and the head
   EXPECT_EQ(spheres.back().name, "head");

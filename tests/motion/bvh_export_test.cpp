@@ -9,8 +9,8 @@
 #include <string>
 
 #include <fmt/format.h>
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "motion/body/bvh_skeleton.h"
 #include "motion/bvh/bvh_writer.h"
@@ -33,9 +33,7 @@ struct Export {
 };
 // (members are built in order: the timeline refers to the script, so an Export never moves)
 std::unique_ptr<Export> exportOf(Script script) { return std::make_unique<Export>(std::move(script)); }
-std::unique_ptr<Export> exportOfFile(const std::string& relative) {
-  return exportOf(loadScript(std::string(HASHIRE_SOURCE_DIR "/") + relative));
-}
+std::unique_ptr<Export> exportOfFile(const std::string& relative) { return exportOf(loadScript(std::string(HASHIRE_SOURCE_DIR "/") + relative)); }
 
 // Where skeleton.cpp puts the eye corner and temple in the head's frame (x forward along the face,
 // y up the head, z to the right), lateral = +1 right, −1 left.

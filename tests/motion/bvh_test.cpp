@@ -131,8 +131,7 @@ TEST(BvhParse, JointTree) {
   const std::vector<std::string> names = {"Hips", "Chest", "Neck", "Neck_End", "Left Leg", "Left Leg_End"};
   const std::vector<int> parents = {-1, 0, 1, 2, 0, 4};
   const std::vector<bool> endSites = {false, false, false, true, false, true};
-  const std::vector<glm::dvec3> offsets = {{0.5, -1.25, 2}, {0, 3, 0}, {0.1, 2.5, -0.2},
-                                           {0, 1.5, 0},     {1, -4, 0}, {0, -5, 0.1}};
+  const std::vector<glm::dvec3> offsets = {{0.5, -1.25, 2}, {0, 3, 0}, {0.1, 2.5, -0.2}, {0, 1.5, 0}, {1, -4, 0}, {0, -5, 0.1}};
   for (std::size_t j = 0; j < names.size(); ++j) {
     SCOPED_TRACE(names[j]);
     EXPECT_EQ(clip.joints[j].name, names[j]);
@@ -149,8 +148,7 @@ TEST(BvhParse, JointTree) {
 TEST(BvhParse, ChannelsAndFirstChannel) {
   const BvhClip clip = parseBvh(kTree, "tree.bvh");
   using C = BvhChannel;
-  EXPECT_EQ(clip.joints[0].channels,
-            (std::vector<C>{C::Xposition, C::Yposition, C::Zposition, C::Zrotation, C::Xrotation, C::Yrotation}));
+  EXPECT_EQ(clip.joints[0].channels, (std::vector<C>{C::Xposition, C::Yposition, C::Zposition, C::Zrotation, C::Xrotation, C::Yrotation}));
   EXPECT_EQ(clip.joints[1].channels, (std::vector<C>{C::Zrotation, C::Yrotation, C::Xrotation}));
   EXPECT_EQ(clip.joints[2].channels, (std::vector<C>{C::Yrotation, C::Xposition}));
   EXPECT_TRUE(clip.joints[3].channels.empty());
@@ -243,8 +241,9 @@ TEST(BvhParse, AFrameWithAnExtraValueIsNamedOnItsOwnLine) {
 }
 
 TEST(BvhParse, AUtf8ByteOrderMarkIsIgnored) {
-  const std::string plain = "HIERARCHY\nROOT P\n{\n OFFSET 0 0 0\n CHANNELS 1 Xrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\n"
-                            "MOTION\nFrames: 1\nFrame Time: 0.5\n7\n";
+  const std::string plain =
+      "HIERARCHY\nROOT P\n{\n OFFSET 0 0 0\n CHANNELS 1 Xrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\n"
+      "MOTION\nFrames: 1\nFrame Time: 0.5\n7\n";
   const BvhClip clip = parseBvh("\xEF\xBB\xBF" + plain, "bom.bvh");
   EXPECT_EQ(clip.joints[0].name, "P");
   EXPECT_EQ(clip.values, std::vector<double>{7});
@@ -266,8 +265,8 @@ TEST(BvhParse, RequireNamesFileAndJoint) {
 
 // A root with the given channels at OFFSET rootOffset, one child at OFFSET childOffset with the
 // given channels, and the child's End Site at OFFSET endOffset; one frame of `values`.
-std::string chain(const std::string& rootChannels, const std::string& rootOffset, const std::string& childChannels,
-                  const std::string& childOffset, const std::string& endOffset, const std::string& values) {
+std::string chain(const std::string& rootChannels, const std::string& rootOffset, const std::string& childChannels, const std::string& childOffset,
+                  const std::string& endOffset, const std::string& values) {
   auto count = [](const std::string& channels) {
     std::istringstream in(channels);
     std::string word;
@@ -275,10 +274,9 @@ std::string chain(const std::string& rootChannels, const std::string& rootOffset
     while (in >> word) ++n;
     return std::to_string(n);
   };
-  return "HIERARCHY\nROOT Root\n{\n  OFFSET " + rootOffset + "\n  CHANNELS " + count(rootChannels) + " " +
-         rootChannels + "\n  JOINT Child\n  {\n    OFFSET " + childOffset + "\n    CHANNELS " + count(childChannels) +
-         " " + childChannels + "\n    End Site\n    {\n      OFFSET " + endOffset +
-         "\n    }\n  }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n" + values + "\n";
+  return "HIERARCHY\nROOT Root\n{\n  OFFSET " + rootOffset + "\n  CHANNELS " + count(rootChannels) + " " + rootChannels +
+         "\n  JOINT Child\n  {\n    OFFSET " + childOffset + "\n    CHANNELS " + count(childChannels) + " " + childChannels +
+         "\n    End Site\n    {\n      OFFSET " + endOffset + "\n    }\n  }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n" + values + "\n";
 }
 
 // World positions of Root, Child, Child_End.
@@ -292,8 +290,7 @@ std::vector<glm::dvec3> positions(const std::string& text) {
 const std::string kPos = "Xposition Yposition Zposition ";
 
 TEST(BvhForwardKinematics, RestPoseAddsOffsets) {
-  const auto p = positions(chain(kPos + "Zrotation Xrotation Yrotation", "0.5 0 0", "Zrotation", "0 1 0", "0 0 2",
-                                 "1 2 3 0 0 0 0"));
+  const auto p = positions(chain(kPos + "Zrotation Xrotation Yrotation", "0.5 0 0", "Zrotation", "0 1 0", "0 0 2", "1 2 3 0 0 0 0"));
   // Root: offset + position channels.
   EXPECT_TRUE(near(p[0], {1.5, 2, 3}));
   EXPECT_TRUE(near(p[1], {1.5, 3, 3}));
@@ -302,8 +299,7 @@ TEST(BvhForwardKinematics, RestPoseAddsOffsets) {
 
 TEST(BvhForwardKinematics, RootZrotation) {
   // Rotating +Y by +90 degrees about Z gives -X; the root itself stays at its position.
-  const auto p = positions(chain(kPos + "Zrotation Xrotation Yrotation", "0 0 0", "", "0 1 0", "0 0 1",
-                                 "1 2 3 90 0 0"));
+  const auto p = positions(chain(kPos + "Zrotation Xrotation Yrotation", "0 0 0", "", "0 1 0", "0 0 1", "1 2 3 90 0 0"));
   EXPECT_TRUE(near(p[0], {1, 2, 3}));
   EXPECT_TRUE(near(p[1], {0, 2, 3}));
   EXPECT_TRUE(near(p[2], {0, 2, 4}));  // +Z is on the rotation axis
@@ -311,16 +307,14 @@ TEST(BvhForwardKinematics, RootZrotation) {
 
 TEST(BvhForwardKinematics, RootXrotation) {
   // About X, +90 degrees takes +Y to +Z and +Z to -Y.
-  const auto p = positions(chain(kPos + "Zrotation Xrotation Yrotation", "0 0 0", "", "0 1 0", "0 0 1",
-                                 "1 2 3 0 90 0"));
+  const auto p = positions(chain(kPos + "Zrotation Xrotation Yrotation", "0 0 0", "", "0 1 0", "0 0 1", "1 2 3 0 90 0"));
   EXPECT_TRUE(near(p[1], {1, 2, 4}));
   EXPECT_TRUE(near(p[2], {1, 1, 4}));
 }
 
 TEST(BvhForwardKinematics, RootYrotation) {
   // About Y, +90 degrees takes +Z to +X and +X to -Z; +Y is on the axis.
-  const auto p = positions(chain(kPos + "Zrotation Xrotation Yrotation", "0 0 0", "", "0 0 1", "1 0 0",
-                                 "1 2 3 0 0 90"));
+  const auto p = positions(chain(kPos + "Zrotation Xrotation Yrotation", "0 0 0", "", "0 0 1", "1 0 0", "1 2 3 0 0 90"));
   EXPECT_TRUE(near(p[1], {2, 2, 3}));
   EXPECT_TRUE(near(p[2], {2, 2, 2}));
   const auto q = positions(chain(kPos + "Yrotation", "0 0 0", "", "0 1 0", "0 0 0", "1 2 3 90"));
@@ -382,8 +376,7 @@ TEST(BvhForwardKinematics, SixChannelsInUnusualOrder) {
   // Xrotation=90 Yposition=5 Zrotation=90 Xposition=7 Zposition=-2 Yrotation=90, root OFFSET 0.5 0 0:
   // translation (0.5 + 7, 5, -2), rotation Rx(90) Rz(90) Ry(90).
   // Child offset +Z: Ry -> +X, Rz -> +Y, Rx -> +Z.  End offset +X: Ry -> -Z, Rz -> -Z, Rx -> +Y.
-  const auto p = positions(chain("Xrotation Yposition Zrotation Xposition Zposition Yrotation", "0.5 0 0", "",
-                                 "0 0 1", "1 0 0", "90 5 90 7 -2 90"));
+  const auto p = positions(chain("Xrotation Yposition Zrotation Xposition Zposition Yrotation", "0.5 0 0", "", "0 0 1", "1 0 0", "90 5 90 7 -2 90"));
   EXPECT_TRUE(near(p[0], {7.5, 5, -2}));
   EXPECT_TRUE(near(p[1], {7.5, 5, -1}));
   EXPECT_TRUE(near(p[2], {7.5, 6, -1}));
@@ -393,8 +386,7 @@ TEST(BvhForwardKinematics, PositionChannelsOnANonRootJoint) {
   // Root: Zrotation 90. Child: OFFSET 1 0 0 plus (X 3, Y 2, Z 4) = (4, 2, 4) in the root's frame,
   // i.e. Rz(90) (4, 2, 4) = (-2, 4, 4) in the world; then Xrotation 90 in the child's frame takes
   // its End Site's +Y to +Z: world -2, 4, 4 + Rz(90)(+Z) = (-2, 4, 5).
-  const auto p = positions(chain("Zrotation", "0 0 0", "Yposition Xposition Zposition Xrotation", "1 0 0", "0 1 0",
-                                 "90 2 3 4 90"));
+  const auto p = positions(chain("Zrotation", "0 0 0", "Yposition Xposition Zposition Xrotation", "1 0 0", "0 1 0", "90 2 3 4 90"));
   EXPECT_TRUE(near(p[0], {0, 0, 0}));
   EXPECT_TRUE(near(p[1], {-2, 4, 4}));
   EXPECT_TRUE(near(p[2], {-2, 4, 5}));
@@ -452,8 +444,7 @@ TEST(BvhParse, CrlfParsesLikeLf) {
 // ---------------------------------------------------------------------------------------------
 // 4. The vendored CMU clips
 
-const char* const kCmuClips[] = {"09_01.bvh", "09_07.bvh", "102_10.bvh", "105_41.bvh",
-                                 "105_44.bvh", "13_32.bvh", "16_06.bvh",  "16_35.bvh"};
+const char* const kCmuClips[] = {"09_01.bvh", "09_07.bvh", "102_10.bvh", "105_41.bvh", "105_44.bvh", "13_32.bvh", "16_06.bvh", "16_35.bvh"};
 
 std::string cmuPath(const std::string& name) { return std::string(HASHIRE_SOURCE_DIR "/motion/mocap/cmu/") + name; }
 
@@ -595,14 +586,12 @@ TEST(BvhCmu, BoneLengthsAreConstant) {
         const auto& joint = clip.joints[j];
         bool hasPosition = false;
         for (const auto c : joint.channels)
-          hasPosition = hasPosition || c == BvhChannel::Xposition || c == BvhChannel::Yposition ||
-                        c == BvhChannel::Zposition;
+          hasPosition = hasPosition || c == BvhChannel::Xposition || c == BvhChannel::Yposition || c == BvhChannel::Zposition;
         if (hasPosition) continue;
         // Only rotations act between a joint and its parent, so the bone keeps its OFFSET's length.
         const double expected = glm::length(joint.offset);
         const double actual = glm::distance(p[j], p[static_cast<std::size_t>(joint.parent)]);
-        EXPECT_NEAR(actual, expected, 1e-9 * std::max(expected, 1e-3 * longest))
-            << joint.name << " frame " << f;
+        EXPECT_NEAR(actual, expected, 1e-9 * std::max(expected, 1e-3 * longest)) << joint.name << " frame " << f;
         ++checked;
       }
     }
@@ -686,11 +675,9 @@ TEST(BvhErrors, MissingNames) {
 TEST(BvhErrors, BadStructure) {
   EXPECT_EQ(errorOf(replaced(kBase, "ROOT Hips\n{", "ROOT Hips\n(")), "t.bvh:3:1: expected '{', found '('");
   EXPECT_EQ(errorOf(replaced(kBase, "  OFFSET 0 0 0\n", "")), "t.bvh:4:3: expected 'OFFSET', found 'CHANNELS'");
-  EXPECT_EQ(errorOf(replaced(kBase, "    CHANNELS 1 Zrotation\n", "")),
-            "t.bvh:9:5: expected 'CHANNELS', found 'End'");
+  EXPECT_EQ(errorOf(replaced(kBase, "    CHANNELS 1 Zrotation\n", "")), "t.bvh:9:5: expected 'CHANNELS', found 'End'");
   EXPECT_EQ(errorOf(replaced(kBase, "End Site", "End Sight")), "t.bvh:10:9: expected 'Site', found 'Sight'");
-  EXPECT_EQ(errorOf(replaced(kBase, "JOINT Spine", "JOINTS Spine")),
-            "t.bvh:6:3: expected JOINT, End Site or '}', found 'JOINTS'");
+  EXPECT_EQ(errorOf(replaced(kBase, "JOINT Spine", "JOINTS Spine")), "t.bvh:6:3: expected JOINT, End Site or '}', found 'JOINTS'");
   EXPECT_EQ(errorOf(replaced(kBase, "}\nMOTION", "}\n}\nMOTION")), "t.bvh:16:1: expected 'MOTION', found '}'");
   EXPECT_EQ(errorOf(replaced(kBase, "Frame Time:", "FrameTime:")), "t.bvh:18:1: expected 'Frame', found 'FrameTime:'");
 }
@@ -698,35 +685,24 @@ TEST(BvhErrors, BadStructure) {
 TEST(BvhErrors, UnknownChannel) {
   EXPECT_EQ(errorOf(replaced(kBase, "CHANNELS 1 Zrotation", "CHANNELS 1 Wrotation")),
             "t.bvh:9:16: unknown channel 'Wrotation' (expected X/Y/Z position or rotation)");
-  EXPECT_EQ(errorOf(replaced(kBase, "Yposition", "yposition")),
-            "t.bvh:5:24: unknown channel 'yposition' (expected X/Y/Z position or rotation)");
+  EXPECT_EQ(errorOf(replaced(kBase, "Yposition", "yposition")), "t.bvh:5:24: unknown channel 'yposition' (expected X/Y/Z position or rotation)");
   // A count larger than the names given runs into the next keyword.
-  EXPECT_EQ(errorOf(replaced(kBase, "CHANNELS 3", "CHANNELS 4")),
-            "t.bvh:6:3: unknown channel 'JOINT' (expected X/Y/Z position or rotation)");
+  EXPECT_EQ(errorOf(replaced(kBase, "CHANNELS 3", "CHANNELS 4")), "t.bvh:6:3: unknown channel 'JOINT' (expected X/Y/Z position or rotation)");
 }
 
 TEST(BvhErrors, ChannelCountOutOfRange) {
-  EXPECT_EQ(errorOf(replaced(kBase, "CHANNELS 3", "CHANNELS 7")),
-            "t.bvh:5:12: expected a channel count from 0 to 6, found '7'");
-  EXPECT_EQ(errorOf(replaced(kBase, "CHANNELS 3", "CHANNELS x")),
-            "t.bvh:5:12: expected a channel count from 0 to 6, found 'x'");
-  EXPECT_EQ(errorOf(replaced(kBase, "CHANNELS 3", "CHANNELS -1")),
-            "t.bvh:5:12: expected a channel count from 0 to 6, found '-1'");
-  EXPECT_EQ(errorOf(replaced(kBase, "CHANNELS 1 Z", "CHANNELS 1.0 Z")),
-            "t.bvh:9:14: expected a channel count from 0 to 6, found '1.0'");
+  EXPECT_EQ(errorOf(replaced(kBase, "CHANNELS 3", "CHANNELS 7")), "t.bvh:5:12: expected a channel count from 0 to 6, found '7'");
+  EXPECT_EQ(errorOf(replaced(kBase, "CHANNELS 3", "CHANNELS x")), "t.bvh:5:12: expected a channel count from 0 to 6, found 'x'");
+  EXPECT_EQ(errorOf(replaced(kBase, "CHANNELS 3", "CHANNELS -1")), "t.bvh:5:12: expected a channel count from 0 to 6, found '-1'");
+  EXPECT_EQ(errorOf(replaced(kBase, "CHANNELS 1 Z", "CHANNELS 1.0 Z")), "t.bvh:9:14: expected a channel count from 0 to 6, found '1.0'");
 }
 
 TEST(BvhErrors, OffsetNotANumber) {
-  EXPECT_EQ(errorOf(replaced(kBase, "OFFSET 0 1 0", "OFFSET 0 one 0")),
-            "t.bvh:8:14: expected an OFFSET coordinate, found 'one'");
-  EXPECT_EQ(errorOf(replaced(kBase, "OFFSET 0 1 0", "OFFSET 0 1,5 0")),
-            "t.bvh:8:14: expected an OFFSET coordinate, found '1,5'");
-  EXPECT_EQ(errorOf(replaced(kBase, "OFFSET 0 1 0", "OFFSET 0 1")),
-            "t.bvh:9:5: expected an OFFSET coordinate, found 'CHANNELS'");
-  EXPECT_EQ(errorOf(replaced(kBase, "OFFSET 0 2 0", "OFFSET 0 2 inf")),
-            "t.bvh:12:18: expected an OFFSET coordinate, found 'inf'");
-  EXPECT_EQ(errorOf(replaced(kBase, "OFFSET 0 0 0", "OFFSET 0 0 1e999")),
-            "t.bvh:4:14: expected an OFFSET coordinate, found '1e999'");
+  EXPECT_EQ(errorOf(replaced(kBase, "OFFSET 0 1 0", "OFFSET 0 one 0")), "t.bvh:8:14: expected an OFFSET coordinate, found 'one'");
+  EXPECT_EQ(errorOf(replaced(kBase, "OFFSET 0 1 0", "OFFSET 0 1,5 0")), "t.bvh:8:14: expected an OFFSET coordinate, found '1,5'");
+  EXPECT_EQ(errorOf(replaced(kBase, "OFFSET 0 1 0", "OFFSET 0 1")), "t.bvh:9:5: expected an OFFSET coordinate, found 'CHANNELS'");
+  EXPECT_EQ(errorOf(replaced(kBase, "OFFSET 0 2 0", "OFFSET 0 2 inf")), "t.bvh:12:18: expected an OFFSET coordinate, found 'inf'");
+  EXPECT_EQ(errorOf(replaced(kBase, "OFFSET 0 0 0", "OFFSET 0 0 1e999")), "t.bvh:4:14: expected an OFFSET coordinate, found '1e999'");
 }
 
 TEST(BvhErrors, UnexpectedEndOfFile) {
@@ -734,28 +710,21 @@ TEST(BvhErrors, UnexpectedEndOfFile) {
   const std::string cut = kBase.substr(0, kBase.find("}\nMOTION"));
   EXPECT_EQ(errorOf(cut), "t.bvh:15:1: unexpected end of file, expected JOINT, End Site or '}'");
   // Without a final newline the end of file is at the end of line 14.
-  EXPECT_EQ(errorOf(cut.substr(0, cut.size() - 1)),
-            "t.bvh:14:4: unexpected end of file, expected JOINT, End Site or '}'");
+  EXPECT_EQ(errorOf(cut.substr(0, cut.size() - 1)), "t.bvh:14:4: unexpected end of file, expected JOINT, End Site or '}'");
   // The closing brace is missing and MOTION follows.
-  EXPECT_EQ(errorOf(replaced(kBase, "  }\n}\nMOTION", "  }\nMOTION")),
-            "t.bvh:15:1: expected JOINT, End Site or '}', found 'MOTION'");
+  EXPECT_EQ(errorOf(replaced(kBase, "  }\n}\nMOTION", "  }\nMOTION")), "t.bvh:15:1: expected JOINT, End Site or '}', found 'MOTION'");
   // No MOTION section at all.
   EXPECT_EQ(errorOf(kBase.substr(0, kBase.find("MOTION"))), "t.bvh:16:1: unexpected end of file, expected 'MOTION'");
-  EXPECT_EQ(errorOf(kBase.substr(0, kBase.find("Frame Time"))),
-            "t.bvh:18:1: unexpected end of file, expected 'Frame'");
+  EXPECT_EQ(errorOf(kBase.substr(0, kBase.find("Frame Time"))), "t.bvh:18:1: unexpected end of file, expected 'Frame'");
   EXPECT_EQ(errorOf(kBase.substr(0, kBase.find("0.5"))), "t.bvh:18:13: unexpected end of file, expected a frame time");
 }
 
 TEST(BvhErrors, FewerValuesThanDeclared) {
-  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7\n")),
-            "t.bvh:21:1: the file declares 2 frames of 4 channels but ends in frame 2");
+  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7\n")), "t.bvh:21:1: the file declares 2 frames of 4 channels but ends in frame 2");
   // Without a final newline the end of file is on line 20, after the last value.
-  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7")),
-            "t.bvh:20:6: the file declares 2 frames of 4 channels but ends in frame 2");
-  EXPECT_EQ(errorOf(replaced(kBase, "1 2 3 4\n5 6 7 8\n", "")),
-            "t.bvh:19:1: the file declares 2 frames of 4 channels but ends in frame 1");
-  EXPECT_EQ(errorOf(replaced(kBase, "Frames: 2", "Frames: 3")),
-            "t.bvh:21:1: the file declares 3 frames of 4 channels but ends in frame 3");
+  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7")), "t.bvh:20:6: the file declares 2 frames of 4 channels but ends in frame 2");
+  EXPECT_EQ(errorOf(replaced(kBase, "1 2 3 4\n5 6 7 8\n", "")), "t.bvh:19:1: the file declares 2 frames of 4 channels but ends in frame 1");
+  EXPECT_EQ(errorOf(replaced(kBase, "Frames: 2", "Frames: 3")), "t.bvh:21:1: the file declares 3 frames of 4 channels but ends in frame 3");
 }
 
 TEST(BvhErrors, HugeFrameCountIsAnErrorNotAnAllocation) {
@@ -767,19 +736,16 @@ TEST(BvhErrors, HugeFrameCountIsAnErrorNotAnAllocation) {
 TEST(BvhErrors, MoreValuesThanDeclared) {
   // An extra value on the last frame's line makes that frame too long; on a line of its own, it is
   // one value more than the file declares.
-  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7 8 9\n")),
-            "t.bvh:20:9: frame 2 has more than 4 values; every frame needs 4 on one line");
+  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7 8 9\n")), "t.bvh:20:9: frame 2 has more than 4 values; every frame needs 4 on one line");
   EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7 8\n9\n")), "t.bvh:21:1: more values than the 2 frames declared");
-  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7 8\n\n  x\n")),
-            "t.bvh:22:3: more values than the 2 frames declared");
+  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8\n", "5 6 7 8\n\n  x\n")), "t.bvh:22:3: more values than the 2 frames declared");
   EXPECT_EQ(errorOf(replaced(kBase, "Frames: 2", "Frames: 1")), "t.bvh:20:1: more values than the 1 frame declared");
 }
 
 TEST(BvhErrors, BadFrameCount) {
   EXPECT_EQ(errorOf(replaced(kBase, "Frames: 2", "Frames: -1")), "t.bvh:17:9: expected a frame count, found '-1'");
   EXPECT_EQ(errorOf(replaced(kBase, "Frames: 2", "Frames: 2.5")), "t.bvh:17:9: expected a frame count, found '2.5'");
-  EXPECT_EQ(errorOf(replaced(kBase, "Frames: 2", "Frames: 99999999999")),
-            "t.bvh:17:9: expected a frame count, found '99999999999'");
+  EXPECT_EQ(errorOf(replaced(kBase, "Frames: 2", "Frames: 99999999999")), "t.bvh:17:9: expected a frame count, found '99999999999'");
 }
 
 TEST(BvhErrors, NonNumericValue) {
@@ -794,21 +760,15 @@ TEST(BvhErrors, NonFiniteValue) {
   EXPECT_EQ(errorOf(replaced(kBase, "1 2 3 4", "1 NaN 3 4")), "t.bvh:19:3: expected a channel value, found 'NaN'");
   EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8", "5 6 7 inf")), "t.bvh:20:7: expected a channel value, found 'inf'");
   EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8", "-inf 6 7 8")), "t.bvh:20:1: expected a channel value, found '-inf'");
-  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8", "5 6 7 1e400")),
-            "t.bvh:20:7: expected a channel value, found '1e400'");
+  EXPECT_EQ(errorOf(replaced(kBase, "5 6 7 8", "5 6 7 1e400")), "t.bvh:20:7: expected a channel value, found '1e400'");
 }
 
 TEST(BvhErrors, BadFrameTime) {
-  EXPECT_EQ(errorOf(replaced(kBase, "Frame Time: 0.5", "Frame Time: 0")),
-            "t.bvh:18:13: expected a frame time > 0 seconds, found '0'");
-  EXPECT_EQ(errorOf(replaced(kBase, "Frame Time: 0.5", "Frame Time: -0.5")),
-            "t.bvh:18:13: expected a frame time > 0 seconds, found '-0.5'");
-  EXPECT_EQ(errorOf(replaced(kBase, "Frame Time: 0.5", "Frame Time: nan")),
-            "t.bvh:18:13: expected a frame time > 0 seconds, found 'nan'");
-  EXPECT_EQ(errorOf(replaced(kBase, "Frame Time: 0.5", "Frame Time: inf")),
-            "t.bvh:18:13: expected a frame time > 0 seconds, found 'inf'");
-  EXPECT_EQ(errorOf(replaced(kBase, "Frame Time: 0.5", "Frame Time: 0.5s")),
-            "t.bvh:18:13: expected a frame time > 0 seconds, found '0.5s'");
+  EXPECT_EQ(errorOf(replaced(kBase, "Frame Time: 0.5", "Frame Time: 0")), "t.bvh:18:13: expected a frame time > 0 seconds, found '0'");
+  EXPECT_EQ(errorOf(replaced(kBase, "Frame Time: 0.5", "Frame Time: -0.5")), "t.bvh:18:13: expected a frame time > 0 seconds, found '-0.5'");
+  EXPECT_EQ(errorOf(replaced(kBase, "Frame Time: 0.5", "Frame Time: nan")), "t.bvh:18:13: expected a frame time > 0 seconds, found 'nan'");
+  EXPECT_EQ(errorOf(replaced(kBase, "Frame Time: 0.5", "Frame Time: inf")), "t.bvh:18:13: expected a frame time > 0 seconds, found 'inf'");
+  EXPECT_EQ(errorOf(replaced(kBase, "Frame Time: 0.5", "Frame Time: 0.5s")), "t.bvh:18:13: expected a frame time > 0 seconds, found '0.5s'");
 }
 
 TEST(BvhErrors, EndSiteWithChannels) {

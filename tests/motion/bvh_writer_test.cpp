@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "motion/bvh/bvh.h"
 #include "motion/bvh/bvh_writer.h"

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "motion/body/leg_ik.h"
 #include "motion/body/running_bounce.h"
@@ -85,8 +85,8 @@ TEST(Bounce, FallsAtGravityInFlightAndAveragesZero) {
     }
   }
   EXPECT_NEAR(sum, 0.0, 1e-6);
-  EXPECT_GT(highAt * step, contact);                 // highest in the air
-  EXPECT_NEAR(lowAt * step, contact / 2, 0.01);      // lowest mid-stance
+  EXPECT_GT(highAt * step, contact);                                                              // highest in the air
+  EXPECT_NEAR(lowAt * step, contact / 2, 0.01);                                                   // lowest mid-stance
   EXPECT_NEAR(bounceOffset(0.0, contact, step), bounceOffset(1.0 - 1e-12, contact, step), 1e-9);  // periodic
   EXPECT_GT(high - low, 0.03);
   EXPECT_LT(high - low, 0.12);
@@ -104,7 +104,9 @@ TEST(Bounce, AContactTurnsTheWaistRoundToTheSpeedAndHeightAsked) {
     const double t = T * k / 100.0, hh = 1e-4;
     const double a = contactAcceleration(t, T, in, out, rise);
     peak = std::max(peak, a);
-    EXPECT_NEAR((contactHeight(t + hh, T, in, out, rise) - 2 * contactHeight(t, T, in, out, rise) + contactHeight(t - hh, T, in, out, rise)) / (hh * hh), a, 0.05);
+    EXPECT_NEAR(
+        (contactHeight(t + hh, T, in, out, rise) - 2 * contactHeight(t, T, in, out, rise) + contactHeight(t - hh, T, in, out, rise)) / (hh * hh), a,
+        0.05);
   }
   EXPECT_NEAR(peakContactAcceleration(T, in, out, rise), peak, 0.5);
   // The force starts and ends at zero: the waist accelerates at −g at both ends, as in the air.
@@ -146,7 +148,7 @@ TEST(LegIk, ASwingingFootIsEasedInBeforeTheKneeLocks) {
     softReach(hip, b, foot);
     const double length = glm::length(foot.ankle - hip);
     EXPECT_LT(length, kSoftReachEnd * reach) << f;
-    EXPECT_GE(length, previous) << f;                   // monotonic
+    EXPECT_GE(length, previous) << f;                          // monotonic
     EXPECT_LT(length - previous, 0.005 * reach + 1e-12) << f;  // no faster than the target moves
     EXPECT_NEAR(glm::length(glm::cross(glm::normalize(foot.ankle - hip), direction)), 0.0, 1e-9);
     previous = length;

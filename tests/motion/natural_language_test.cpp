@@ -334,7 +334,7 @@ struct Refusal {
 
 const std::vector<Refusal> kRefused = {
     {"走らないで", "unknown command"},  // negation is not read
-    {"止まるな", "unknown command"},  // nor the negative imperative
+    {"止まるな", "unknown command"},    // nor the negative imperative
     {"don't stop", "unknown command"},
     {"do not run", "unknown command"},
     {"fly", "unknown command"},
@@ -352,22 +352,22 @@ const std::vector<Refusal> kRefused = {
     {"run jump", "unknown command"},  // two verbs in one clause
     {"少し走れ", "unknown command"},  // a magnitude with a verb that takes none
     {"turn slightly right", "unknown command"},
-    {"左に右折", "unknown command"},  // two sides
+    {"左に右折", "unknown command"},     // two sides
     {"90度Uターン", "unknown command"},  // an angle with a word that fixes it
     {"jump 2 km/h", "unknown command"},  // the wrong unit
-    {"run at 15", "unknown command"},  // fifteen what?
+    {"run at 15", "unknown command"},    // fifteen what?
     {"15キロ跳べ", "unknown command"},
     {"speed up a little by 2 km/h", "unknown command"},
-    {"十十度右折", "unknown command"},  // not a kanji numeral
-    {"四五度右折", "unknown command"},  // 四五 is "four or five"
-    {"早く走れ", "unknown command"},  // 早く (early) is not 速く (fast)
+    {"十十度右折", "unknown command"},                // not a kanji numeral
+    {"四五度右折", "unknown command"},                // 四五 is "four or five"
+    {"早く走れ", "unknown command"},                  // 早く (early) is not 速く (fast)
     {"時速15キロでゆっくり走れ", "unknown command"},  // the absolute speed would hide ゆっくり
-    {"速く右に曲がれ", "unknown command"},  // a speed change and a turn need two clauses
-    {"右に跳べ", "unknown command"},  // a side with a verb that takes none
+    {"速く右に曲がれ", "unknown command"},            // a speed change and a turn need two clauses
+    {"右に跳べ", "unknown command"},                  // a side with a verb that takes none
     {"後ろに走れ", "unknown command"},
     {"Uターン左", "unknown command"},  // nothing may follow a bare する-noun in its clause
     {"run run", "unknown command"},
-    {"stop?", "unknown command"},  // a question is not a command
+    {"stop?", "unknown command"},   // a question is not a command
     {"走れる", "unknown command"},  // the potential form (can run) is not a command
     {"走ってくださいください", "unknown command"},
     {"走ってください走って", "unknown command"},  // only a bare te-form chains
@@ -394,11 +394,14 @@ TEST(NaturalLanguage, RefusedInputsAreUserErrors) {
 
 TEST(NaturalLanguage, ImpossibleRequestsNameTheInputAndTheQuantity) {
   EXPECT_EQ(errorOf("run 1000 km/h"), "s.txt:3: 'run 1000 km/h': 1000 km/h is out of range: a speed is more than 0 and at most 40 km/h");
-  EXPECT_EQ(errorOf("走って、時速50キロで走れ"), "s.txt:3: '走って、時速50キロで走れ': 時速50キロ is out of range: a speed is more than 0 and at most 40 km/h");
-  EXPECT_EQ(errorOf("turn right 1000 degrees"), "s.txt:3: 'turn right 1000 degrees': 1000 degrees is out of range: an angle is a whole number of degrees from 0 to 999");
+  EXPECT_EQ(errorOf("走って、時速50キロで走れ"),
+            "s.txt:3: '走って、時速50キロで走れ': 時速50キロ is out of range: a speed is more than 0 and at most 40 km/h");
+  EXPECT_EQ(errorOf("turn right 1000 degrees"),
+            "s.txt:3: 'turn right 1000 degrees': 1000 degrees is out of range: an angle is a whole number of degrees from 0 to 999");
   EXPECT_EQ(errorOf("右に22.5度曲がれ"), "s.txt:3: '右に22.5度曲がれ': 22.5度 is out of range: an angle is a whole number of degrees from 0 to 999");
   EXPECT_EQ(errorOf("十二メートル跳べ"), "s.txt:3: '十二メートル跳べ': 十二メートル is out of range: a jump is more than 0 and at most 10 m");
-  EXPECT_EQ(errorOf("speed up by 50 km/h"), "s.txt:3: 'speed up by 50 km/h': 50 km/h is out of range: a speed change is more than 0 and at most 40 km/h");
+  EXPECT_EQ(errorOf("speed up by 50 km/h"),
+            "s.txt:3: 'speed up by 50 km/h': 50 km/h is out of range: a speed change is more than 0 and at most 40 km/h");
 }
 
 TEST(NaturalLanguage, NotUnderstoodIsReportedWithSuggestions) {
@@ -409,7 +412,8 @@ TEST(NaturalLanguage, NotUnderstoodIsReportedWithSuggestions) {
 }
 
 TEST(NaturalLanguage, ThePapersStrictnessHoldsInsideALine) {
-  EXPECT_EQ(errorOf("走って、1000右折"), "s.txt:3: '1000右折': the angle before 右折 must be three digits, 000 to 999 (did you mean 100右折, 000右折 or 100左折?)");
+  EXPECT_EQ(errorOf("走って、1000右折"),
+            "s.txt:3: '1000右折': the angle before 右折 must be three digits, 000 to 999 (did you mean 100右折, 000右折 or 100左折?)");
 }
 
 TEST(NaturalLanguage, CommandValues) {
@@ -425,8 +429,7 @@ TEST(NaturalLanguage, CommandValues) {
 TEST(NaturalLanguage, EveryExampleIsRead) {
   EXPECT_GE(naturalLanguageExamples().size(), 20u);
   EXPECT_LE(naturalLanguageExamples().size(), 40u);
-  for (const auto& example : naturalLanguageExamples())
-    EXPECT_NO_THROW(parseCommandText(toUtf8(example))) << toUtf8(example);
+  for (const auto& example : naturalLanguageExamples()) EXPECT_NO_THROW(parseCommandText(toUtf8(example))) << toUtf8(example);
 }
 
 }  // namespace

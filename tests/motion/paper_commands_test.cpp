@@ -40,7 +40,7 @@ TEST(PaperCommands, SubcommandsAsInTheTable) {
   EXPECT_EQ(parseCommandText("045右折").at(0).degrees, -45.0);
   EXPECT_EQ(parseCommandText("000左折").at(0).degrees, 0.0);
   EXPECT_EQ(parseCommandText("999左折").at(0).degrees, 999.0);  // more than one turn
-  EXPECT_EQ(parseCommandText("1.5跳躍").at(0).distanceM, 1.5);   // hashire's extension
+  EXPECT_EQ(parseCommandText("1.5跳躍").at(0).distanceM, 1.5);  // hashire's extension
   EXPECT_EQ(parseCommandText(".75跳躍").at(0).distanceM, 0.75);
 }
 
@@ -50,20 +50,24 @@ TEST(PaperCommands, CanonicalTextRoundTrips) {
 }
 
 TEST(PaperCommands, InputAsPeopleTypeIt) {
-  EXPECT_EQ(parsed("０４５右折"), "045右折");          // full-width digits
-  EXPECT_EQ(parsed("\xEF\xBB\xBF走れ"), "走れ");        // byte order mark
-  EXPECT_EQ(parsed("  走れ\r\n"), "走れ");              // spaces and CRLF
-  EXPECT_EQ(parsed("\u3000停止\u3000"), "停止");        // ideographic spaces
+  EXPECT_EQ(parsed("０４５右折"), "045右折");     // full-width digits
+  EXPECT_EQ(parsed("\xEF\xBB\xBF走れ"), "走れ");  // byte order mark
+  EXPECT_EQ(parsed("  走れ\r\n"), "走れ");        // spaces and CRLF
+  EXPECT_EQ(parsed("\u3000停止\u3000"), "停止");  // ideographic spaces
   EXPECT_EQ(parsed("１．５跳躍"), "1.5跳躍");
 }
 
 TEST(PaperCommands, StrictWhereThePapersRuleWouldMisread) {
-  EXPECT_EQ(errorOf("1000右折"), "s.txt:3:7: '1000右折': the angle before 右折 must be three digits, 000 to 999 (did you mean 100右折, 000右折 or 100左折?)");
-  EXPECT_EQ(errorOf("45右折"), "s.txt:3:7: '45右折': the angle before 右折 must be three digits, 000 to 999 (did you mean 045右折, 045左折 or 右折?)");
+  EXPECT_EQ(errorOf("1000右折"),
+            "s.txt:3:7: '1000右折': the angle before 右折 must be three digits, 000 to 999 (did you mean 100右折, 000右折 or 100左折?)");
+  EXPECT_EQ(errorOf("45右折"),
+            "s.txt:3:7: '45右折': the angle before 右折 must be three digits, 000 to 999 (did you mean 045右折, 045左折 or 右折?)");
   EXPECT_EQ(errorOf("大きく右折"), "s.txt:3:7: '大きく右折': 大きく goes with 加速 or 減速 (did you mean 大きく加速, 大きく減速 or 右折?)");
   EXPECT_EQ(errorOf("045加速"), "s.txt:3:7: '045加速': an angle goes with 右折 or 左折, not 加速 (did you mean 045右折, 045左折 or 加速?)");
   EXPECT_EQ(errorOf("1.5加速"), "s.txt:3:7: '1.5加速': 加速 takes no subcommand here (did you mean 1.5跳躍, 加速 or 大きく加速?)");
-  EXPECT_EQ(errorOf("9.9.跳躍"), "s.txt:3:7: '9.9.跳躍': the distance before 跳躍 must be three characters of digits and one point, e.g. 1.5 (metres) (did you mean 1.5跳躍, 跳躍 or 099右折?)");
+  EXPECT_EQ(errorOf("9.9.跳躍"),
+            "s.txt:3:7: '9.9.跳躍': the distance before 跳躍 must be three characters of digits and one point, e.g. 1.5 (metres) (did you mean "
+            "1.5跳躍, 跳躍 or 099右折?)");
 }
 
 TEST(PaperCommands, InvalidUtf8NamesTheByte) {

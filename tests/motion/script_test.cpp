@@ -71,7 +71,9 @@ TEST(Script, DefaultsAreDocumented) {
 }
 
 TEST(Script, MistakesAreNamedByLineAndColumn) {
-  EXPECT_EQ(errorOf("fps = 24\ncolour = red\n"), "s.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_view_height, duration, fps, jump_distance, model, seed, speed)");
+  EXPECT_EQ(errorOf("fps = 24\ncolour = red\n"),
+            "s.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_view_height, duration, fps, "
+            "jump_distance, model, seed, speed)");
   EXPECT_EQ(errorOf("fps = 24\n fps = 30\n"), "s.txt:2:2: 'fps' is already set on line 1");
   EXPECT_EQ(errorOf("fps = fast\n"), "s.txt:1:7: fps: expected a number from 1 to 240 frames per second (got 'fast')");
   EXPECT_EQ(errorOf("speed = nan\n"), "s.txt:1:9: speed: expected a number from 1 to 40 km/h (got 'nan')");
@@ -82,7 +84,8 @@ TEST(Script, MistakesAreNamedByLineAndColumn) {
   EXPECT_EQ(errorOf("-1 走れ\n"), "s.txt:1:1: time -1 is negative");
   EXPECT_EQ(errorOf("+1 走れ\n"), "s.txt:1:1: a relative time (+…) needs a command before it");
   EXPECT_EQ(errorOf("0 走れ\n+0 停止\n"), "s.txt:2:1: a relative time must be more than 0 (got +0)");
-  EXPECT_EQ(errorOf("走れ\n"), "s.txt:1:1: expected a time in seconds (2.5) or after the previous command (+1.5), or a setting 'name = value'; found '走れ'");
+  EXPECT_EQ(errorOf("走れ\n"),
+            "s.txt:1:1: expected a time in seconds (2.5) or after the previous command (+1.5), or a setting 'name = value'; found '走れ'");
   EXPECT_EQ(errorOf("3\n"), "s.txt:1:2: a time needs a command after it");
   EXPECT_EQ(errorOf("0 走れ\n  2.5   1000右折\n"),
             "s.txt:2:9: '1000右折': the angle before 右折 must be three digits, 000 to 999 (did you mean 100右折, 000右折 or 100左折?)");

@@ -27,26 +27,29 @@ inline std::string synthesiseBvh(const SyntheticRun& run) {
   const double thigh = 0.42, shank = 0.42, foot = 0.15, trunk = 0.5, neck = 0.09, head = 0.22, upper = 0.3, fore = 0.25;
   std::string h = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n";
   auto leg = [&](const char* side, double z) {
-    h += fmt::format(" JOINT {0}UpLeg\n {{\n  OFFSET 0 0 {1}\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
-                     "  JOINT {0}Leg\n  {{\n   OFFSET 0 {2} 0\n   CHANNELS 3 Zrotation Yrotation Xrotation\n"
-                     "   JOINT {0}Foot\n   {{\n    OFFSET 0 {3} 0\n    CHANNELS 3 Zrotation Yrotation Xrotation\n"
-                     "    JOINT {0}ToeBase\n    {{\n     OFFSET {4} 0 0\n     CHANNELS 3 Zrotation Yrotation Xrotation\n"
-                     "     End Site\n     {{\n      OFFSET 0.05 0 0\n     }}\n    }}\n   }}\n  }}\n }}\n",
-                     side, z, -thigh, -shank, foot);
+    h += fmt::format(
+        " JOINT {0}UpLeg\n {{\n  OFFSET 0 0 {1}\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
+        "  JOINT {0}Leg\n  {{\n   OFFSET 0 {2} 0\n   CHANNELS 3 Zrotation Yrotation Xrotation\n"
+        "   JOINT {0}Foot\n   {{\n    OFFSET 0 {3} 0\n    CHANNELS 3 Zrotation Yrotation Xrotation\n"
+        "    JOINT {0}ToeBase\n    {{\n     OFFSET {4} 0 0\n     CHANNELS 3 Zrotation Yrotation Xrotation\n"
+        "     End Site\n     {{\n      OFFSET 0.05 0 0\n     }}\n    }}\n   }}\n  }}\n }}\n",
+        side, z, -thigh, -shank, foot);
   };
   leg("Right", 0.09);
   leg("Left", -0.09);
-  h += fmt::format(" JOINT Spine\n {{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
-                   "  JOINT Spine1\n  {{\n   OFFSET 0 {} 0\n   CHANNELS 3 Zrotation Yrotation Xrotation\n"
-                   "   JOINT Head\n   {{\n    OFFSET 0 {} 0\n    CHANNELS 3 Zrotation Yrotation Xrotation\n"
-                   "    End Site\n    {{\n     OFFSET 0 {} 0\n    }}\n   }}\n",
-                   trunk, neck, head);
+  h += fmt::format(
+      " JOINT Spine\n {{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "  JOINT Spine1\n  {{\n   OFFSET 0 {} 0\n   CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "   JOINT Head\n   {{\n    OFFSET 0 {} 0\n    CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "    End Site\n    {{\n     OFFSET 0 {} 0\n    }}\n   }}\n",
+      trunk, neck, head);
   auto arm = [&](const char* side, double z) {
-    h += fmt::format("   JOINT {0}Arm\n   {{\n    OFFSET 0 0 {1}\n    CHANNELS 3 Zrotation Yrotation Xrotation\n"
-                     "    JOINT {0}ForeArm\n    {{\n     OFFSET 0 {2} 0\n     CHANNELS 3 Zrotation Yrotation Xrotation\n"
-                     "     JOINT {0}Hand\n     {{\n      OFFSET 0 {3} 0\n      CHANNELS 3 Zrotation Yrotation Xrotation\n"
-                     "      End Site\n      {{\n       OFFSET 0 -0.08 0\n      }}\n     }}\n    }}\n   }}\n",
-                     side, z, -upper, -fore);
+    h += fmt::format(
+        "   JOINT {0}Arm\n   {{\n    OFFSET 0 0 {1}\n    CHANNELS 3 Zrotation Yrotation Xrotation\n"
+        "    JOINT {0}ForeArm\n    {{\n     OFFSET 0 {2} 0\n     CHANNELS 3 Zrotation Yrotation Xrotation\n"
+        "     JOINT {0}Hand\n     {{\n      OFFSET 0 {3} 0\n      CHANNELS 3 Zrotation Yrotation Xrotation\n"
+        "      End Site\n      {{\n       OFFSET 0 -0.08 0\n      }}\n     }}\n    }}\n   }}\n",
+        side, z, -upper, -fore);
   };
   arm("Right", 0.2);
   arm("Left", -0.2);
@@ -65,8 +68,7 @@ inline std::string synthesiseBvh(const SyntheticRun& run) {
     }
     const Angles& x = r;  // trunk, neck and head: one chain, driven by the right side's angles
     h += fmt::format(" {:.9f} 0 0 {:.9f} 0 0 {:.9f} 0 0", -x[kTrunk], -x[kNeck] + x[kTrunk], -x[kHead] + x[kNeck]);
-    for (const Angles* a : {&r, &l})
-      h += fmt::format(" {:.9f} 0 0 {:.9f} 0 0 0 0 0", (*a)[kUpperArm] + x[kNeck], (*a)[kForearm] - (*a)[kUpperArm]);
+    for (const Angles* a : {&r, &l}) h += fmt::format(" {:.9f} 0 0 {:.9f} 0 0 0 0 0", (*a)[kUpperArm] + x[kNeck], (*a)[kForearm] - (*a)[kUpperArm]);
     h += "\n";
   }
   return h;

@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include <fmt/format.h>
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "motion/analysis/motion_analysis.h"
 #include "motion/bvh/bvh.h"
@@ -45,7 +45,8 @@ double largestTurn(const MotionFrames& m, int span, double from, double to) {
   for (std::size_t i = static_cast<std::size_t>(span); i < m.rotations.size(); ++i) {
     const double t = static_cast<double>(i) * m.frameTime;
     if (t - span * m.frameTime < from - 1e-9 || t > to + 1e-9) continue;
-    for (std::size_t j = 0; j < m.rotations[i].size(); ++j) largest = std::max(largest, turnDeg(m.rotations[i - static_cast<std::size_t>(span)][j], m.rotations[i][j]));
+    for (std::size_t j = 0; j < m.rotations[i].size(); ++j)
+      largest = std::max(largest, turnDeg(m.rotations[i - static_cast<std::size_t>(span)][j], m.rotations[i][j]));
   }
   return largest;
 }
@@ -85,8 +86,10 @@ TEST(Acceptance, AStartStepsOffNoFasterThanTheCapturedStart) {
   double lift = -1.0, land = -1.0;
   for (const StanceReport& st : captured.stances)
     if (st.side == 1) {
-      if (lift < 0.0) lift = st.end;
-      else if (land < 0.0) land = st.start;
+      if (lift < 0.0)
+        lift = st.end;
+      else if (land < 0.0)
+        land = st.start;
     }
   ASSERT_GT(land, lift);
   const int span = static_cast<int>(std::lround(1.0 / (24.0 * capture.frameTime)));
@@ -153,12 +156,23 @@ TEST(Timeline, ClampingAndNoOpsAreWarningsWithTheirLines) {
   EXPECT_EQ(lines[0], "1: 減速 has no effect while standing");
   EXPECT_EQ(lines[1], "2: 右折 while standing turns at the next 走れ (the feet turn with the steps)");
   // The bounds as compared, not rounded (a rounded 20.2 would read as if 20.2 were allowed).
-  EXPECT_EQ(lines[2], fmt::format("7: speed 22 km/h is outside the running model's valid range [{}, {}]; using {}",
-                                  models().running.minSpeed(), models().running.maxSpeed(), models().running.maxSpeed()));
+  EXPECT_EQ(lines[2], fmt::format("7: speed 22 km/h is outside the running model's valid range [{}, {}]; using {}", models().running.minSpeed(),
+                                  models().running.maxSpeed(), models().running.maxSpeed()));
   // Out of a run, 跳躍 is a running jump: what its flight can cover at the speed bounds it.
   EXPECT_EQ(lines[3].rfind("8: a running jump of 9.90 m at 20.2 km/h is outside what its flight can cover [", 0), 0u) << lines[3];
   // 走れ during a jump out of a run waits for the landing, when the runner is running again.
   EXPECT_EQ(lines[4], "9: already running");
+}
+
+// A fixed duration that ends the film in the air says so, on the jump's line.
+TEST(Timeline, AJumpCutByTheDurationIsWarnedAbout) {
+  const Motion cut("duration = 1.2\n0 1.5跳躍\n");
+  ASSERT_EQ(cut.timeline.warnings().size(), 1u);
+  EXPECT_EQ(cut.timeline.warnings()[0].line, 2);
+  EXPECT_EQ(cut.timeline.warnings()[0].message.rfind("the jump is cut by duration = 1.2 s (it lands and recovers by ", 0), 0u)
+      << cut.timeline.warnings()[0].message;
+  const Motion whole("0 1.5跳躍\n");
+  EXPECT_TRUE(whole.timeline.warnings().empty());
 }
 
 TEST(Timeline, RunningSpeedFollowsTheCommandsSmoothly) {

@@ -39,7 +39,7 @@ Film drawn(const BurnIn& burnIn, int width, int height, float radiance, const st
 
 struct Ink {
   int pixels = 0;
-  double coverage = 0.0;  // sum of R over the ink: on a black film a pixel's R is its coverage
+  double coverage = 0.0;                             // sum of R over the ink: on a black film a pixel's R is its coverage
   int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;  // inclusive bounding box
   int width() const { return x1 - x0 + 1; }
   int height() const { return y1 - y0 + 1; }
@@ -90,8 +90,7 @@ TEST(BurnInUtf8, DecodesValidTextAcrossAllLengths) {
 TEST(BurnInUtf8, ReplacesEachMaximalInvalidSubpartWithOneReplacementCharacter) {
   const char32_t R = 0xFFFD;
   // Unicode 15, table 3-11: 61 F1 80 80 E1 80 C2 62 80 63 80 BF 64.
-  EXPECT_EQ(decodeUtf8("\x61\xF1\x80\x80\xE1\x80\xC2\x62\x80\x63\x80\xBF\x64"),
-            (std::u32string{U'a', R, R, R, U'b', R, U'c', R, R, U'd'}));
+  EXPECT_EQ(decodeUtf8("\x61\xF1\x80\x80\xE1\x80\xC2\x62\x80\x63\x80\xBF\x64"), (std::u32string{U'a', R, R, R, U'b', R, U'c', R, R, U'd'}));
   // Tables 3-8 to 3-10: overlongs, surrogates and values above U+10FFFF are one U+FFFD per byte.
   EXPECT_EQ(decodeUtf8("\xC0\xAF\xE0\x80\xBF\xF0\x81\x82\x41"), (std::u32string{R, R, R, R, R, R, R, R, U'A'}));
   EXPECT_EQ(decodeUtf8("\xED\xA0\x80\xED\xBF\xBF"), (std::u32string{R, R, R, R, R, R}));
@@ -99,7 +98,9 @@ TEST(BurnInUtf8, ReplacesEachMaximalInvalidSubpartWithOneReplacementCharacter) {
   EXPECT_EQ(decodeUtf8("\xF5\xFF"), (std::u32string{R, R}));
   // A truncated sequence is one U+FFFD, at the end or before a new character.
   EXPECT_EQ(decodeUtf8("\xE5\x8F"), (std::u32string{R}));
-  EXPECT_EQ(decodeUtf8("\xF0\x9F\x8F" "x"), (std::u32string{R, U'x'}));
+  EXPECT_EQ(decodeUtf8("\xF0\x9F\x8F"
+                       "x"),
+            (std::u32string{R, U'x'}));
   EXPECT_EQ(decodeUtf8("\xE5\x8F\xE5\x8F\xB3"), (std::u32string{R, 0x53F3}));
 }
 
@@ -140,12 +141,12 @@ TEST_F(BurnInTest, TheBoxIsDarkAndTheGlyphsAreBright) {
       bright += p[Film::kR] > 0.9f;
     }
   EXPECT_GT(background, w * box * 9 / 10);  // away from the glyphs the box is dark
-  EXPECT_GT(bright, 60);                     // the glyphs' cores are (nearly) white
+  EXPECT_GT(bright, 60);                    // the glyphs' cores are (nearly) white
   const Ink ink = inkOf(film, dark + 0.05f, box);
   const double em = h * burnIn_->style().textHeightFraction;
-  EXPECT_LT(ink.x1, 3 * em);                          // two glyphs, left-aligned
+  EXPECT_LT(ink.x1, 3 * em);                               // two glyphs, left-aligned
   EXPECT_GT(ink.x0, 0.3 * burnIn_->style().padding * em);  // after the padding
-  EXPECT_GT(ink.y0, 0);                               // inside the box, not touching its edges
+  EXPECT_GT(ink.y0, 0);                                    // inside the box, not touching its edges
   EXPECT_LT(ink.y1, box - 1);
 }
 
@@ -205,7 +206,9 @@ TEST_F(BurnInTest, JapaneseRendersRealGlyphsNotBoxesOrLatin1) {
 }
 
 TEST_F(BurnInTest, InvalidUtf8DrawsLikeTheReplacementCharacter) {
-  const Film invalid = drawn(*burnIn_, 320, 180, 0.0f, {"a\xFF" "b"});
+  const Film invalid = drawn(*burnIn_, 320, 180, 0.0f,
+                             {"a\xFF"
+                              "b"});
   const Film replaced = drawn(*burnIn_, 320, 180, 0.0f, {"a\uFFFDb"});
   const Film without = drawn(*burnIn_, 320, 180, 0.0f, {"ab"});
   EXPECT_TRUE(identical(invalid, replaced));

@@ -99,8 +99,7 @@ TEST_F(EndCaps, RaysLeavingTheSurfaceNeverHitItAgain) {
     ASSERT_TRUE(traceable_->intersectEmbree(Ray{from, glm::normalize(target - from)}, hit));
     const glm::vec3 wi = sampleCosineHemisphere(Frame(hit.normal), {uniform(), uniform()});
     SurfaceHit again;
-    ASSERT_FALSE(traceable_->intersectEmbree(Ray{offsetFromSurface(hit.position, hit.normal), wi}, again))
-        << "seed 12345, iteration " << i;
+    ASSERT_FALSE(traceable_->intersectEmbree(Ray{offsetFromSurface(hit.position, hit.normal), wi}, again)) << "seed 12345, iteration " << i;
   }
 }
 

@@ -19,23 +19,36 @@ namespace {
 
 TEST(ExrPixels, FastPathMatchesImathBitForBit) {
   if (!cpuHasF16c()) GTEST_SKIP() << "no F16C here: both paths are the portable one";
-  std::vector<float> values = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, 65504.0f, 65519.0f, 65520.0f, 1e10f, -1e10f,
-                               std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
-                               6e-8f, 3e-8f, 1e-5f, -6.1e-5f, 1e-30f, std::numeric_limits<float>::denorm_min()};
+  std::vector<float> values = {0.0f,
+                               -0.0f,
+                               1.0f,
+                               -1.0f,
+                               0.5f,
+                               65504.0f,
+                               65519.0f,
+                               65520.0f,
+                               1e10f,
+                               -1e10f,
+                               std::numeric_limits<float>::infinity(),
+                               -std::numeric_limits<float>::infinity(),
+                               6e-8f,
+                               3e-8f,
+                               1e-5f,
+                               -6.1e-5f,
+                               1e-30f,
+                               std::numeric_limits<float>::denorm_min()};
   // Ties between two halves (round to even goes down for 1 + 2^-11, up for 1 + 3 * 2^-11).
   values.push_back(1.0f + std::ldexp(1.0f, -11));
   values.push_back(1.0f + 3.0f * std::ldexp(1.0f, -11));
   std::mt19937 random(7);
   std::uniform_real_distribution<float> exponent(-30.0f, 20.0f), sign(-1.0f, 1.0f);
-  while (values.size() % Film::kChannels != 0 || values.size() < 120000)
-    values.push_back(std::copysign(std::exp2(exponent(random)), sign(random)));
+  while (values.size() % Film::kChannels != 0 || values.size() < 120000) values.push_back(std::copysign(std::exp2(exponent(random)), sign(random)));
   const std::size_t pixels = values.size() / Film::kChannels;
   std::vector<unsigned char> fast(pixels * kExrPixelBytes, 0xAB), portable(pixels * kExrPixelBytes, 0xCD);
   packExrPixels(values.data(), pixels, fast.data());
   packExrPixelsPortable(values.data(), pixels, portable.data());
   ASSERT_EQ(fast.size(), portable.size());
-  for (std::size_t i = 0; i < fast.size(); ++i)
-    ASSERT_EQ(fast[i], portable[i]) << "byte " << i << " of pixel " << i / kExrPixelBytes;
+  for (std::size_t i = 0; i < fast.size(); ++i) ASSERT_EQ(fast[i], portable[i]) << "byte " << i << " of pixel " << i / kExrPixelBytes;
 }
 
 TEST(ExrPixels, LayoutIsHalfColourFloatZHalfNormalAlbedoFloatId) {

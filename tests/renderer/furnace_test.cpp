@@ -40,8 +40,7 @@ TEST_P(ConvexFurnace, ReflectsExactlyItsAlbedoUnderAUniformSky) {
   EXPECT_GT(objectPixels, 50);  // the test saw the object
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, ConvexFurnace, ::testing::Values(true, false),
-                         [](const auto& p) { return p.param ? "Capsule" : "Sphere"; });
+INSTANTIATE_TEST_SUITE_P(Shapes, ConvexFurnace, ::testing::Values(true, false), [](const auto& p) { return p.param ? "Capsule" : "Sphere"; });
 
 // With the ground and the body all white (albedo 1) under a sky of 1, the exact radiance is 1
 // everywhere; enough bounces must converge to it (energy is neither lost nor created).

@@ -89,7 +89,8 @@ TEST_F(ImageOutput, LosslessExrCodecsGiveTheSamePixels) {
   Film tall(7, 37);
   for (int y = 0; y < tall.height(); ++y)
     for (int x = 0; x < tall.width(); ++x)
-      for (int c = 0; c < Film::kChannels; ++c) tall.pixel(x, y)[c] = 0.37f * static_cast<float>(x * x + 3 * y + c) + 1e-3f * static_cast<float>(y * c);
+      for (int c = 0; c < Film::kChannels; ++c)
+        tall.pixel(x, y)[c] = 0.37f * static_cast<float>(x * x + 3 * y + c) + 1e-3f * static_cast<float>(y * c);
   const std::string reference = (dir_ / "default.exr").string();
   writeImage(tall, reference, {}, metadata_);
   std::string defaultCodec;

@@ -37,7 +37,7 @@ TEST(Sampler, PixelsAndPairsAreDecorrelated) {
   const PixelSampler a(0, 0, 0, 0, 16, 1), b(1, 0, 0, 0, 16, 1), c(0, 0, 1, 0, 16, 1);
   EXPECT_NE(a.get2D(0, 0), b.get2D(0, 0));
   EXPECT_NE(a.get2D(0, 0), a.get2D(0, 1));
-  EXPECT_NE(a.get2D(0, 0), c.get2D(0, 0));  // another frame
+  EXPECT_NE(a.get2D(0, 0), c.get2D(0, 0));                                // another frame
   EXPECT_EQ(a.get2D(5, 2), PixelSampler(0, 0, 0, 0, 16, 1).get2D(5, 2));  // and nothing else matters
 }
 

@@ -19,8 +19,7 @@ class FrameClaim : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("hashire-frame-claim-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           ("hashire-frame-claim-" + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     for (int y = 0; y < film_.height(); ++y)
@@ -154,11 +153,17 @@ TEST_F(FrameClaim, AFailedClaimRemovesNothing) {
   const std::string frame = path("f.0001.exr");
   Placeholder owner;
   ASSERT_TRUE(owner.claim(frame));
-  { Placeholder loser; EXPECT_FALSE(loser.claim(frame)); }
+  {
+    Placeholder loser;
+    EXPECT_FALSE(loser.claim(frame));
+  }
   EXPECT_TRUE(fs::exists(frame)) << "the loser removed the owner's placeholder";
   // Nor an existing image that another process finished.
   const std::string other = writeFrame("f.0002.exr", "0123456789abcdef");
-  { Placeholder late; EXPECT_FALSE(late.claim(other)); }
+  {
+    Placeholder late;
+    EXPECT_FALSE(late.claim(other));
+  }
   EXPECT_TRUE(fs::exists(other));
   EXPECT_GT(fs::file_size(other), 0u);
 }

@@ -24,8 +24,7 @@ TEST(FramePattern, PrintfFields) {
 }
 
 TEST(FramePattern, HashesAndPrintfGiveTheSameNames) {
-  for (int f : {0, 1, 9, 10, 999, 1000, 86399})
-    EXPECT_EQ(expandFramePattern("a/b.####.exr", f), expandFramePattern("a/b.%04d.exr", f)) << f;
+  for (int f : {0, 1, 9, 10, 999, 1000, 86399}) EXPECT_EQ(expandFramePattern("a/b.####.exr", f), expandFramePattern("a/b.%04d.exr", f)) << f;
 }
 
 TEST(FramePattern, CheckAcceptsOneField) {
@@ -36,8 +35,8 @@ TEST(FramePattern, CheckAcceptsOneField) {
 }
 
 TEST(FramePattern, CheckRefusesNoFieldOrTwoNamingThePattern) {
-  for (const std::string pattern : {"out/run.exr", "out/run.####.####.exr", "out/run.####.%04d.exr", "out/run.%04d_%04d.exr",
-                                    "out/run.#_#.exr", ""}) {
+  for (const std::string pattern :
+       {"out/run.exr", "out/run.####.####.exr", "out/run.####.%04d.exr", "out/run.%04d_%04d.exr", "out/run.#_#.exr", ""}) {
     try {
       checkFramePattern(pattern);
       ADD_FAILURE() << "accepted '" << pattern << "'";

@@ -46,8 +46,7 @@ TEST(FrameRange, CountOfAnEmptyRangeIsZero) {
 }
 
 TEST(FrameRange, BadTextsNameTheOption) {
-  for (const std::string text : {"5-2", "x", "-1-3", "3-", "-3", "3-7x", " 3-7", "3 - 7", "3..7", "3-+7", "+3-7", "3-7-9",
-                                 "99999999999-3"}) {
+  for (const std::string text : {"5-2", "x", "-1-3", "3-", "-3", "3-7x", " 3-7", "3 - 7", "3..7", "3-+7", "+3-7", "3-7-9", "99999999999-3"}) {
     const auto [field, what] = errorOf([&] { parseFrameRange(text, 47); });
     EXPECT_EQ(field, "--frames") << text;
     EXPECT_EQ(what, "--frames: expected A-B with 0 <= A <= B (got '" + text + "')") << text;
@@ -75,8 +74,7 @@ TEST(Chunk, IndexOverCount) {
 }
 
 TEST(Chunk, BadTextsNameTheOption) {
-  for (const std::string text : {"4/4", "5/4", "1/0", "0/0", "x", "-1/4", "1/-4", "/4", "1/", "1/4 ", "1 /4", "1/4/2", "1:4",
-                                 "0/100001", "1.5/4"}) {
+  for (const std::string text : {"4/4", "5/4", "1/0", "0/0", "x", "-1/4", "1/-4", "/4", "1/", "1/4 ", "1 /4", "1/4/2", "1:4", "0/100001", "1.5/4"}) {
     const auto [field, what] = errorOf([&] { parseChunk(text); });
     EXPECT_EQ(field, "--chunk") << text;
     EXPECT_EQ(what, "--chunk: expected I/N with 0 <= I < N <= 100000 (got '" + text + "')") << text;

@@ -25,8 +25,8 @@ const char* kModels = HASHIRE_SOURCE_DIR "/motion/models";
 
 // A scratch folder, removed afterwards.
 struct Scratch {
-  fs::path dir = fs::temp_directory_path() / ("hashire-resolved-" + std::to_string(::getpid()) + "-" +
-                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path dir = fs::temp_directory_path() /
+                 ("hashire-resolved-" + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   Scratch() { fs::create_directories(dir); }
   ~Scratch() { fs::remove_all(dir); }
   std::string file(const std::string& name, const std::string& text) const {
