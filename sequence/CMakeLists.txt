@@ -3,7 +3,8 @@
 # here includes a tools/ header.
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft)
+find_package(Freetype REQUIRED)
 add_library(hashire_sequence STATIC
   frame_claim.cpp
   frame_metadata.cpp
@@ -23,5 +24,5 @@ add_library(hashire_sequence STATIC
   report/sweep_report.cpp)
 target_include_directories(hashire_sequence PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_sequence PUBLIC hashire_renderer hashire_geometry hashire_motion fmt::fmt Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO OpenImageIO::OpenImageIO hashire_warnings)
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO Freetype::Freetype OpenImageIO::OpenImageIO hashire_warnings)
 target_compile_definitions(hashire_sequence PUBLIC HASHIRE_VERSION="${PROJECT_VERSION}" HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,7 +1,10 @@
 #include "sequence/report/line_plot.h"
 
+#include <cairo-ft.h>
 #include <cairo-svg.h>
 #include <cairo.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +19,8 @@
 #include "renderer/image_output.h"
 
 // Drawn with cairo: the same drawing goes to a PNG (an image surface) and to an SVG beside it. Cairo
-// antialiases, clips, dashes and lays out the text (DejaVu Sans through fontconfig).
+// antialiases, clips, dashes and lays out the text, in DejaVu Sans (fonts-dejavu-core) loaded with
+// FreeType: cairo's toy font API would go through fontconfig, which keeps memory it never frees.
 
 namespace hashire::sequence {
 namespace {
@@ -28,7 +32,29 @@ constexpr double kFigureTitleHeight = 34;
 // The plot area inside a panel.
 constexpr double kMarginLeft = 62, kMarginRight = 18, kMarginTop = 30, kMarginBottom = 44;
 constexpr int kMinPanelWidth = 160, kMinPanelHeight = 120;
-const char* kFont = "DejaVu Sans";
+const char* kRegularFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+const char* kBoldFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
+
+// The two faces, loaded once and kept for the process (cairo's caches may hold them to the end).
+struct PlotFonts {
+  FT_Library library = nullptr;
+  cairo_font_face_t* regular = nullptr;
+  cairo_font_face_t* bold = nullptr;
+  PlotFonts() {
+    if (FT_Init_FreeType(&library) != 0) throw std::runtime_error("cannot start FreeType for the plot's text");
+    regular = load(kRegularFont), bold = load(kBoldFont);
+  }
+  cairo_font_face_t* load(const char* path) const {
+    FT_Face face = nullptr;
+    if (FT_New_Face(library, path, 0, &face) != 0)
+      throw std::runtime_error(fmt::format("cannot read the plot font {} (Debian: fonts-dejavu-core)", path));
+    return cairo_ft_font_face_create_for_ft_face(face, 0);
+  }
+};
+const PlotFonts& fonts() {
+  static const PlotFonts loaded;
+  return loaded;
+}
 
 struct Axis {
   double lo = 0.0, hi = 1.0, step = 0.2;
@@ -83,7 +109,7 @@ void grey(cairo_t* cr, double v) { cairo_set_source_rgb(cr, v, v, v); }
 
 enum class Align { kLeft, kCentre, kRight };
 void text(cairo_t* cr, const std::string& s, double x, double y, double size, Align align, bool bold = false) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_face(cr, bold ? fonts().bold : fonts().regular);
   cairo_set_font_size(cr, size);
   cairo_text_extents_t e;
   cairo_text_extents(cr, s.c_str(), &e);
@@ -161,7 +187,7 @@ void drawPanel(cairo_t* cr, const PlotPanel& panel, double x0, double y0, double
     if (!s.label.empty()) labelled.push_back(&s);
   if (labelled.empty()) return;
   double widest = 0.0;
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_face(cr, fonts().regular);
   cairo_set_font_size(cr, kLegendSize);
   for (const PlotSeries* s : labelled) {
     cairo_text_extents_t e;
