@@ -52,9 +52,13 @@ inline void ensureOutputFolder(const std::string& path) {
 
 class AtomicFile {
  public:
-  // Checks (and creates) the folder; nothing is written yet.
+  // Makes a missing folder (checked as ensureOutputFolder does); nothing is written yet. An existing
+  // folder is not probed again: AtomicFile runs once per frame, and the commands check their output
+  // folders with ensureOutputFolder before the first frame.
   explicit AtomicFile(const std::string& target) : target_(target) {
-    ensureOutputFolder(target);
+    std::error_code status;
+    const std::filesystem::path folder = target_.parent_path().empty() ? std::filesystem::path(".") : target_.parent_path();
+    if (!std::filesystem::is_directory(folder, status)) ensureOutputFolder(target);
     temporary_ =
         target_.parent_path() / fmt::format(".{}.partial-{}{}", target_.stem().string(), static_cast<long>(::getpid()), target_.extension().string());
   }
@@ -85,6 +89,7 @@ class AtomicFile {
 
 // Writes `bytes` to `path` whole or not at all. Throws UserError naming the path.
 inline void writeFileAtomically(const std::string& path, const std::string& bytes) {
+  ensureOutputFolder(path);  // a whole file at once: its folder is checked each time
   AtomicFile file(path);
   {
     errno = 0;

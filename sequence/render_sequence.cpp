@@ -92,9 +92,7 @@ SequenceJob filmJob(const LoadedScript& script, std::vector<std::string> pattern
   job.output = look.output;
   job.existing = existing;
   job.burnIn = burnIn;
-  FilmLook seeded = look;
-  seeded.render.seed = job.settings.seed;
-  job.settingsJson = toJson(resolveSettings(script, seeded));
+  job.settingsJson = toJson(resolveSettings(script, look));  // the seed is the script's, in its settings
   job.settingsHash = settingsHash(job.settingsJson);
   return job;
 }

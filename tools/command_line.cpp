@@ -13,6 +13,8 @@
 #include <CLI/CLI.hpp>
 
 #include "base/user_error.h"
+#include "motion/commands/paper_commands.h"
+#include "motion/commands/text_input.h"
 #include "tools/subcommands.h"
 
 namespace hashire::tools {
@@ -26,22 +28,6 @@ std::string oneLine(std::string text) {
   return text;
 }
 
-// Levenshtein distance, for "did you mean".
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 // An option the subcommand does not have: named, with its nearest one when that is a near miss.
 std::string unknownOption(const CLI::App& sub, const std::string& given) {
   const std::string name = given.substr(0, given.find('='));
@@ -49,7 +35,7 @@ std::string unknownOption(const CLI::App& sub, const std::string& given) {
   std::size_t bestDistance = 3;  // at most two edits away
   for (const CLI::Option* opt : sub.get_options())
     for (const std::string& l : opt->get_lnames()) {
-      const std::size_t d = editDistance(name, "--" + l);
+      const std::size_t d = motion::editDistance(motion::normaliseInput(name), motion::normaliseInput("--" + l));
       if (d < bestDistance) bestDistance = d, best = "--" + l;
     }
   return best.empty() ? fmt::format("{} has no option '{}' (hashire {} --help lists them)", sub.get_name(), name, sub.get_name())

@@ -96,8 +96,7 @@ Timeline::Timeline(Script script, RunningModel running, JumpingModel jumping)
     targetSpeed_ = clamped;
   }
   simulate();
-  planRootDrop();
-  planFlights();
+  planFlights(planRootDrop());
 }
 
 int Timeline::frameCount() const { return static_cast<int>(std::floor(duration_ * script_.settings.fps + 1e-9)) + 1; }

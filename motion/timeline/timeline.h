@@ -169,8 +169,10 @@ class Timeline {
   void stepGait(MotionState& s);
   void beginJump(MotionState& s);
   void stepJump(MotionState& s);
-  void planFlights();  // timeline_flights.cpp: every flight of the feet ballistic
-  void planRootDrop();
+  // The waist's drop for reach, step by step; returns the model's waist height at each step (which
+  // planFlights then carries).
+  std::vector<double> planRootDrop();
+  void planFlights(const std::vector<double>& modelHeights);  // timeline_flights.cpp: every flight of the feet ballistic
   BodyPose modelPose(const MotionState& s) const;
   Angles blendedAngles(const MotionState& s, int side) const;
   double modelSpeed(double speedKmh) const;

@@ -23,7 +23,7 @@ constexpr double kFlightMatchSeconds = 0.25;
 
 }  // namespace
 
-void Timeline::planFlights() {
+void Timeline::planFlights(const std::vector<double>& modelHeights) {
   const std::size_t n = steps_.size();
   flightCorrection_.assign(n, 0.0);
   if (n < 4) return;
@@ -32,7 +32,7 @@ void Timeline::planFlights() {
   std::size_t first = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double t = steps_[k].time;
-    height[k] = modelPose(steps_[k]).root.y - rootDrop_[k];  // as carried, lowered for reach
+    height[k] = modelHeights[k] - rootDrop_[k];  // as carried, lowered for reach
     while (first < footsteps_.size() && footsteps_[first].up < t && footsteps_[first].down < t - 5.0) ++first;
     for (std::size_t f = first; f < footsteps_.size() && footsteps_[f].down <= t && !contact[k]; ++f)
       contact[k] = footsteps_[f].up > t;  // the step a foot lifts at is the flight's first

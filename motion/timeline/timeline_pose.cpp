@@ -228,13 +228,14 @@ LegPose Timeline::swingingFoot(int side, double t, const BodyPose& model, const 
   return foot;
 }
 
-void Timeline::planRootDrop() {
+std::vector<double> Timeline::planRootDrop() {
   // What each planted foot needs, step by step.
-  std::vector<double> need(steps_.size(), 0.0);
+  std::vector<double> need(steps_.size(), 0.0), heights(steps_.size(), 0.0);
   std::size_t first = 0;  // footsteps before this one have lifted before the current step
   for (std::size_t k = 0; k < steps_.size(); ++k) {
     const double t = steps_[k].time;
     const BodyPose model = modelPose(steps_[k]);
+    heights[k] = model.root.y;
     const PelvisFrame pelvis = pelvisFrame(model);
     while (first < footsteps_.size() && footsteps_[first].up < t && footsteps_[first].down < t - 5.0) ++first;
     for (std::size_t f = first; f < footsteps_.size() && footsteps_[f].down <= t; ++f) {
@@ -262,6 +263,7 @@ void Timeline::planRootDrop() {
     }
     rootDrop_[static_cast<std::size_t>(k)] = sum / weights;
   }
+  return heights;
 }
 
 bool Timeline::outOfReach(const Footstep& step, const BodyPose& model) const {
