@@ -31,6 +31,7 @@ if(HASHIRE_SANITIZE)
   separate_arguments(sanitize_opt UNIX_COMMAND "${HASHIRE_SANITIZE_OPT}")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined ${sanitize_opt})
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(HASHIRE_DCHECKS)  # base/check.h: the sanitized suite runs the debug checks too
 endif()
 set(HASHIRE_FUZZERS OFF)
 if(HASHIRE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

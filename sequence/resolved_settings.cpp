@@ -1,10 +1,11 @@
 #include "sequence/resolved_settings.h"
 
-#include <set>
+#include <limits>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "base/json_document.h"
 #include "base/text_file.h"
 #include "base/user_error.h"
 
@@ -59,95 +60,54 @@ std::string toJson(const ResolvedSettings& r) {
   return j.dump(1) + "\n";
 }
 
-namespace {
-
-// Reads one object's fields by name, each at most once, and names what is wrong.
-class Fields {
- public:
-  Fields(const nlohmann::json& object, std::string file, std::string prefix) : j_(object), file_(std::move(file)), prefix_(std::move(prefix)) {
-    if (!j_.is_object()) fail("", "expected a JSON object");
-  }
-  const nlohmann::json& at(const std::string& name) {
-    used_.insert(name);
-    if (!j_.contains(name)) fail(name, "missing");
-    return j_[name];
-  }
-  template <typename T>
-  T get(const std::string& name) {
-    const nlohmann::json& v = at(name);
-    try {
-      return v.get<T>();
-    } catch (const nlohmann::json::exception&) {
-      fail(name, fmt::format("has the wrong type ({})", v.type_name()));
-    }
-  }
-  // After every field was read: anything else is unknown (a typo, or another version's file).
-  void finish() {
-    for (const auto& [name, value] : j_.items())
-      if (!used_.count(name)) fail(name, "unknown field");
-  }
-  [[noreturn]] void fail(const std::string& name, const std::string& why) const { throw UserError(SourceLocation{file_, 0, 0, prefix_ + name}, why); }
-
- private:
-  const nlohmann::json& j_;
-  std::string file_, prefix_;
-  std::set<std::string> used_;
-};
-
-}  // namespace
-
 ResolvedSettings resolvedSettingsFromJson(const std::string& text, const std::string& file) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw UserError(SourceLocation{file, 0, 0, {}}, fmt::format("not JSON: {}", e.what()));
-  }
-  Fields f(j, file, "");
+  const JsonDocument doc(text, file);
+  JsonObject f(doc, doc.root(), "");
   ResolvedSettings r;
   auto& s = r.settings;
-  r.script = f.get<std::string>("script");
-  r.scriptHash = f.get<std::string>("script_fnv1a");
-  s.fps = f.get<double>("fps");
-  if (const auto& d = f.at("duration_s"); !d.is_null()) s.duration = f.get<double>("duration_s");
-  s.speedKmh = f.get<double>("speed_kmh");
-  s.bodyHeight = f.get<double>("body_height_m");
-  s.jumpDistance = f.get<double>("jump_distance_m");
-  s.model = f.get<std::string>("model");
-  r.models = f.get<std::string>("models");
+  r.script = f.string("script");
+  r.scriptHash = f.string("script_fnv1a");
+  s.fps = f.number("fps");
+  if (const Json& d = f.required("duration_s"); !d.is_null()) s.duration = doc.number(d, "duration_s");
+  s.speedKmh = f.number("speed_kmh");
+  s.bodyHeight = f.number("body_height_m");
+  s.jumpDistance = f.number("jump_distance_m");
+  s.model = f.string("model");
+  r.models = f.string("models");
   {
-    Fields m(f.at("running_model"), file, "running_model.");
-    r.runningForm = m.get<std::string>("form");
-    r.runningModelHash = m.get<std::string>("fnv1a");
+    JsonObject m(doc, f.required("running_model"), "running_model");
+    r.runningForm = m.string("form");
+    r.runningModelHash = m.string("fnv1a");
     m.finish();
   }
-  r.jumpingModelHash = f.get<std::string>("jumping_model_fnv1a");
+  r.jumpingModelHash = f.string("jumping_model_fnv1a");
   {
-    Fields c(f.at("camera"), file, "camera.");
-    s.camera = c.get<std::string>("mode");
-    s.cameraAzimuth = c.get<double>("azimuth_deg");
-    s.cameraElevation = c.get<double>("elevation_deg");
-    s.cameraViewHeight = c.get<double>("view_height_m");
+    JsonObject c(doc, f.required("camera"), "camera");
+    s.camera = c.string("mode");
+    s.cameraAzimuth = c.number("azimuth_deg");
+    s.cameraElevation = c.number("elevation_deg");
+    s.cameraViewHeight = c.number("view_height_m");
     c.finish();
   }
-  s.seed = f.get<std::uint64_t>("seed");
-  r.width = f.get<int>("width");
-  r.height = f.get<int>("height");
-  r.spp = f.get<int>("spp");
-  r.bounces = f.get<int>("bounces");
-  r.shutterDeg = f.get<double>("shutter_deg");
-  r.exposureEv = f.get<float>("exposure_ev");
-  r.floatExr = f.get<bool>("float_exr");
-  r.exrCompression = f.get<std::string>("exr_compression");
-  if (const auto& b = f.at("burn_in"); !b.is_boolean()) {
-    Fields font(b, file, "burn_in.");
-    r.burnInFont = font.get<std::string>("font");
-    r.burnInFontHash = font.get<std::string>("fnv1a");
+  s.seed = doc.unsignedInteger(f.required("seed"), "seed");
+  constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
+  r.width = static_cast<int>(f.integer("width", 1, kIntMax));
+  r.height = static_cast<int>(f.integer("height", 1, kIntMax));
+  r.spp = static_cast<int>(f.integer("spp", 1, kIntMax));
+  r.bounces = static_cast<int>(f.integer("bounces", 0, kIntMax));
+  r.shutterDeg = f.number("shutter_deg");
+  r.exposureEv = static_cast<float>(f.number("exposure_ev"));
+  r.floatExr = f.boolean("float_exr");
+  r.exrCompression = f.string("exr_compression");
+  if (const Json& b = f.required("burn_in"); !b.is_boolean()) {
+    JsonObject font(doc, b, "burn_in");
+    r.burnInFont = font.string("font");
+    r.burnInFontHash = font.string("fnv1a");
     font.finish();
   } else if (b.get<bool>()) {
     f.fail("burn_in", "is true: give the font and its hash, or false");
   }
-  r.software = f.get<std::string>("software");
+  r.software = f.string("software");
   f.finish();
   return r;
 }

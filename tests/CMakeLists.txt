@@ -21,6 +21,10 @@ function(hashire_gtests target)
 endfunction()
 
 # Unit and analytic tests, one binary per library as in pbrt-v4.
+add_executable(base_tests base/json_document_test.cpp)
+target_link_libraries(base_tests PRIVATE hashire_base GTest::gtest_main hashire_warnings)
+hashire_gtests(base_tests)
+
 add_executable(geometry_tests geometry/scene_json_test.cpp)
 target_link_libraries(geometry_tests PRIVATE hashire_geometry GTest::gtest_main hashire_warnings)
 target_compile_definitions(geometry_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

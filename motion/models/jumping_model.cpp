@@ -1,22 +1,22 @@
 #include "motion/models/jumping_model.h"
 
 #include <algorithm>
-#include <stdexcept>
+
+#include "base/check.h"
 
 namespace hashire::motion {
 
+// The loader (model_files.cpp) refuses a file that breaks these, naming the field; here they are
+// promises of whoever built the parameters.
 JumpingModel::JumpingModel(JumpingModelParameters p) : p_(std::move(p)) {
   const std::size_t n = p_.tau.size();
-  if (n < 2) throw std::invalid_argument("jumping model: needs at least two time samples");
-  for (std::size_t i = 1; i < n; ++i)
-    if (!(p_.tau[i] > p_.tau[i - 1])) throw std::invalid_argument("jumping model: tau must increase");
-  for (const auto& a : p_.angles)
-    if (a.size() != n) throw std::invalid_argument("jumping model: every angle needs one law per sample");
-  if (p_.rootForward.size() != n || p_.rootHeight.size() != n) throw std::invalid_argument("jumping model: root laws");
-  if (!(p_.minDistance < p_.maxDistance)) throw std::invalid_argument("jumping model: empty valid distance range");
+  HASHIRE_CHECK(n >= 2, "jumping model: needs at least two time samples");
+  for (std::size_t i = 1; i < n; ++i) HASHIRE_CHECK(p_.tau[i] > p_.tau[i - 1], "jumping model: tau must increase");
+  for (const auto& a : p_.angles) HASHIRE_CHECK(a.size() == n, "jumping model: every angle needs one law per sample");
+  HASHIRE_CHECK(p_.rootForward.size() == n && p_.rootHeight.size() == n, "jumping model: the root needs one law per sample");
+  HASHIRE_CHECK(p_.minDistance < p_.maxDistance, "jumping model: empty valid distance range");
   for (int k = 0; k < kJumpPhaseCount; ++k)
-    for (double d : {p_.minDistance, p_.maxDistance})
-      if (!(phaseSeconds(k, d) > 0.0)) throw std::invalid_argument("jumping model: a phase lasts no time within the valid range");
+    for (double d : {p_.minDistance, p_.maxDistance}) HASHIRE_CHECK(phaseSeconds(k, d) > 0.0, "jumping model: phase {} lasts no time at {} m", k, d);
 }
 
 double JumpingModel::durationSeconds(double d) const {

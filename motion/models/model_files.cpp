@@ -1,12 +1,12 @@
 #include "motion/models/model_files.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "base/json_document.h"
 #include "base/user_error.h"
 
 namespace hashire::motion {
@@ -39,47 +39,36 @@ ordered_json provenanceJson(const ModelProvenance& p, const char* measure) {
   return clips;
 }
 
-class Reader {
- public:
-  Reader(const std::string& text, std::string file) : file_(std::move(file)) {
-    try {
-      doc_ = ordered_json::parse(text);
-    } catch (const ordered_json::exception& e) {
-      throw UserError(SourceLocation{file_, 0, 0, {}}, std::string("invalid JSON: ") + e.what());
-    }
-  }
-  const ordered_json& doc() const { return doc_; }
-  [[noreturn]] void fail(const std::string& field, const std::string& m) const { throw UserError(SourceLocation{file_, 0, 0, field}, m); }
-  const ordered_json& at(const ordered_json& j, const std::string& key, const std::string& field) const {
-    if (!j.is_object() || !j.contains(key)) fail(field + (field.empty() ? "" : ".") + key, "missing");
-    return j.at(key);
-  }
-  double number(const ordered_json& j, const std::string& field) const {
-    if (!j.is_number()) fail(field, "expected a number");
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) fail(field, "expected a finite number");
-    return v;
-  }
-  Linear linear(const ordered_json& j, const std::string& field) const {
-    if (!j.is_array() || j.size() != 2) fail(field, "expected [slope, intercept]");
-    return {number(j[0], field + "[0]"), number(j[1], field + "[1]")};
-  }
-  std::vector<Linear> linears(const ordered_json& j, const std::string& field) const {
-    if (!j.is_array()) fail(field, "expected an array of [slope, intercept]");
-    std::vector<Linear> out;
-    for (std::size_t i = 0; i < j.size(); ++i) out.push_back(linear(j[i], fmt::format("{}[{}]", field, i)));
-    return out;
-  }
-
- private:
-  std::string file_;
-  ordered_json doc_;
-};
-
-void checkKind(const Reader& r, const char* kind) {
-  const auto& k = r.at(r.doc(), "model", "");
-  if (!k.is_string() || k.get<std::string>() != kind) r.fail("model", fmt::format("expected \"{}\"", kind));
+Linear linear(const JsonDocument& doc, const Json& j, const std::string& field) {
+  if (!j.is_array() || j.size() != 2) doc.fail(field, "expected [slope, intercept]");
+  const Json& a = j;
+  return {doc.number(a[0], JsonDocument::index(field, 0)), doc.number(a[1], JsonDocument::index(field, 1))};
 }
+
+Linear linear(JsonObject& o, std::string_view key) { return linear(o.document(), o.required(key), o.field(key)); }
+
+std::vector<Linear> linears(const JsonDocument& doc, const Json& j, const std::string& field) {
+  doc.array(j, field);
+  std::vector<Linear> out;
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(linear(doc, j[i], JsonDocument::index(field, i)));
+  return out;
+}
+
+std::vector<Linear> linears(JsonObject& o, std::string_view key) { return linears(o.document(), o.required(key), o.field(key)); }
+
+// [min, max] with min < max.
+std::pair<double, double> range(JsonObject& o, std::string_view key) {
+  const Linear r = linear(o, key);
+  if (!(r.slope < r.intercept)) o.fail(key, "expected [min, max] with min < max");
+  return {r.slope, r.intercept};
+}
+
+void checkKind(JsonObject& top, const char* kind) {
+  if (top.string("model") != kind) top.fail("model", fmt::format("expected \"{}\"", kind));
+}
+
+// What a model file carries for people and for provenance, not for the model.
+void allowDescriptions(JsonObject& top) { top.allow({"equation", "laws", "units", "source", "held_out_mean_rmse_deg", "clips", "time_warp"}); }
 
 }  // namespace
 
@@ -161,85 +150,100 @@ std::string jumpingModelToJson(const JumpingModelParameters& p, const ModelProve
 }
 
 RunningModelParameters runningModelFromJson(const std::string& text, const std::string& file) {
-  const Reader r(text, file);
-  checkKind(r, "running");
-  const auto& d = r.doc();
+  const JsonDocument doc(text, file);
+  JsonObject top(doc, doc.root(), "");
+  checkKind(top, "running");
   RunningModelParameters p;
-  const auto& form = r.at(d, "form", "");
+  const std::string form = top.string("form");
   if (form == "sine")
     p.form = RunningForm::kSine;
   else if (form == "fourier")
     p.form = RunningForm::kFourier;
   else
-    r.fail("form", "expected \"sine\" or \"fourier\"");
-  const auto& h = r.at(d, "harmonics", "");
-  if (!h.is_number_integer() || h.get<int>() < 1 || h.get<int>() > 16) r.fail("harmonics", "expected an integer from 1 to 16");
-  p.harmonics = h.get<int>();
-  const auto& valid = r.at(d, "valid_speed_kmh", "");
-  if (!valid.is_array() || valid.size() != 2) r.fail("valid_speed_kmh", "expected [min, max]");
-  p.minSpeedKmh = r.number(valid[0], "valid_speed_kmh[0]");
-  p.maxSpeedKmh = r.number(valid[1], "valid_speed_kmh[1]");
-  p.omega = r.linear(r.at(d, "omega", ""), "omega");
-  const auto& angles = r.at(d, "angles", "");
+    top.fail("form", "expected \"sine\" or \"fourier\"");
+  p.harmonics = static_cast<int>(top.integer("harmonics", 1, 16));
+  std::tie(p.minSpeedKmh, p.maxSpeedKmh) = range(top, "valid_speed_kmh");
+  p.omega = linear(top, "omega");
+  JsonObject angles(doc, top.required("angles"), "angles");
   for (int i = 0; i < kAngleCount; ++i) {
     const std::string name(kAngleNames[i]);
-    const auto& a = r.at(angles, name, "angles");
-    const std::string at = "angles." + name;
-    p.offset[i] = r.linear(r.at(a, "offset", at), at + ".offset");
+    JsonObject a(doc, angles.required(name), angles.field(name));
+    p.offset[i] = linear(a, "offset");
     if (p.form == RunningForm::kSine) {
-      p.amplitude[i] = r.linear(r.at(a, "amplitude", at), at + ".amplitude");
-      p.phase[i] = r.linear(r.at(a, "phase", at), at + ".phase");
+      p.amplitude[i] = linear(a, "amplitude");
+      p.phase[i] = linear(a, "phase");
     } else {
-      p.sinTerms[i] = r.linears(r.at(a, "sin", at), at + ".sin");
-      p.cosTerms[i] = r.linears(r.at(a, "cos", at), at + ".cos");
+      p.sinTerms[i] = linears(a, "sin");
+      p.cosTerms[i] = linears(a, "cos");
+      const auto harmonics = static_cast<std::size_t>(p.harmonics);
+      if (p.sinTerms[i].size() != harmonics) a.fail("sin", fmt::format("expected {} terms, one per harmonic", harmonics));
+      if (p.cosTerms[i].size() != harmonics) a.fail("cos", fmt::format("expected {} terms, one per harmonic", harmonics));
     }
+    a.finish();
   }
-  const auto& root = r.at(d, "root_height", "");
-  p.rootOffset = r.linear(r.at(root, "offset", "root_height"), "root_height.offset");
-  p.rootAmplitude = r.linear(r.at(root, "amplitude", "root_height"), "root_height.amplitude");
-  p.rootPhase = r.linear(r.at(root, "phase0", "root_height"), "root_height.phase0");
-  const auto& surge = r.at(d, "root_surge", "");
-  p.surgeSin = r.linear(r.at(surge, "sin2", "root_surge"), "root_surge.sin2");
-  p.surgeCos = r.linear(r.at(surge, "cos2", "root_surge"), "root_surge.cos2");
-  p.stanceFraction = r.linear(r.at(d, "stance_fraction", ""), "stance_fraction");
-  const auto& ranges = r.at(d, "captured_range_deg", "");
+  angles.finish();
+  JsonObject root(doc, top.required("root_height"), "root_height");
+  p.rootOffset = linear(root, "offset");
+  p.rootAmplitude = linear(root, "amplitude");
+  p.rootPhase = linear(root, "phase0");
+  root.allow({"equation"});
+  root.finish();
+  JsonObject surge(doc, top.required("root_surge"), "root_surge");
+  p.surgeSin = linear(surge, "sin2");
+  p.surgeCos = linear(surge, "cos2");
+  surge.allow({"equation"});
+  surge.finish();
+  p.stanceFraction = linear(top, "stance_fraction");
+  JsonObject ranges(doc, top.required("captured_range_deg"), "captured_range_deg");
   for (int i = 0; i < kAngleCount; ++i) {
-    const std::string name(kAngleNames[i]);
-    const Linear range = r.linear(r.at(ranges, name, "captured_range_deg"), "captured_range_deg." + name);  // [min, max]
-    if (!(range.slope < range.intercept)) r.fail("captured_range_deg." + name, "expected [min, max] with min < max");
-    p.capturedRange[i] = {range.slope, range.intercept};
+    const auto [min, max] = range(ranges, kAngleNames[i]);
+    p.capturedRange[i] = {min, max};
   }
+  ranges.finish();
+  allowDescriptions(top);
+  top.finish();
   return p;
 }
 
 double heldOutMeanRmse(const std::string& text, const std::string& file) {
-  const Reader r(text, file);
-  return r.number(r.at(r.doc(), "held_out_mean_rmse_deg", ""), "held_out_mean_rmse_deg");
+  const JsonDocument doc(text, file);
+  JsonObject top(doc, doc.root(), "");
+  return top.number("held_out_mean_rmse_deg");
 }
 
 JumpingModelParameters jumpingModelFromJson(const std::string& text, const std::string& file) {
-  const Reader r(text, file);
-  checkKind(r, "jumping");
-  const auto& d = r.doc();
+  const JsonDocument doc(text, file);
+  JsonObject top(doc, doc.root(), "");
+  checkKind(top, "jumping");
   JumpingModelParameters p;
-  const auto& valid = r.at(d, "valid_distance_m", "");
-  if (!valid.is_array() || valid.size() != 2) r.fail("valid_distance_m", "expected [min, max]");
-  p.minDistance = r.number(valid[0], "valid_distance_m[0]");
-  p.maxDistance = r.number(valid[1], "valid_distance_m[1]");
-  const auto& phases = r.at(d, "phase_seconds", "");
+  std::tie(p.minDistance, p.maxDistance) = range(top, "valid_distance_m");
+  JsonObject phases(doc, top.required("phase_seconds"), "phase_seconds");
   const char* names[] = {"countermovement", "push_off", "flight", "landing"};
-  for (int k = 0; k < kJumpPhaseCount; ++k)
-    p.phaseSeconds[k] = r.linear(r.at(phases, names[k], "phase_seconds"), std::string("phase_seconds.") + names[k]);
-  const auto& tau = r.at(d, "tau", "");
-  if (!tau.is_array()) r.fail("tau", "expected an array");
-  for (std::size_t i = 0; i < tau.size(); ++i) p.tau.push_back(r.number(tau[i], fmt::format("tau[{}]", i)));
-  const auto& angles = r.at(d, "angles", "");
-  for (int i = 0; i < kAngleCount; ++i) {
-    const std::string name(kAngleNames[i]);
-    p.angles[i] = r.linears(r.at(angles, name, "angles"), "angles." + name);
+  for (int k = 0; k < kJumpPhaseCount; ++k) {
+    p.phaseSeconds[k] = linear(phases, names[k]);
+    for (double d : {p.minDistance, p.maxDistance})
+      if (!(p.phaseSeconds[k].slope * d + p.phaseSeconds[k].intercept > 0.0))
+        phases.fail(names[k], fmt::format("lasts no time at {} m, inside valid_distance_m", d));
   }
-  p.rootForward = r.linears(r.at(d, "root_forward", ""), "root_forward");
-  p.rootHeight = r.linears(r.at(d, "root_height", ""), "root_height");
+  phases.finish();
+  const Json& tau = doc.array(top.required("tau"), "tau");
+  for (std::size_t i = 0; i < tau.size(); ++i) {
+    p.tau.push_back(doc.number(tau[i], JsonDocument::index("tau", i)));
+    if (i > 0 && !(p.tau[i] > p.tau[i - 1])) doc.fail(JsonDocument::index("tau", i), "expected samples in increasing order");
+  }
+  if (p.tau.size() < 2) doc.fail("tau", "expected at least two samples");
+  const auto perSample = [&](JsonObject& o, std::string_view key) {
+    std::vector<Linear> laws = linears(o, key);
+    if (laws.size() != p.tau.size()) o.fail(key, fmt::format("expected {} laws, one per tau sample", p.tau.size()));
+    return laws;
+  };
+  JsonObject angles(doc, top.required("angles"), "angles");
+  for (int i = 0; i < kAngleCount; ++i) p.angles[i] = perSample(angles, kAngleNames[i]);
+  angles.finish();
+  p.rootForward = perSample(top, "root_forward");
+  p.rootHeight = perSample(top, "root_height");
+  allowDescriptions(top);
+  top.finish();
   return p;
 }
 

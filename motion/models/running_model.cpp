@@ -2,17 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+
+#include "base/check.h"
 
 namespace hashire::motion {
 
+// The loader (model_files.cpp) refuses a file that breaks these, naming the field.
 RunningModel::RunningModel(RunningModelParameters p) : p_(std::move(p)) {
-  if (p_.harmonics < 1) throw std::invalid_argument("running model: harmonics must be >= 1");
+  HASHIRE_CHECK(p_.harmonics >= 1, "running model: harmonics must be >= 1");
   if (p_.form == RunningForm::kFourier)
     for (int i = 0; i < kAngleCount; ++i)
-      if (p_.sinTerms[i].size() != static_cast<std::size_t>(p_.harmonics) || p_.cosTerms[i].size() != p_.sinTerms[i].size())
-        throw std::invalid_argument("running model: every angle needs K sine and K cosine terms");
-  if (!(p_.minSpeedKmh < p_.maxSpeedKmh)) throw std::invalid_argument("running model: empty valid speed range");
+      HASHIRE_CHECK(p_.sinTerms[i].size() == static_cast<std::size_t>(p_.harmonics) && p_.cosTerms[i].size() == p_.sinTerms[i].size(),
+                    "running model: every angle needs K sine and K cosine terms");
+  HASHIRE_CHECK(p_.minSpeedKmh < p_.maxSpeedKmh, "running model: empty valid speed range");
 }
 
 double saturate(double x, const AngleRange& r) {

@@ -64,40 +64,40 @@ TEST(SceneJson, SyntaxErrorsGiveLineAndColumn) {
 
 TEST(SceneJson, RejectsUnknownFieldsEverywhere) {
   EXPECT_EQ(errorOf(R"({"capsule": []})"),
-            "t.json: capsule: unknown field (expected one of: units, up, capsules, spheres, camera, sun, sky, ground, materials)");
+            "t.json:1:2: capsule: unknown field (expected one of: units, up, sun, sky, ground, materials, capsules, spheres, camera)");
   EXPECT_EQ(errorOf(R"({"capsules": [{"a":[0,0,0],"b":[1,0,0],"radius":0.1,"colour":"red"}]})"),
-            "t.json: capsules[0].colour: unknown field (expected one of: name, a, b, radius, material)");
+            "t.json:1:53: capsules[0].colour: unknown field (expected one of: name, a, b, radius, material)");
   EXPECT_EQ(errorOf(R"({"camera": {"fov": 40}})"),
-            "t.json: camera.fov: unknown field (expected one of: projection, target, azimuth_deg, elevation_deg, view_height)");
+            "t.json:1:13: camera.fov: unknown field (expected one of: projection, target, azimuth_deg, elevation_deg, view_height)");
 }
 
 TEST(SceneJson, RejectsBadValuesNamingTheField) {
   EXPECT_EQ(errorOf(R"({"capsules": [{"a":[0,0,0],"b":[1,0,0],"radius":-0.1}]})"),
-            "t.json: capsules[0].radius: must be a finite number > 0 (got -0.1)");
-  EXPECT_EQ(errorOf(R"({"capsules": [{"a":[0,0,0],"b":[1,0,0]}]})"), "t.json: capsules[0].radius: missing required field");
-  EXPECT_EQ(errorOf(R"({"capsules": [{"a":[0,0],"b":[1,0,0],"radius":1}]})"), "t.json: capsules[0].a: expected an array of 3 numbers");
+            "t.json:1:49: capsules[0].radius: must be a finite number > 0 (got -0.1)");
+  EXPECT_EQ(errorOf(R"({"capsules": [{"a":[0,0,0],"b":[1,0,0]}]})"), "t.json:1:15: capsules[0].radius: missing required field");
+  EXPECT_EQ(errorOf(R"({"capsules": [{"a":[0,0],"b":[1,0,0],"radius":1}]})"), "t.json:1:20: capsules[0].a: expected an array of 3 elements");
   EXPECT_EQ(errorOf("{\n \"spheres\": [{\"center\":[0,1e999,0],\"radius\":1}]}"), "t.json:2:27: invalid JSON: number 1e999 is out of range");
-  EXPECT_EQ(errorOf(R"({"spheres": [{"center":[0,"1",0],"radius":1}]})"), "t.json: spheres[0].center[1]: expected a number");
+  EXPECT_EQ(errorOf(R"({"spheres": [{"center":[0,"1",0],"radius":1}]})"), "t.json:1:27: spheres[0].center[1]: expected a number, found a string");
   EXPECT_EQ(errorOf(R"({"spheres": [{"center":[0,1,0],"radius":1,"material":"gold"}]})"),
-            "t.json: spheres[0].material: unknown material 'gold' (known: body, hair, shirt, shoe, shorts, skin, white)");
+            "t.json:1:54: spheres[0].material: unknown material 'gold' (known: body, hair, shirt, shoe, shorts, skin, white)");
   EXPECT_EQ(errorOf(R"({"camera": {"projection": "perspective"}})"),
-            "t.json: camera.projection: unsupported projection 'perspective' (supported: oblique_orthographic)");
+            "t.json:1:27: camera.projection: unsupported projection 'perspective' (supported: oblique_orthographic)");
   EXPECT_EQ(errorOf(R"({"camera": {"elevation_deg": 90}})"),
-            "t.json: camera.elevation_deg: must be a finite number strictly between -90 and 90 (got 90)");
-  EXPECT_EQ(errorOf(R"({"camera": {"azimuth_deg": -400}})"), "t.json: camera.azimuth_deg: must be a finite number in [-360, 360] (got -400)");
-  EXPECT_EQ(errorOf(R"({"sun": {"direction": [0,0,0]}})"), "t.json: sun.direction: must not be the zero vector");
+            "t.json:1:30: camera.elevation_deg: must be a finite number strictly between -90 and 90 (got 90)");
+  EXPECT_EQ(errorOf(R"({"camera": {"azimuth_deg": -400}})"), "t.json:1:28: camera.azimuth_deg: must be a finite number in [-360, 360] (got -400)");
+  EXPECT_EQ(errorOf(R"({"sun": {"direction": [0,0,0]}})"), "t.json:1:23: sun.direction: must not be the zero vector");
   EXPECT_EQ(errorOf(R"({"materials": {"x": {"albedo": [2,0,0]}}})"),
-            "t.json: materials.x.albedo: each channel must be a finite number in [0, 1] (got [2, 0, 0])");
+            "t.json:1:32: materials.x.albedo: each channel must be a finite number in [0, 1] (got [2, 0, 0])");
   // A key given twice would be kept last and silently; the path through arrays and objects names it.
   EXPECT_EQ(errorOf(R"({"spheres": [{"center":[0,1,0],"radius":1}, {"center":[0,1,0],"radius":1,"radius":2}]})"),
-            "t.json: spheres[1].radius: appears twice in the same object (JSON would keep the last silently)");
+            "t.json:1:74: spheres[1].radius: appears twice in the same object (JSON would keep the last silently)");
   EXPECT_EQ(errorOf(R"({"materials": {"x": {"albedo": [1,0,0]}, "x": {"albedo": [0,1,0]}}})"),
-            "t.json: materials.x: appears twice in the same object (JSON would keep the last silently)");
+            "t.json:1:42: materials.x: appears twice in the same object (JSON would keep the last silently)");
   EXPECT_EQ(
       errorOf(R"({"capsules": [{"name":"arm","a":[0,1,0],"b":[1,1,0],"radius":0.1}], "spheres": [{"name":"arm","center":[0,1,0],"radius":1}]})"),
-      "t.json: spheres[0].name: 'arm' is already the name of capsules[0]");
-  EXPECT_EQ(errorOf(R"({"units": "cm"})"), "t.json: units: only \"m\" (metres) is supported");
-  EXPECT_EQ(errorOf(R"([1,2])"), "t.json: (top level): expected an object");
+      "t.json:1:89: spheres[0].name: 'arm' is already the name of capsules[0]");
+  EXPECT_EQ(errorOf(R"({"units": "cm"})"), "t.json:1:11: units: only \"m\" (metres) is supported");
+  EXPECT_EQ(errorOf(R"([1,2])"), "t.json:1:1: (top level): expected an object, found an array");
 }
 
 TEST(SceneJson, MissingFileIsAUserError) { EXPECT_THROW(loadScene("/nonexistent/scene.json"), UserError); }

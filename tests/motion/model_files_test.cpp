@@ -1,6 +1,7 @@
 #include "motion/models/model_files.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "base/user_error.h"
 
@@ -49,11 +50,49 @@ TEST(ModelFiles, MalformedFilesNameTheField) {
     }
     return std::string("(no error)");
   };
-  EXPECT_EQ(errorOf(R"({"model": "jumping"})"), "m.json: model: expected \"running\"");
-  EXPECT_EQ(errorOf(R"({"model": "running", "form": "cubic"})"), "m.json: form: expected \"sine\" or \"fourier\"");
-  std::string broken = committed("running_sine.json");
-  broken.replace(broken.find("\"omega\": ["), 10, "\"omega\": [\"x\", ");
-  EXPECT_EQ(errorOf(broken), "m.json: omega: expected [slope, intercept]");
+  EXPECT_EQ(errorOf(R"({"model": "jumping"})"), "m.json:1:11: model: expected \"running\"");
+  EXPECT_EQ(errorOf(R"({"model": "running", "form": "cubic"})"), "m.json:1:30: form: expected \"sine\" or \"fourier\"");
+  const std::string good = committed("running_sine.json");
+  const auto edited = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  EXPECT_EQ(errorOf(edited("\"omega\": [", "\"omega\": [\"x\", ")), "m.json:17:11: omega: expected [slope, intercept]");
+  // A typo is not a silent default; a key given twice is not a silent replacement.
+  EXPECT_NE(errorOf(edited("\"omega\": [", "\"omgea\": 1, \"omega\": [")).find("m.json:17:2: omgea: unknown field (expected one of: "),
+            std::string::npos)
+      << errorOf(edited("\"omega\": [", "\"omgea\": 1, \"omega\": ["));
+  EXPECT_NE(errorOf(edited("\"harmonics\": 1,", "\"harmonics\": 1, \"harmonics\": 2,")).find("harmonics: appears twice"), std::string::npos);
+  EXPECT_NE(errorOf(edited("\"harmonics\": 1", "\"harmonics\": 1.5")).find("harmonics: expected a whole number from 1 to 16"), std::string::npos);
+}
+
+TEST(ModelFiles, InconsistentJumpingModelsAreUserErrors) {
+  // Each of these would break a promise JumpingModel checks as a bug; the loader must catch it first.
+  auto errorOf = [](const std::string& text) {
+    try {
+      jumpingModelFromJson(text, "j.json");
+    } catch (const UserError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string good = committed("jumping.json");
+  EXPECT_EQ(errorOf(good), "(no error)");
+  nlohmann::json j = nlohmann::json::parse(good);
+  auto swapped = j;
+  std::swap(swapped["tau"][3], swapped["tau"][4]);
+  EXPECT_NE(errorOf(swapped.dump()).find("tau[4]: expected samples in increasing order"), std::string::npos) << errorOf(swapped.dump());
+  auto shortAngle = j;
+  shortAngle["angles"]["shank"].erase(0);
+  EXPECT_NE(errorOf(shortAngle.dump()).find("angles.shank: expected"), std::string::npos) << errorOf(shortAngle.dump());
+  EXPECT_NE(errorOf(shortAngle.dump()).find("laws, one per tau sample"), std::string::npos);
+  auto noTime = j;
+  noTime["phase_seconds"]["flight"] = {0.0, -0.1};
+  EXPECT_NE(errorOf(noTime.dump()).find("phase_seconds.flight: lasts no time at"), std::string::npos) << errorOf(noTime.dump());
+  auto empty = j;
+  empty["valid_distance_m"] = {2.0, 1.0};
+  EXPECT_NE(errorOf(empty.dump()).find("valid_distance_m: expected [min, max] with min < max"), std::string::npos);
 }
 
 }  // namespace

@@ -166,7 +166,7 @@ TEST(ResolvedSettings, ABadDocumentNamesTheFileAndTheField) {
   auto wrong = j;
   wrong["camera"]["azimuth_deg"] = "east";
   EXPECT_NE(message(wrong.dump()).find("camera.azimuth_deg"), std::string::npos) << message(wrong.dump());
-  EXPECT_NE(message("{\"fps\": ").find("not JSON"), std::string::npos);
+  EXPECT_NE(message("{\"fps\": ").find("run.settings.json:1:9: invalid JSON"), std::string::npos) << message("{\"fps\": ");
 }
 
 }  // namespace
