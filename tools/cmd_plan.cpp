@@ -37,6 +37,10 @@ ordered_json eventJson(int line, double time, const std::string& input, const Co
     case CommandKind::kSetSpeed: e["speed_kmh"] = c.speedKmh; break;
     case CommandKind::kJump:
       if (c.distanceM > 0) e["distance_m"] = c.distanceM;
+      if (c.manner != Manner::kPlain) e["manner"] = mannerName(c.manner);
+      break;
+    case CommandKind::kStop:
+      if (c.manner != Manner::kPlain) e["manner"] = mannerName(c.manner);
       break;
     default: break;
   }

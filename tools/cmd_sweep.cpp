@@ -67,7 +67,7 @@ void refuseFixedValues(const Script& script, SweepKind kind) {
   for (const auto& e : script.events)
     for (const auto& c : e.commands) {
       const SourceLocation at{script.file, e.line, 0, {}};
-      if (kind == SweepKind::kDistance && c.kind == CommandKind::kJump && c.distanceM > 0.0)
+      if (kind == SweepKind::kDistance && c.kind == CommandKind::kJump && (c.distanceM > 0.0 || c.manner != Manner::kPlain))
         throw UserError(at,
                         fmt::format("--distances: '{}' gives its own distance, which the sweep would not change (write 跳躍 without one)", e.input));
       if (kind == SweepKind::kSpeed && c.kind == CommandKind::kSetSpeed)

@@ -18,6 +18,15 @@ const char* kindName(CommandKind kind) {
   return "?";
 }
 
+const char* mannerName(Manner manner) {
+  switch (manner) {
+    case Manner::kPlain: return "plain";
+    case Manner::kGentle: return "gentle";
+    case Manner::kForceful: return "forceful";
+  }
+  return "?";
+}
+
 namespace {
 // Shortest decimal text of a value: 15, 0.5, 1.25.
 std::string number(double x) {
@@ -31,7 +40,7 @@ std::string number(double x) {
 std::string canonicalText(const Command& c) {
   switch (c.kind) {
     case CommandKind::kRun: return "走れ";
-    case CommandKind::kStop: return "停止";
+    case CommandKind::kStop: return c.manner == Manner::kGentle ? "ゆっくり停止" : c.manner == Manner::kForceful ? "急停止" : "停止";
     case CommandKind::kTurn: {
       const char* word = std::signbit(c.degrees) ? "右折" : "左折";  // a right turn of 0° is −0
       // (000右折 stays 000右折)
@@ -49,11 +58,14 @@ std::string canonicalText(const Command& c) {
     }
     case CommandKind::kSetSpeed: return fmt::format("時速{}キロ", number(c.speedKmh));
     case CommandKind::kJump: {
+      if (c.manner == Manner::kGentle) return "軽く跳躍";
+      if (c.manner == Manner::kForceful) return "全力で跳躍";
       if (c.distanceM <= 0) return "跳躍";
-      // The paper form takes exactly three characters: 2.0, 1.5, .75; other distances in metres.
+      // In three characters where they suffice, as the paper's subcommands are (2.0, 1.5, .75);
+      // paper_commands.cpp reads any decimal number of metres before 跳躍 (2.25跳躍, 10跳躍).
       if (const std::string one = fmt::format("{:.1f}", c.distanceM); one.size() == 3 && std::stod(one) == c.distanceM) return one + "跳躍";
       if (const std::string two = fmt::format("{:.2f}", c.distanceM); c.distanceM < 1 && std::stod(two) == c.distanceM) return two.substr(1) + "跳躍";
-      return number(c.distanceM) + "m跳躍";
+      return number(c.distanceM) + "跳躍";
     }
   }
   return "?";

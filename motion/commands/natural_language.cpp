@@ -28,17 +28,37 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Tokens
 
-enum class Verb { kRun, kStop, kTurn, kFaster, kSlower, kJump };
-enum class Unit { kNone, kDegree, kKmh, kKm, kMetre };  // kKm is a speed only after 時速 (時速15km)
-enum class Tag { kAction, kSide, kMagnitude, kNumber, kUnit, kJisoku, kTarget, kFiller, kPolite, kSeparator };
+// kGo is "go" / 行け: a turn with a side (go left, 右へ行け), otherwise run.
+enum class Verb { kRun, kStop, kTurn, kFaster, kSlower, kJump, kGo };
+enum class Unit { kNone, kDegree, kKmh, kKm, kMetre, kCentimetre };  // kKm is a speed only after 時速 (時速15km)
+enum class Tag { kAction, kSide, kAdverb, kNumber, kUnit, kJisoku, kTarget, kFiller, kPolite, kSeparator };
+
+// Adverbs of degree and manner. Each verb's rule says which it takes and what it makes of them
+// (docs/natural-language.md, "Adverbs"): 少し is 0.5 km/h on a speed change and 45° on a turn.
+enum class Adverb {
+  kNone,
+  kLittle,    // 少し, slightly, a bit
+  kMuch,      // もっと, 大きく, much, big
+  kSharp,     // 鋭く, sharp, hard: a 135° turn
+  kDiagonal,  // 斜め, bear, veer: a 45° turn
+  kGentle,    // 軽く, そっと, gently, lightly
+  kAllOut,    // 思い切り, 全力で, as far as you can, flat out
+  kSudden,    // 急に, すぐ, suddenly, now
+};
+
+constexpr double kJogKmh = 9.0;      // ジョギング, jog: a jogging pace (6:40 per km)
+constexpr double kSprintKmh = 20.0;  // ダッシュ, sprint: the fastest running capture (20.1 km/h), not a sprinter's 30+
 
 struct Token {
   Tag tag = Tag::kFiller;
   Verb verb = Verb::kRun;
   int side = 0;          // kAction (右折), kSide: +1 left, −1 right (command.h's sign), 0 none
   double degrees = 0.0;  // kAction (Uターン), kSide (後ろ): an angle the word itself fixes, 0 = none
-  double value = 0.0;    // kMagnitude: km/h; kNumber: the number
+  double value = 0.0;    // kNumber: the number
   Unit unit = Unit::kNone;
+  Adverb adverb = Adverb::kNone;   // kAdverb; on a kAction, the manner its word carries (jog, bear)
+  bool light = false;              // "take a", "hang a": a turn verb that a turn noun (a right, u-turn) completes
+  bool adverbForm = false;         // ゆっくり, slowly: a verb said as an adverb of another (ゆっくり止まって)
   bool endsClause = false;         // a Japanese verb form: its clause ends here (after a polite suffix)
   bool connective = false;         // a te-form (走って) or て+から: another clause may follow without 、
   bool particle = false;           // に へ で を まで: only after a side, a number or a unit
@@ -56,14 +76,23 @@ Token japanese(Verb verb, int side = 0, double degrees = 0.0) {
   t.endsClause = true;
   return t;
 }
+Token withAdverb(Token t, Adverb adverb) {
+  t.adverb = adverb;
+  return t;
+}
+Token lightTurn() {
+  Token t = english(Verb::kTurn);
+  t.light = true;
+  return t;
+}
 Token sideWord(int side, double degrees = 0.0) {
   Token t;
   t.tag = Tag::kSide, t.side = side, t.degrees = degrees;
   return t;
 }
-Token magnitude(double kmh) {
+Token adverb(Adverb a) {
   Token t;
-  t.tag = Tag::kMagnitude, t.value = kmh;
+  t.tag = Tag::kAdverb, t.adverb = a;
   return t;
 }
 Token unitWord(Unit unit) {
@@ -92,6 +121,8 @@ constexpr Ending kGodanRu[] = {{U"れ"}, {U"って", true}, {U"る"}, {U"ろう"
 constexpr Ending kGodanBu[] = {{U"べ"}, {U"んで", true}, {U"ぶ"}, {U"ぼう"}, {U"びなさい"}, {U"びます"}, {U"びましょう"}};
 // (No volitional: 向こう is "over there".)
 constexpr Ending kGodanKu[] = {{U"け"}, {U"いて", true}, {U"く"}, {U"きなさい"}, {U"きます"}, {U"きましょう"}};
+// 行く, whose te-form is 行って, not 行いて.
+constexpr Ending kIku[] = {{U"け"}, {U"って", true}, {U"く"}, {U"こう"}, {U"きなさい"}, {U"きます"}, {U"きましょう"}};
 constexpr Ending kGodanSu[] = {{U"せ"}, {U"して", true}, {U"す"}, {U"そう"}, {U"しなさい"}, {U"します"}, {U"しましょう"}};
 constexpr Ending kIchidan[] = {{U"ろ"}, {U"て", true}, {U"る"}, {U"よう"}, {U"なさい"}, {U"ます"}, {U"ましょう"}};
 // する-verbs (加速, ジャンプ): the bare noun is a command too, as in the paper (加速, 右折).
@@ -113,12 +144,19 @@ const std::vector<Stem>& japaneseVerbs() {
       {U"走り出", kGodanSu, japanese(V::kRun)},
       {U"走り始め", kIchidan, japanese(V::kRun)},
       {U"スタート", kSuru, japanese(V::kRun)},
+      {U"ジョギング", kSuru, withAdverb(japanese(V::kRun), Adverb::kGentle)},
+      {U"ジョグ", kSuru, withAdverb(japanese(V::kRun), Adverb::kGentle)},
+      {U"ダッシュ", kSuru, withAdverb(japanese(V::kRun), Adverb::kAllOut)},
+      {U"全力疾走", kSuru, withAdverb(japanese(V::kRun), Adverb::kAllOut)},
+      {U"疾走", kSuru, withAdverb(japanese(V::kRun), Adverb::kAllOut)},
+      {U"行", kIku, japanese(V::kGo)},
       {U"止ま", kGodanRu, japanese(V::kStop)},
       {U"とま", kGodanRu, japanese(V::kStop)},
       {U"立ち止ま", kGodanRu, japanese(V::kStop)},
       {U"止め", kIchidan, japanese(V::kStop)},
       {U"停止", kSuru, japanese(V::kStop)},
       {U"ストップ", kSuru, japanese(V::kStop)},
+      {U"急停止", kSuru, withAdverb(japanese(V::kStop), Adverb::kSudden)},
       {U"曲が", kGodanRu, japanese(V::kTurn)},
       {U"まが", kGodanRu, japanese(V::kTurn)},
       {U"回", kGodanRu, japanese(V::kTurn)},
@@ -176,7 +214,14 @@ const std::vector<Phrase>& phrases() {
       {U"左向け左", japanese(V::kTurn, +1)},
       // English verbs; their modifiers may stand on either side (turn right, slightly faster).
       {U"run", english(V::kRun)},
-      {U"go", english(V::kRun)},
+      {U"go", english(V::kGo)},
+      {U"head", english(V::kTurn)},
+      {U"jog", withAdverb(english(V::kRun), Adverb::kGentle)},
+      {U"start jogging", withAdverb(english(V::kRun), Adverb::kGentle)},
+      {U"go jogging", withAdverb(english(V::kRun), Adverb::kGentle)},
+      {U"keep jogging", withAdverb(english(V::kRun), Adverb::kGentle)},
+      {U"sprint", withAdverb(english(V::kRun), Adverb::kAllOut)},
+      {U"dash", withAdverb(english(V::kRun), Adverb::kAllOut)},
       {U"start", english(V::kRun)},
       {U"start running", english(V::kRun)},
       {U"begin running", english(V::kRun)},
@@ -186,6 +231,15 @@ const std::vector<Phrase>& phrases() {
       {U"stop running", english(V::kStop)},
       {U"stand still", english(V::kStop)},
       {U"turn", english(V::kTurn)},
+      // Turning idioms: "hang a right", "take a left turn", "bear left" (a slight turn).
+      {U"hang a", lightTurn()},
+      {U"take a", lightTurn()},
+      {U"make a", lightTurn()},
+      {U"do a", lightTurn()},
+      {U"right turn", english(V::kTurn, -1)},
+      {U"left turn", english(V::kTurn, +1)},
+      {U"bear", withAdverb(english(V::kTurn), Adverb::kDiagonal)},
+      {U"veer", withAdverb(english(V::kTurn), Adverb::kDiagonal)},
       {U"turn around", english(V::kTurn, 0, 180)},
       {U"turn back", english(V::kTurn, 0, 180)},
       {U"u-turn", english(V::kTurn, 0, 180)},
@@ -202,7 +256,12 @@ const std::vector<Phrase>& phrases() {
       {U"slow down", english(V::kSlower)},
       {U"decelerate", english(V::kSlower)},
       {U"slower", english(V::kSlower)},
-      {U"slowly", english(V::kSlower)},
+      {U"slowly",
+       [] {
+         Token t = english(V::kSlower);
+         t.adverbForm = true;
+         return t;
+       }()},
       {U"jump", english(V::kJump)},
       {U"leap", english(V::kJump)},
       // Sides. 後ろ (behind) fixes the angle, not the side.
@@ -215,26 +274,77 @@ const std::vector<Phrase>& phrases() {
       {U"後ろ", sideWord(0, 180)},
       {U"うしろ", sideWord(0, 180)},
       // Magnitudes of a speed change, in km/h: the paper's 小さく (0.5) and 大きく (3).
-      {U"少し", magnitude(0.5)},
-      {U"すこし", magnitude(0.5)},
-      {U"ちょっと", magnitude(0.5)},
-      {U"少しだけ", magnitude(0.5)},
-      {U"ちょっとだけ", magnitude(0.5)},
-      {U"もう少し", magnitude(0.5)},
-      {U"もうちょっと", magnitude(0.5)},
-      {U"小さく", magnitude(0.5)},
-      {U"わずかに", magnitude(0.5)},
-      {U"a little", magnitude(0.5)},
-      {U"a little bit", magnitude(0.5)},
-      {U"a bit", magnitude(0.5)},
-      {U"slightly", magnitude(0.5)},
-      {U"もっと", magnitude(3)},
-      {U"かなり", magnitude(3)},
-      {U"大きく", magnitude(3)},
-      {U"ずっと", magnitude(3)},
-      {U"much", magnitude(3)},
-      {U"a lot", magnitude(3)},
-      {U"lots", magnitude(3)},
+      {U"少し", adverb(Adverb::kLittle)},
+      {U"すこし", adverb(Adverb::kLittle)},
+      {U"ちょっと", adverb(Adverb::kLittle)},
+      {U"少しだけ", adverb(Adverb::kLittle)},
+      {U"ちょっとだけ", adverb(Adverb::kLittle)},
+      {U"もう少し", adverb(Adverb::kLittle)},
+      {U"もうちょっと", adverb(Adverb::kLittle)},
+      {U"小さく", adverb(Adverb::kLittle)},
+      {U"わずかに", adverb(Adverb::kLittle)},
+      {U"a little", adverb(Adverb::kLittle)},
+      {U"a little bit", adverb(Adverb::kLittle)},
+      {U"a bit", adverb(Adverb::kLittle)},
+      {U"slightly", adverb(Adverb::kLittle)},
+      {U"もっと", adverb(Adverb::kMuch)},
+      {U"かなり", adverb(Adverb::kMuch)},
+      {U"大きく", adverb(Adverb::kMuch)},
+      {U"ずっと", adverb(Adverb::kMuch)},
+      {U"much", adverb(Adverb::kMuch)},
+      {U"a lot", adverb(Adverb::kMuch)},
+      {U"lots", adverb(Adverb::kMuch)},
+      {U"big", adverb(Adverb::kMuch)},
+      {U"a big", adverb(Adverb::kMuch)},
+      {U"long", adverb(Adverb::kMuch)},
+      {U"a long", adverb(Adverb::kMuch)},
+      {U"small", adverb(Adverb::kLittle)},
+      {U"a small", adverb(Adverb::kLittle)},
+      {U"鋭く", adverb(Adverb::kSharp)},
+      {U"するどく", adverb(Adverb::kSharp)},
+      {U"sharp", adverb(Adverb::kSharp)},
+      {U"sharply", adverb(Adverb::kSharp)},
+      {U"hard", adverb(Adverb::kSharp)},
+      {U"斜め", adverb(Adverb::kDiagonal)},
+      {U"ななめ", adverb(Adverb::kDiagonal)},
+      {U"軽く", adverb(Adverb::kGentle)},
+      {U"かるく", adverb(Adverb::kGentle)},
+      {U"そっと", adverb(Adverb::kGentle)},
+      {U"gently", adverb(Adverb::kGentle)},
+      {U"lightly", adverb(Adverb::kGentle)},
+      {U"softly", adverb(Adverb::kGentle)},
+      {U"思い切り", adverb(Adverb::kAllOut)},
+      {U"思いっきり", adverb(Adverb::kAllOut)},
+      {U"おもいきり", adverb(Adverb::kAllOut)},
+      {U"力いっぱい", adverb(Adverb::kAllOut)},
+      {U"力一杯", adverb(Adverb::kAllOut)},
+      {U"精一杯", adverb(Adverb::kAllOut)},
+      {U"全力", adverb(Adverb::kAllOut)},
+      {U"全力で", adverb(Adverb::kAllOut)},
+      {U"as far as you can", adverb(Adverb::kAllOut)},
+      {U"as far as possible", adverb(Adverb::kAllOut)},
+      {U"as hard as you can", adverb(Adverb::kAllOut)},
+      {U"as fast as you can", adverb(Adverb::kAllOut)},
+      {U"as fast as possible", adverb(Adverb::kAllOut)},
+      {U"flat out", adverb(Adverb::kAllOut)},
+      {U"all out", adverb(Adverb::kAllOut)},
+      {U"full speed", adverb(Adverb::kAllOut)},
+      {U"at full speed", adverb(Adverb::kAllOut)},
+      {U"急に", adverb(Adverb::kSudden)},
+      {U"きゅうに", adverb(Adverb::kSudden)},
+      {U"すぐ", adverb(Adverb::kSudden)},
+      {U"すぐに", adverb(Adverb::kSudden)},
+      {U"今すぐ", adverb(Adverb::kSudden)},
+      {U"直ちに", adverb(Adverb::kSudden)},
+      {U"ただちに", adverb(Adverb::kSudden)},
+      {U"suddenly", adverb(Adverb::kSudden)},
+      {U"abruptly", adverb(Adverb::kSudden)},
+      {U"quickly", adverb(Adverb::kSudden)},
+      {U"immediately", adverb(Adverb::kSudden)},
+      {U"now", adverb(Adverb::kSudden)},
+      {U"right now", adverb(Adverb::kSudden)},
+      {U"right away", adverb(Adverb::kSudden)},
+      {U"at once", adverb(Adverb::kSudden)},
       // Units.
       {U"度", unitWord(Unit::kDegree)},
       {U"°", unitWord(Unit::kDegree)},
@@ -256,6 +366,13 @@ const std::vector<Phrase>& phrases() {
       {U"meters", unitWord(Unit::kMetre)},
       {U"metre", unitWord(Unit::kMetre)},
       {U"metres", unitWord(Unit::kMetre)},
+      {U"cm", unitWord(Unit::kCentimetre)},
+      {U"センチ", unitWord(Unit::kCentimetre)},
+      {U"センチメートル", unitWord(Unit::kCentimetre)},
+      {U"centimetre", unitWord(Unit::kCentimetre)},
+      {U"centimetres", unitWord(Unit::kCentimetre)},
+      {U"centimeter", unitWord(Unit::kCentimetre)},
+      {U"centimeters", unitWord(Unit::kCentimetre)},
       // An absolute speed: 時速 before the number; まで / to / at mark a target for a speed change.
       {U"時速", tagged(Tag::kJisoku)},
       {U"まで", tagged(Tag::kTarget, true)},
@@ -304,7 +421,7 @@ const std::vector<Entry>& lexicon() {
     for (const auto& stem : japaneseVerbs())
       for (const auto& ending : stem.endings) {
         Token t = stem.token;
-        t.endsClause = ending.ends, t.connective = ending.connective;
+        t.endsClause = ending.ends, t.connective = ending.connective, t.adverbForm = !ending.ends;
         out.push_back({std::u32string(stem.text) + std::u32string(ending.text), t});
       }
     for (const auto& p : phrases()) out.push_back({std::u32string(p.text), p.token});
@@ -486,7 +603,9 @@ struct Parts {
   std::vector<Verb> verbs;
   int side = 0;
   double fixedDegrees = 0.0;  // Uターン, 後ろ, turn around
-  std::optional<double> magnitude;
+  Adverb adverb = Adverb::kNone;
+  bool slowerAdverb = false;  // the slower verb came as ゆっくり / slowly (ゆっくり止まって is a gentle stop)
+  bool verbAdverb = false;    // the adverb came with a verb (jog, bear), not on its own
   std::optional<Quantity> quantity;
   bool target = false;  // to / at / まで: a speed change to a value, not by it
 };
@@ -523,6 +642,7 @@ bool followsContent(const std::vector<Token>& tokens, std::size_t i) {
 
 std::optional<Parts> collectParts(const std::vector<Token>& tokens) {
   Parts p;
+  bool lightVerb = false;
   for (std::size_t i = 0; i < tokens.size();) {
     const Token& t = tokens[i];
     if (t.particle && !followsContent(tokens, i)) return std::nullopt;
@@ -533,11 +653,18 @@ std::optional<Parts> collectParts(const std::vector<Token>& tokens) {
       continue;
     }
     if (t.tag == Tag::kUnit) return std::nullopt;  // a unit without its number
-    if (t.tag == Tag::kAction) p.verbs.push_back(t.verb);
+    if (t.tag == Tag::kAction) {
+      // "take a" + "right turn" / "u-turn" is one turn: the light verb is completed, not repeated.
+      const bool completes = !p.verbs.empty() && p.verbs.back() == Verb::kTurn && t.verb == Verb::kTurn && (lightVerb || t.light);
+      if (!completes) p.verbs.push_back(t.verb);
+      lightVerb = t.light && !completes;
+      if (t.verb == Verb::kSlower && t.adverbForm) p.slowerAdverb = true;
+      if (t.adverb != Adverb::kNone) p.verbAdverb = true;
+    }
     if ((t.tag == Tag::kAction || t.tag == Tag::kSide) && !addSide(p, t.side, t.degrees)) return std::nullopt;
-    if (t.tag == Tag::kMagnitude) {
-      if (p.magnitude) return std::nullopt;
-      p.magnitude = t.value;
+    if (t.adverb != Adverb::kNone) {
+      if (p.adverb != Adverb::kNone) return std::nullopt;  // one adverb per command: 少し鋭く is not read
+      p.adverb = t.adverb;
     }
     if (t.tag == Tag::kTarget) p.target = true;
     ++i;
@@ -558,7 +685,7 @@ struct Context {
   const SourceLocation& where;
 };
 
-constexpr double kMaxSpeedKmh = 40.0, kMaxJumpM = 10.0, kMaxDegrees = 999.0;
+constexpr double kMaxSpeedKmh = 40.0, kMaxJumpM = kMaxJumpDistanceM, kMaxDegrees = 999.0;
 
 Reading outOfRange(const Context& ctx, const Quantity& q, const char* rule) {
   const auto written = toUtf8(ctx.input.substr(q.begin, q.end - q.begin));
@@ -576,9 +703,15 @@ Reading setSpeed(const Quantity& q, const Context& ctx) {
   return {{Command{CommandKind::kSetSpeed, 0, 0, q.value}}, {}};
 }
 
-// 走れ, run, 時速15キロで走れ (= 時速15キロ, then 走れ).
+// 走れ, run, 時速15キロで走れ (= 時速15キロ, then 走れ); jog and sprint (軽く走って, 全力で走れ) are
+// running at kJogKmh and kSprintKmh.
 std::optional<Reading> readRun(const Parts& p, const Context& ctx) {
-  if (hasDirection(p) || p.magnitude) return std::nullopt;
+  if (hasDirection(p)) return std::nullopt;
+  if (p.adverb == Adverb::kGentle || p.adverb == Adverb::kAllOut) {
+    if (p.quantity) return std::nullopt;  // jog at 12 km/h: which one?
+    return Reading{{Command{CommandKind::kSetSpeed, 0, 0, p.adverb == Adverb::kGentle ? kJogKmh : kSprintKmh}, Command{CommandKind::kRun}}, {}};
+  }
+  if (p.adverb != Adverb::kNone) return std::nullopt;  // 少し走れ: a little of what?
   if (!p.quantity) return Reading{{Command{CommandKind::kRun}}, {}};
   if (!isSpeed(*p.quantity, false)) return std::nullopt;  // run 15: fifteen what?
   Reading r = setSpeed(*p.quantity, ctx);
@@ -586,16 +719,34 @@ std::optional<Reading> readRun(const Parts& p, const Context& ctx) {
   return r;
 }
 
+// そっと止まって / stop gently brakes gently; 急に止まれ / stop now is the usual stop.
 std::optional<Reading> readStop(const Parts& p, const Context&) {
-  if (hasDirection(p) || p.magnitude || p.quantity) return std::nullopt;
-  return Reading{{Command{CommandKind::kStop}}, {}};
+  if (hasDirection(p) || p.quantity) return std::nullopt;
+  Command c{CommandKind::kStop};
+  if (p.adverb == Adverb::kGentle)
+    c.manner = Manner::kGentle;
+  else if (p.adverb == Adverb::kSudden)
+    c.manner = Manner::kForceful;
+  else if (p.adverb != Adverb::kNone)
+    return std::nullopt;
+  return Reading{{c}, {}};
 }
 
 // A side is required, except for a half turn, which ends facing back either way: hashire then
-// turns right, as 回れ右 does (and as a U-turn does on Japan's left-hand roads).
+// turns right, as 回れ右 does (and as a U-turn does on Japan's left-hand roads). A slight turn
+// (少し右, bear left, 斜め左) is 45°, a sharp one (鋭く右, sharp right) 135°.
 std::optional<Reading> readTurn(const Parts& p, const Context& ctx) {
-  if (p.magnitude || (p.quantity && p.fixedDegrees != 0)) return std::nullopt;
   double degrees = p.fixedDegrees != 0 ? p.fixedDegrees : 90.0;
+  switch (p.adverb) {
+    case Adverb::kNone: break;
+    case Adverb::kLittle:
+    case Adverb::kGentle:
+    case Adverb::kDiagonal: degrees = 45.0; break;
+    case Adverb::kSharp: degrees = 135.0; break;
+    default: return std::nullopt;  // 大きく曲がる is a wide turn, not a larger angle: not read
+  }
+  if (p.adverb != Adverb::kNone && (p.quantity || p.fixedDegrees != 0)) return std::nullopt;
+  if (p.quantity && p.fixedDegrees != 0) return std::nullopt;
   if (p.quantity) {
     if (p.quantity->jisoku || (p.quantity->unit != Unit::kNone && p.quantity->unit != Unit::kDegree)) return std::nullopt;
     degrees = p.quantity->value;
@@ -606,13 +757,21 @@ std::optional<Reading> readTurn(const Parts& p, const Context& ctx) {
   return Reading{{Command{CommandKind::kTurn, (p.side == 0 ? -1 : p.side) * degrees}}, {}};
 }
 
-// By a magnitude word (少し = 0.5, plain 1, もっと = 3), by a number (2キロ加速), or to a speed
+// By an adverb (少し = 0.5, plain 1, もっと = 3), by a number (2キロ加速), or to a speed
 // (時速20キロまで加速, slow down to 5 km/h), which is an absolute speed.
 std::optional<Reading> readSpeedChange(const Parts& p, const Context& ctx, double sign) {
   if (hasDirection(p)) return std::nullopt;
-  if (!p.quantity) return Reading{{Command{CommandKind::kSpeed, 0, sign * p.magnitude.value_or(1.0)}}, {}};
+  double kmh = 1.0;
+  switch (p.adverb) {
+    case Adverb::kNone: break;
+    case Adverb::kLittle:
+    case Adverb::kGentle: kmh = 0.5; break;
+    case Adverb::kMuch: kmh = 3.0; break;
+    default: return std::nullopt;
+  }
+  if (!p.quantity) return Reading{{Command{CommandKind::kSpeed, 0, sign * kmh}}, {}};
   const Quantity& q = *p.quantity;
-  if (p.magnitude || !isSpeed(q, true)) return std::nullopt;
+  if (p.adverb != Adverb::kNone || !isSpeed(q, true)) return std::nullopt;
   if (q.jisoku || p.target) return setSpeed(q, ctx);
   if (q.value <= 0 || q.value > kMaxSpeedKmh) return outOfRange(ctx, q, "a speed change is more than 0 and at most 40 km/h");
   return Reading{{Command{CommandKind::kSpeed, 0, sign * q.value}}, {}};
@@ -620,36 +779,65 @@ std::optional<Reading> readSpeedChange(const Parts& p, const Context& ctx, doubl
 std::optional<Reading> readFaster(const Parts& p, const Context& ctx) { return readSpeedChange(p, ctx, +1.0); }
 std::optional<Reading> readSlower(const Parts& p, const Context& ctx) { return readSpeedChange(p, ctx, -1.0); }
 
+// A distance in metres or centimetres (150センチ跳べ, jump 150 cm); 軽く跳べ / a small jump is the
+// shortest the model allows at that moment, 思い切り跳べ / jump as far as you can the longest.
 std::optional<Reading> readJump(const Parts& p, const Context& ctx) {
-  if (hasDirection(p) || p.magnitude) return std::nullopt;
+  if (hasDirection(p)) return std::nullopt;
   Command c{CommandKind::kJump};
+  switch (p.adverb) {
+    case Adverb::kNone: break;
+    case Adverb::kLittle:
+    case Adverb::kGentle: c.manner = Manner::kGentle; break;
+    case Adverb::kMuch:
+    case Adverb::kAllOut: c.manner = Manner::kForceful; break;
+    default: return std::nullopt;
+  }
   if (p.quantity) {
     const Quantity& q = *p.quantity;
-    if (q.jisoku || (q.unit != Unit::kNone && q.unit != Unit::kMetre)) return std::nullopt;
-    if (q.value <= 0 || q.value > kMaxJumpM) return outOfRange(ctx, q, "a jump is more than 0 and at most 10 m");
-    c.distanceM = q.value;
+    if (c.manner != Manner::kPlain || q.jisoku) return std::nullopt;
+    if (q.unit != Unit::kNone && q.unit != Unit::kMetre && q.unit != Unit::kCentimetre) return std::nullopt;
+    const double metres = q.unit == Unit::kCentimetre ? q.value / 100.0 : q.value;
+    if (metres <= 0 || metres > kMaxJumpM) return outOfRange(ctx, q, "a jump is more than 0 and at most 10 m");
+    c.distanceM = metres;
   }
   return Reading{{c}, {}};
 }
 
 using Rule = std::optional<Reading> (*)(const Parts&, const Context&);
-constexpr std::array<Rule, 6> kRules = {readRun, readStop, readTurn, readFaster, readSlower, readJump};  // by Verb
+constexpr std::array<Rule, 6> kRules = {readRun, readStop, readTurn, readFaster, readSlower, readJump};  // by Verb, up to kJump
 
 Rule ruleFor(Verb v) { return kRules[static_cast<std::size_t>(v)]; }
 bool isSpeedVerb(Verb v) { return v == Verb::kFaster || v == Verb::kSlower; }
 
-std::optional<Reading> readParts(const Parts& p, bool ownSegment, const Context& ctx) {
-  if (p.verbs.empty()) {  // 時速15キロ on its own: the canonical text of an absolute speed
-    if (!ownSegment || hasDirection(p) || p.magnitude || !p.quantity || !isSpeed(*p.quantity, false)) return std::nullopt;
+std::optional<Reading> readParts(Parts p, bool ownSegment, const Context& ctx) {
+  // Go: with a side it turns (go left, 右へ行け), without one it runs (go, 行け).
+  for (Verb& v : p.verbs)
+    if (v == Verb::kGo) v = hasDirection(p) ? Verb::kTurn : Verb::kRun;
+  if (p.verbs.empty()) {
+    if (!ownSegment) return std::nullopt;
+    // A side on its own: a turn (right, 右へ, slightly left, 軽く左へ, 右に45度).
+    if (hasDirection(p)) return readTurn(p, ctx);
+    // 時速15キロ on its own: the canonical text of an absolute speed.
+    if (p.adverb != Adverb::kNone || !p.quantity || !isSpeed(*p.quantity, false)) return std::nullopt;
     return setSpeed(*p.quantity, ctx);
   }
   if (p.verbs.size() == 1) return ruleFor(p.verbs[0])(p, ctx);
+  if (p.verbs.size() != 2) return std::nullopt;
+  // ゆっくり止まって / stop slowly: a gentle stop.
+  const bool stopAndSlower = std::count(p.verbs.begin(), p.verbs.end(), Verb::kStop) == 1 &&
+                             std::count(p.verbs.begin(), p.verbs.end(), Verb::kSlower) == 1 && p.slowerAdverb;
+  if (stopAndSlower) {
+    if (p.adverb != Adverb::kNone || p.quantity || hasDirection(p)) return std::nullopt;
+    Command c{CommandKind::kStop};
+    c.manner = Manner::kGentle;
+    return Reading{{c}, {}};
+  }
   // 速く走れ / run faster: the speed change, then run (as 時速15キロで走れ is a speed, then run). Not
   // with an absolute speed: 時速15キロでゆっくり走れ would lose the ゆっくり.
   const auto speed = std::find_if(p.verbs.begin(), p.verbs.end(), isSpeedVerb);
-  const bool runAndSpeed = p.verbs.size() == 2 && speed != p.verbs.end() && std::count(p.verbs.begin(), p.verbs.end(), Verb::kRun) == 1;
+  const bool runAndSpeed = speed != p.verbs.end() && std::count(p.verbs.begin(), p.verbs.end(), Verb::kRun) == 1;
   const bool absolute = p.target || (p.quantity && p.quantity->jisoku);
-  if (!runAndSpeed || absolute) return std::nullopt;
+  if (!runAndSpeed || absolute || p.verbAdverb) return std::nullopt;  // jog faster: not read
   auto r = ruleFor(*speed)(p, ctx);
   if (r) r->commands.push_back(Command{CommandKind::kRun});
   return r;
@@ -740,6 +928,18 @@ const std::vector<std::u32string>& naturalLanguageExamples() {
       U"jump",
       U"jump 2 m",
       U"run, then turn left and jump",
+      U"slightly right",
+      U"軽く左へ",
+      U"hang a right",
+      U"bear left",
+      U"jump 150 cm",
+      U"150センチ跳べ",
+      U"そっと止まって",
+      U"思い切り跳べ",
+      U"jog",
+      U"sprint",
+      U"ジョギング",
+      U"ダッシュ",
   };
   return examples;
 }

@@ -47,17 +47,20 @@ bool subcommandLike(std::u32string_view prefix) {
   throw UserError(where, fmt::format("'{}': {} (did you mean {}?)", toUtf8(input), why, joinAlternatives(nearestPaperCommands(input))));
 }
 
-// A three-character jump distance: digits with at most one point, e.g. 1.5, 2.0, 0.8, .75.
+// A jump distance: a decimal number of metres, optionally signed (1.5, 2.25, .75, 2, -1.0), so
+// that a distance out of range is refused for its value, not its characters.
 std::optional<double> jumpDistance(std::u32string_view s) {
-  if (s.size() != 3 || std::count(s.begin(), s.end(), U'.') > 1) return std::nullopt;
   std::string ascii;
   for (char32_t c : s) {
-    if (!isDigit(c) && c != U'.') return std::nullopt;
+    if (!isDigit(c) && c != U'.' && c != U'+' && c != U'-') return std::nullopt;
     ascii.push_back(static_cast<char>(c));
   }
-  if (ascii == "...") return std::nullopt;
-  const double d = std::stod(ascii.front() == '.' ? "0" + ascii : ascii);
-  return d > 0.0 ? std::optional<double>(d) : std::nullopt;
+  const bool sign = ascii.front() == '+' || ascii.front() == '-';
+  const std::string body = sign ? ascii.substr(1) : ascii;
+  const bool digits = std::any_of(body.begin(), body.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits || std::count(body.begin(), body.end(), '.') > 1 || body.find_first_of("+-") != std::string::npos) return std::nullopt;
+  const double d = std::stod(body.front() == '.' ? "0" + body : body);
+  return ascii.front() == '-' ? -d : d;
 }
 
 // Candidate suggestions in order of preference, which breaks ties of edit distance: angles made of
@@ -140,7 +143,9 @@ std::optional<Command> parsePaperCommand(std::u32string_view input, const Source
   }
   if (c.kind == CommandKind::kJump) {
     const auto d = jumpDistance(sub);
-    if (!d) fail(where, input, "the distance before 跳躍 must be three characters of digits and one point, e.g. 1.5 (metres)");
+    if (!d) fail(where, input, "the distance before 跳躍 must be a number of metres, e.g. 1.5");
+    if (!(*d > 0.0 && *d <= kMaxJumpDistanceM))
+      throw UserError(where, fmt::format("'{}': a jump is more than 0 and at most {} m (got {} m)", toUtf8(input), kMaxJumpDistanceM, toUtf8(sub)));
     c.distanceM = *d;
     return c;
   }

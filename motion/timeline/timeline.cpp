@@ -125,11 +125,13 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
       case CommandKind::kRun:
         if (wantRunning_) warn("already running");
         wantRunning_ = true;
+        brakingMs2_ = kMaxBrakingMs2;
         break;
       case CommandKind::kStop:
         if (!wantRunning_ && !s.stepping) warn("already standing");
         wantRunning_ = false;
         resumeAfterJump_ = false;
+        brakingMs2_ = c.manner == Manner::kGentle ? kGentleBrakingMs2 : kMaxBrakingMs2;
         break;
       case CommandKind::kTurn:
         if (!wantRunning_ && !s.stepping)
@@ -148,10 +150,14 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
         if (wantRunning_ && s.stepping && !glide_.active && s.speedKmh >= running_.minSpeed()) {
           // Out of a run: a leap from the next foot that lands (its distance is checked then, against
           // what a flight at that speed can cover).
-          pendingLeap_ = c.distanceM > 0.0 ? c.distanceM : script_.settings.jumpDistance;
+          // A gentle or forceful leap asks for the shortest or longest flight: beginLeap clamps to it.
+          pendingLeap_ = c.manner == Manner::kGentle ? 1e-3 : c.manner == Manner::kForceful ? 1e3 : d;
           pendingLeapLine_ = event.line;
+          pendingLeapManner_ = c.manner;
           break;
         }
+        if (c.manner == Manner::kGentle) d = jumping_.minDistance();
+        if (c.manner == Manner::kForceful) d = jumping_.maxDistance();
         const double clamped = std::clamp(d, jumping_.minDistance(), jumping_.maxDistance());
         if (clamped != d)
           warn(fmt::format("jump distance {} m is outside the jumping model's valid range [{}, {}]; using {}", d, jumping_.minDistance(),
@@ -245,7 +251,7 @@ void Timeline::stepGait(MotionState& s) {
       const Footprint print = modelFootprint(s, side, s.heading);
       glide_.active = true;
       glide_.start = s.time;
-      glide_.seconds = std::max(v0 / kMaxBrakingMs2, toOther + 0.25);
+      glide_.seconds = std::max(v0 / brakingMs2_, toOther + 0.25);
       glide_.from = s.position;
       glide_.velocity = forward * v0;
       glide_.acceleration = forward * s.forwardAcceleration;
@@ -316,7 +322,7 @@ void Timeline::beginLeap(MotionState& s, int side) {
   // Landing fast and leaving at the run's speed, the waist may not end its landing stance at the
   // height it landed: the ground cannot pull (the next flight, planFlights, takes it back to the run).
   l.landingRise = nearestPushingRise(l.landingContact, l.vLand, l.vIn, 0.0);
-  if (std::abs(l.flight * v - pendingLeap_) > 1e-6)
+  if (pendingLeapManner_ == Manner::kPlain && std::abs(l.flight * v - pendingLeap_) > 1e-6)
     warnings_.push_back({pendingLeapLine_, fmt::format("a running jump of {:.2f} m at {:.1f} km/h is outside what its flight can cover "
                                                        "[{:.2f}, {:.2f}]; using {:.2f}",
                                                        pendingLeap_, s.speedKmh, shortest * v, longest * v, l.flight * v)});
@@ -456,7 +462,7 @@ void Timeline::simulate() {
       const double target = s.leap >= 0 ? v : wantRunning_ ? targetSpeed_ / 3.6 : (s.stepping ? 0.9 * kGatherSpeedMs : 0.0);
       const double error = target - v;
       const double wanted =
-          std::copysign(std::min(error > 0.0 ? kMaxAccelerationMs2 : kMaxBrakingMs2, std::sqrt(2.0 * kMaxJerkMs3 * std::abs(error))), error);
+          std::copysign(std::min(error > 0.0 ? kMaxAccelerationMs2 : brakingMs2_, std::sqrt(2.0 * kMaxJerkMs3 * std::abs(error))), error);
       double& acceleration = s.forwardAcceleration;  // the controller's state is the state's
       acceleration = approach(acceleration, wanted, kMaxJerkMs3 * step);
       double nv = v + acceleration * step;

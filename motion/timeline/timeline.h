@@ -40,6 +40,7 @@ constexpr double kGravity = 9.81;
 // trunk up to 18° (tan⁻¹(3.5/9.81) = 19.6°).
 constexpr double kMaxAccelerationMs2 = 3.5;
 constexpr double kMaxBrakingMs2 = 3.0;
+constexpr double kGentleBrakingMs2 = 0.5 * kMaxBrakingMs2;
 constexpr double kMaxJerkMs3 = 10.0;  // the trunk's lean a/g then changes at most ≈ 58°/s
 // A stop plants the next foot that lands once the speed is below this, and gathers the other to it.
 constexpr double kGatherSpeedMs = 1.2;
@@ -155,6 +156,8 @@ class Timeline {
   const BodyDimensions& body() const { return body_; }
   // Every footstep, in order of touch-down.
   const std::vector<Footstep>& footsteps() const { return footsteps_; }
+  const std::vector<JumpInstance>& jumps() const { return jumps_; }  // standing jumps, in order
+  const std::vector<LeapInstance>& leaps() const { return leaps_; }  // jumps out of a run, in order
 
   // The state at time t (clamped to [0, duration]), interpolated between simulation steps.
   MotionState stateAt(double t) const;
@@ -214,7 +217,9 @@ class Timeline {
   double pendingJump_ = -1.0;  // distance of a jump waiting for the stop to finish
   double pendingLeap_ = -1.0;  // distance of a jump out of a run waiting for the next touch-down
   int pendingLeapLine_ = 0;
-  double startedAt_ = 0.0;  // when the current run began (its posture blend)
+  Manner pendingLeapManner_ = Manner::kPlain;  // gentle/forceful: the shortest/longest leap, unwarned
+  double brakingMs2_ = kMaxBrakingMs2;         // a gentle stop (そっと止まって) brakes at half the rate
+  double startedAt_ = 0.0;                     // when the current run began (its posture blend)
   // A stop's last steps: the waist glides from where it was when the first foot planted to rest
   // above both feet.
   struct Glide {

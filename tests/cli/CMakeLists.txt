@@ -91,6 +91,16 @@ script_error(script_angle_two_digits "hashire: error: bad/script_angle_two_digit
              bad/script_angle_two_digits.txt)
 script_error(script_angle_not_digits "hashire: error: bad/script_angle_not_digits.txt:2:3: unknown command '04a右折' (did you mean 045右折, 004右折 or 045左折?)"
              bad/script_angle_not_digits.txt)
+script_error(script_jump_zero "hashire: error: bad/script_jump_zero.txt:2:3: '0.0跳躍': a jump is more than 0 and at most 10 m (got 0.0 m)"
+             bad/script_jump_zero.txt)
+script_error(script_jump_negative "hashire: error: bad/script_jump_negative.txt:2:3: '-1.0跳躍': a jump is more than 0 and at most 10 m (got -1.0 m)"
+             bad/script_jump_negative.txt)
+script_error(script_jump_feet "hashire: error: bad/script_jump_feet.txt:2:3: unknown command 'jump 150 feet' (did you mean jump 150 cm, jump 2 m or turn left?)"
+             bad/script_jump_feet.txt)
+script_error(script_jump_centimetres_too_far "hashire: error: bad/script_jump_centimetres_too_far.txt:2:3: 'jump 1500 cm': 1500 cm is out of range: a jump is more than 0 and at most 10 m"
+             bad/script_jump_centimetres_too_far.txt)
+script_error(script_stop_all_out "hashire: error: bad/script_stop_all_out.txt:2:3: unknown command '思い切り止まれ' (did you mean 思い切り跳べ, 走れ or 停止?)"
+             bad/script_stop_all_out.txt)
 script_error(script_unknown_setting "hashire: error: bad/script_unknown_setting.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_view_height, duration, fps, jump_distance, model, seed, speed)"
              bad/script_unknown_setting.txt)
 script_error(script_setting_twice "hashire: error: bad/script_setting_twice.txt:3:1: 'fps' is already set on line 1" bad/script_setting_twice.txt)

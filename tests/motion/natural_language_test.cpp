@@ -250,7 +250,7 @@ const std::vector<Case> kPhrases = {
     {"二・五メートル跳べ", "2.5跳躍"},
     {"二点五メートル跳んで", "2.5跳躍"},
     {"一メートル跳んでください", "1.0跳躍"},
-    {"十メートル跳べ", "10m跳躍"},
+    {"十メートル跳べ", "10跳躍"},
     {"jump", "跳躍"},
     {"Jump!", "跳躍"},
     {"leap", "跳躍"},
@@ -260,6 +260,88 @@ const std::vector<Case> kPhrases = {
     {"jump 1 metre", "1.0跳躍"},
     {"jump 0.8 metres", "0.8跳躍"},
     {"jump 2", "2.0跳躍"},
+    // Small and sharp turns, by an adverb, or a side on its own.
+    {"slightly left", "045左折"},
+    {"turn slightly left", "045左折"},
+    {"turn a little to the right", "045右折"},
+    {"a bit left", "045左折"},
+    {"sharp left", "135左折"},
+    {"turn sharply right", "135右折"},
+    {"hard right", "135右折"},
+    {"軽く右へ", "045右折"},
+    {"ちょっと左に曲がって", "045左折"},
+    {"わずかに右に曲がれ", "045右折"},
+    {"斜め右に曲がって", "045右折"},
+    {"斜め左へ", "045左折"},
+    {"鋭く左に曲がって", "135左折"},
+    {"そっと右に曲がれ", "045右折"},
+    {"left", "左折"},
+    {"Right.", "右折"},
+    {"左へ", "左折"},
+    {"右に30度", "030右折"},
+    {"left 60 degrees", "060左折"},
+    // Turning idioms.
+    {"hang a left", "左折"},
+    {"Hang a right!", "右折"},
+    {"take a right", "右折"},
+    {"take a left turn", "左折"},
+    {"make a right turn", "右折"},
+    {"do a u-turn", "180右折"},
+    {"make a left u-turn", "180左折"},
+    {"bear right", "045右折"},
+    {"veer left", "045左折"},
+    {"go right", "右折"},
+    {"head left", "左折"},
+    {"turn to the left", "左折"},
+    {"左へ行け", "左折"},
+    {"右に行って", "右折"},
+    {"行け", "走れ"},
+    // Jumps in centimetres, and jumps by manner.
+    {"jump 120 cm", "1.2跳躍"},
+    {"jump 80 centimetres", "0.8跳躍"},
+    {"leap 175 centimeters", "1.75跳躍"},
+    {"120センチ跳んで", "1.2跳躍"},
+    {"百五十センチメートル跳べ", "1.5跳躍"},
+    {"思いっきり跳んで", "全力で跳躍"},
+    {"力いっぱいジャンプ", "全力で跳躍"},
+    {"全力でジャンプして", "全力で跳躍"},
+    {"大きく跳べ", "全力で跳躍"},
+    {"leap as far as possible", "全力で跳躍"},
+    {"a long jump", "全力で跳躍"},
+    {"jump lightly", "軽く跳躍"},
+    {"かるく跳んで", "軽く跳躍"},
+    {"小さく跳べ", "軽く跳躍"},
+    {"a little jump", "軽く跳躍"},
+    // Stops by manner.
+    {"そっと止まれ", "ゆっくり停止"},
+    {"ゆっくり止まってください", "ゆっくり停止"},
+    {"stop softly", "ゆっくり停止"},
+    {"gently stop", "ゆっくり停止"},
+    {"すぐ止まれ", "急停止"},
+    {"今すぐ止まって", "急停止"},
+    {"stop right now", "急停止"},
+    {"stop immediately", "急停止"},
+    {"halt at once", "急停止"},
+    {"suddenly stop", "急停止"},
+    {"急停止して", "急停止"},
+    // Jogging (9 km/h) and sprinting (20 km/h).
+    {"jog", "時速9キロ、走れ"},
+    {"start jogging", "時速9キロ、走れ"},
+    {"go jogging", "時速9キロ、走れ"},
+    {"run lightly", "時速9キロ、走れ"},
+    {"ジョグして", "時速9キロ、走れ"},
+    {"ジョギングしましょう", "時速9キロ、走れ"},
+    {"かるく走れ", "時速9キロ、走れ"},
+    {"sprint!", "時速20キロ、走れ"},
+    {"dash", "時速20キロ、走れ"},
+    {"run flat out", "時速20キロ、走れ"},
+    {"run at full speed", "時速20キロ、走れ"},
+    {"run all out", "時速20キロ、走れ"},
+    {"ダッシュして", "時速20キロ、走れ"},
+    {"全力疾走", "時速20キロ、走れ"},
+    {"思い切り走って", "時速20キロ、走れ"},
+    {"jog, then sprint", "時速9キロ、走れ、時速20キロ、走れ"},
+    {"軽く走って、そっと止まって", "時速9キロ、走れ、ゆっくり停止"},
     // Several commands in one line.
     {"走って、右に曲がって、跳べ", "走れ、右折、跳躍"},
     {"走って右に曲がって跳べ", "走れ、右折、跳躍"},
@@ -338,20 +420,37 @@ const std::vector<Refusal> kRefused = {
     {"don't stop", "unknown command"},
     {"do not run", "unknown command"},
     {"fly", "unknown command"},
-    {"右に", "unknown command"},  // a side without a verb
-    {"turn", "unknown command"},  // a turn without a side
+    {"右に走れ", "unknown command"},  // a side with run
+    {"turn", "unknown command"},      // a turn without a side
     {"曲がれ", "unknown command"},
     {"turn 45 degrees", "unknown command"},
-    {"右に45度", "unknown command"},
+    {"45度", "unknown command"},      // an angle without a side
     {"走れ走れ", "unknown command"},  // two imperatives need a separator (走れ、走れ is two commands)
     {"止まれ右", "unknown command"},  // nothing may follow an imperative in its clause
     {"hello world", "unknown command"},
     {"今日はいい天気", "unknown command"},
     {"走って、飛べ、歌え", "unknown command"},  // one part not understood: nothing is
     {"run, fly", "unknown command"},
-    {"run jump", "unknown command"},  // two verbs in one clause
-    {"少し走れ", "unknown command"},  // a magnitude with a verb that takes none
-    {"turn slightly right", "unknown command"},
+    {"run jump", "unknown command"},                   // two verbs in one clause
+    {"少し走れ", "unknown command"},                   // a magnitude with a verb that takes none
+    {"turn slightly", "unknown command"},              // a slight turn still needs a side
+    {"大きく右に曲がって", "unknown command"},         // a wide turn, not a larger angle
+    {"少し鋭く右に曲がって", "unknown command"},       // two adverbs
+    {"slightly right 30 degrees", "unknown command"},  // an adverb and an angle
+    {"jog faster", "unknown command"},                 // jog carries its own speed
+    {"jog at 12 km/h", "unknown command"},
+    {"思い切り止まれ", "unknown command"},              // all-out goes with run and jump, not stop
+    {"急に跳べ", "unknown command"},                    // suddenly goes with stop only
+    {"jump hard", "unknown command"},                   // hard is a sharp turn, not a long jump
+    {"jump 2 m as far as you can", "unknown command"},  // a distance and all-out
+    {"軽く2メートル跳べ", "unknown command"},
+    {"take a jump", "unknown command"},    // "take a" goes with a turn
+    {"jump 150 feet", "unknown command"},  // feet are not read (metres and centimetres are)
+    {"少し止まって", "unknown command"},   // a little of a stop?
+    {"head", "unknown command"},           // a direction verb needs its side
+    {"jump 1500 cm", "out of range"},
+    {"-1.0跳躍", "a jump is more than 0 and at most 10 m (got -1.0 m)"},
+    {"0.0跳躍", "a jump is more than 0 and at most 10 m (got 0.0 m)"},
     {"左に右折", "unknown command"},     // two sides
     {"90度Uターン", "unknown command"},  // an angle with a word that fixes it
     {"jump 2 km/h", "unknown command"},  // the wrong unit
@@ -405,10 +504,13 @@ TEST(NaturalLanguage, ImpossibleRequestsNameTheInputAndTheQuantity) {
 }
 
 TEST(NaturalLanguage, NotUnderstoodIsReportedWithSuggestions) {
-  EXPECT_EQ(errorOf("fly"), "s.txt:3: unknown command 'fly' (did you mean 走れ, 停止 or 右折?)");
-  EXPECT_EQ(errorOf("turn"), "s.txt:3: unknown command 'turn' (did you mean run, jump or 走れ?)");
+  // English is answered in English; Japanese in Japanese and the paper's forms.
+  EXPECT_EQ(errorOf("fly"), "s.txt:3: unknown command 'fly' (did you mean run, jog or stop?)");
+  EXPECT_EQ(errorOf("飛行"), "s.txt:3: unknown command '飛行' (did you mean 走れ, 停止 or 右折?)");
+  // A phrase that completes the input comes first.
+  EXPECT_EQ(errorOf("turn"), "s.txt:3: unknown command 'turn' (did you mean turn right, turn left or turn right 45 degrees?)");
   // A part not understood is not dropped, even when the rest is impossible.
-  EXPECT_EQ(errorOf("run 1000 km/h, fly"), "s.txt:3: unknown command 'run 1000 km/h, fly' (did you mean run at 15 km/h, 100右折 or 100左折?)");
+  EXPECT_EQ(errorOf("run 1000 km/h, fly"), "s.txt:3: unknown command 'run 1000 km/h, fly' (did you mean run at 15 km/h, jump 150 cm or run?)");
 }
 
 TEST(NaturalLanguage, ThePapersStrictnessHoldsInsideALine) {
@@ -428,7 +530,7 @@ TEST(NaturalLanguage, CommandValues) {
 
 TEST(NaturalLanguage, EveryExampleIsRead) {
   EXPECT_GE(naturalLanguageExamples().size(), 20u);
-  EXPECT_LE(naturalLanguageExamples().size(), 40u);
+  EXPECT_LE(naturalLanguageExamples().size(), 50u);
   for (const auto& example : naturalLanguageExamples()) EXPECT_NO_THROW(parseCommandText(toUtf8(example))) << toUtf8(example);
 }
 

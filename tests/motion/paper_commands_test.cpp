@@ -66,7 +66,7 @@ TEST(PaperCommands, StrictWhereThePapersRuleWouldMisread) {
   EXPECT_EQ(errorOf("045加速"), "s.txt:3:7: '045加速': an angle goes with 右折 or 左折, not 加速 (did you mean 045右折, 045左折 or 加速?)");
   EXPECT_EQ(errorOf("1.5加速"), "s.txt:3:7: '1.5加速': 加速 takes no subcommand here (did you mean 1.5跳躍, 加速 or 大きく加速?)");
   EXPECT_EQ(errorOf("9.9.跳躍"),
-            "s.txt:3:7: '9.9.跳躍': the distance before 跳躍 must be three characters of digits and one point, e.g. 1.5 (metres) (did you mean "
+            "s.txt:3:7: '9.9.跳躍': the distance before 跳躍 must be a number of metres, e.g. 1.5 (did you mean "
             "1.5跳躍, 跳躍 or 099右折?)");
 }
 

@@ -175,6 +175,64 @@ TEST(Timeline, AJumpCutByTheDurationIsWarnedAbout) {
   EXPECT_TRUE(whole.timeline.warnings().empty());
 }
 
+// When the runner first stands after `from` seconds.
+double standingAfter(const Timeline& t, double from) {
+  for (double x = from; x <= t.duration(); x += 0.01)
+    if (t.stateAt(x).state == Activity::kStanding) return x;
+  return kForever;
+}
+
+TEST(Timeline, AGentleStopBrakesAtHalfTheRateAndStillLandsItsSteps) {
+  for (double v : {10.0, 13.0, 18.0}) {
+    const Motion plain(fmt::format("speed = {}\nduration = 10\n0 走れ\n3 停止\n", v));
+    const Motion gentle(fmt::format("speed = {}\nduration = 10\n0 走れ\n3 そっと止まって\n", v));
+    const Motion sudden(fmt::format("speed = {}\nduration = 10\n0 走れ\n3 急に止まれ\n", v));
+    const double plainTime = standingAfter(plain.timeline, 3.0) - 3.0, gentleTime = standingAfter(gentle.timeline, 3.0) - 3.0;
+    // Braking from v to the last steps' speed at half the rate takes Δv/1.5 s instead of Δv/3 s; the
+    // last steps are the same. (80 %: the jerk limit rounds both ends of the braking.)
+    const double braked = v / 3.6 - 0.9 * kGatherSpeedMs;
+    EXPECT_GT(gentleTime, plainTime + 0.8 * braked * (1.0 / kGentleBrakingMs2 - 1.0 / kMaxBrakingMs2)) << v;
+    EXPECT_LT(gentleTime, plainTime + 1.2 * braked * (1.0 / kGentleBrakingMs2 - 1.0 / kMaxBrakingMs2)) << v;
+    EXPECT_DOUBLE_EQ(standingAfter(sudden.timeline, 3.0), standingAfter(plain.timeline, 3.0)) << v;  // the plain stop is already hard
+    const MotionReport m = gentle.analysed();
+    EXPECT_LE(m.slideMax, 0.05) << v;
+    EXPECT_GE(m.waistVerticalAccelerationMin, -12.0) << v;
+    EXPECT_LE(m.waistVerticalAccelerationMax, 25.0) << v;
+    EXPECT_TRUE(gentle.timeline.warnings().empty()) << v;
+  }
+  // The next run brakes as usual again.
+  const Motion again("speed = 13\n0 走れ\n3 ゆっくり停止\n8 走れ\n11 停止\n");
+  const Motion once("speed = 13\n0 走れ\n3 停止\n8 走れ\n11 停止\n");
+  EXPECT_NEAR(standingAfter(again.timeline, 11.0), standingAfter(once.timeline, 11.0), 0.02);
+}
+
+TEST(Timeline, AGentleJumpIsTheShortestAndAForcefulOneTheLongest) {
+  const JumpingModel& jumping = models().jumping;
+  const Motion shortest("0 軽く跳べ\n"), longest("0 思い切り跳べ\n");
+  ASSERT_EQ(shortest.timeline.jumps().size(), 1u);
+  ASSERT_EQ(longest.timeline.jumps().size(), 1u);
+  EXPECT_DOUBLE_EQ(shortest.timeline.jumps()[0].distance, jumping.minDistance());
+  EXPECT_DOUBLE_EQ(longest.timeline.jumps()[0].distance, jumping.maxDistance());
+  EXPECT_TRUE(shortest.timeline.warnings().empty());
+  EXPECT_TRUE(longest.timeline.warnings().empty());  // asked for the longest: no clamping to warn of
+  // Out of a run, what a leap at that speed can fly: the longest beyond a plain 2 m leap's, unwarned.
+  const Motion runShort("speed = 14\n0 走れ\n2 小さく跳べ\n"), runPlain("speed = 14\n0 走れ\n2 1.0跳躍\n"),
+      runLong("speed = 14\n0 走れ\n2 全力で跳躍\n");
+  const Motion runTooFar("speed = 14\n0 走れ\n2 9.9跳躍\n");
+  ASSERT_EQ(runLong.timeline.leaps().size(), 1u);
+  ASSERT_EQ(runShort.timeline.leaps().size(), 1u);
+  ASSERT_EQ(runTooFar.timeline.leaps().size(), 1u);
+  EXPECT_LT(runShort.timeline.leaps()[0].flight, runPlain.timeline.leaps()[0].flight);
+  EXPECT_GT(runLong.timeline.leaps()[0].flight, runPlain.timeline.leaps()[0].flight);
+  EXPECT_DOUBLE_EQ(runLong.timeline.leaps()[0].flight, runTooFar.timeline.leaps()[0].flight);  // both the longest
+  EXPECT_TRUE(runLong.timeline.warnings().empty());
+  EXPECT_TRUE(runShort.timeline.warnings().empty());
+  EXPECT_EQ(runTooFar.timeline.warnings().size(), 1u);
+  const MotionReport m = runLong.analysed();
+  EXPECT_LE(m.waistVerticalAccelerationMax, 25.0);
+  EXPECT_LE(m.slideMax, 0.05);
+}
+
 TEST(Timeline, RunningSpeedFollowsTheCommandsSmoothly) {
   const Motion r("speed = 12\n0 走れ\n3 加速\n");
   const Timeline& t = r.timeline;
