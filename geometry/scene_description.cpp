@@ -4,6 +4,8 @@
 #include <map>
 
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "base/user_error.h"
 
@@ -64,6 +66,14 @@ struct Checker {
 };
 
 }  // namespace
+
+CameraAxes cameraAxes(const ObliqueOrthographicCamera& camera) {
+  const double az = glm::radians(camera.azimuth_deg);
+  const double el = glm::radians(camera.elevation_deg);
+  const glm::dvec3 back = glm::normalize(glm::dvec3(std::cos(el) * std::sin(az), std::sin(el), -std::cos(el) * std::cos(az)));
+  const glm::dvec3 up = glm::normalize(glm::dvec3(0, 1, 0) - back.y * back);  // elevation < 90° keeps this defined
+  return {glm::cross(up, back), up, back};
+}
 
 void validate(const SceneDescription& scene, const std::string& file) {
   const Checker check{file};

@@ -36,6 +36,14 @@ struct ObliqueOrthographicCamera {
   double view_height = 2.6;
 };
 
+// The camera's axes in the world: `back` points from the target towards the camera, `up` is world +Y
+// with its `back` component removed, `right` completes them. The renderer's rays and anything that
+// frames a view (a fixed camera fitting a runner's path) use the same ones.
+struct CameraAxes {
+  glm::dvec3 right, up, back;
+};
+CameraAxes cameraAxes(const ObliqueOrthographicCamera& camera);
+
 // A disc light at infinity. `irradiance` is what a surface facing the sun receives (W/m² per channel in
 // relative units); the radiance follows from it and the solid angle, so the angular size softens
 // shadows without changing the exposure.

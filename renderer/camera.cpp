@@ -8,13 +8,7 @@
 namespace hashire::render {
 
 OrthographicCamera::OrthographicCamera(const ObliqueOrthographicCamera& desc, int width, int height, float planeDistance) {
-  const double az = glm::radians(desc.azimuth_deg);
-  const double el = glm::radians(desc.elevation_deg);
-  const glm::dvec3 towardsCamera(std::cos(el) * std::sin(az), std::sin(el), -std::cos(el) * std::cos(az));
-  // Camera basis: w points back at the viewer, up is world +Y with its w component removed.
-  const glm::dvec3 w = glm::normalize(towardsCamera);
-  const glm::dvec3 up = glm::normalize(glm::dvec3(0, 1, 0) - w.y * w);  // elevation < 90° keeps this defined
-  const glm::dvec3 right = glm::cross(up, w);
+  const auto [right, up, w] = cameraAxes(desc);
   forward_ = glm::vec3(-w);
   up_ = glm::vec3(up);
   right_ = glm::vec3(right);

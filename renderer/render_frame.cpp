@@ -29,6 +29,13 @@ OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, 
       distance = std::max(distance, glm::dot(p - target, back) + 1.0f);
     }
   }
+  // Every ray must start above the ground, or the ground is missed where the view is tall (a
+  // fixed camera framing a long path): the lowest samples start half the view, plus the filter's
+  // reach below the bottom row (3σ, under 4 pixels), below the plane's centre.
+  if (const double el = glm::radians(desc.elevation_deg); el > 0.0) {
+    const double below = desc.view_height * (0.5 + 4.0 / height);
+    distance = std::max(distance, static_cast<float>((below * std::cos(el) - desc.target.y) / std::sin(el)) + 1.0f);
+  }
   return OrthographicCamera(desc, width, height, distance);
 }
 

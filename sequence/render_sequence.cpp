@@ -109,7 +109,8 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
   SequenceReport report;
   const auto start = Clock::now();
   render::RenderSettings settings = job.settings;
-  std::vector<SceneDescription> instants = shutterScenes(timeline, job.frames.first / fps, shutterSeconds);
+  const FrameCamera camera(timeline, static_cast<double>(job.settings.width) / job.settings.height);
+  std::vector<SceneDescription> instants = shutterScenes(timeline, camera, job.frames.first / fps, shutterSeconds);
   render::TraceableScene traceable(device, instants);
   render::encodeImagesOnTheWritingThread();  // the writer runs beside the tracing threads (below)
   // Frame f is written while frame f+1 traces: writing is single-threaded and would leave a core
@@ -146,7 +147,7 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
       continue;
     }
     const double t = f / fps;
-    instants = shutterScenes(timeline, t, shutterSeconds);
+    instants = shutterScenes(timeline, camera, t, shutterSeconds);
     traceable.update(instants);
     settings.frame = static_cast<std::uint32_t>(f);
     const SceneDescription& scene = instants[instants.size() / 2];

@@ -20,6 +20,7 @@ ResolvedSettings resolveSettings(const LoadedScript& script, const FilmLook& loo
   r.runningForm = script.runningForm;
   r.runningModelHash = script.runningModelHash;
   r.jumpingModelHash = script.jumpingModelHash;
+  r.cameraViewHeightGiven = script.script().settingLines.count("camera_view_height") > 0;  // a fixed camera frames the path otherwise
   r.width = look.render.width, r.height = look.render.height, r.spp = look.render.spp, r.bounces = look.render.bounces;
   r.shutterDeg = look.shutterDeg;
   r.exposureEv = look.output.exposureEv;
@@ -44,7 +45,14 @@ std::string toJson(const ResolvedSettings& r) {
       {"models", r.models},
       {"running_model", {{"form", r.runningForm}, {"fnv1a", r.runningModelHash}}},
       {"jumping_model_fnv1a", r.jumpingModelHash},
-      {"camera", {{"mode", s.camera}, {"azimuth_deg", s.cameraAzimuth}, {"elevation_deg", s.cameraElevation}, {"view_height_m", s.cameraViewHeight}}},
+      {"camera",
+       {{"mode", s.camera},
+        {"azimuth_deg", s.cameraAzimuth},
+        {"elevation_deg", s.cameraElevation},
+        {"view_height_m", s.cameraViewHeight},
+        {"view_height_given", r.cameraViewHeightGiven},
+        {"target_xz", s.cameraTarget ? nlohmann::ordered_json::array({(*s.cameraTarget)[0], (*s.cameraTarget)[1]}) : nlohmann::ordered_json(nullptr)},
+        {"follow", s.cameraFollow}}},
       {"seed", s.seed},
       {"width", r.width},
       {"height", r.height},
@@ -87,6 +95,12 @@ ResolvedSettings resolvedSettingsFromJson(const std::string& text, const std::st
     s.cameraAzimuth = c.number("azimuth_deg");
     s.cameraElevation = c.number("elevation_deg");
     s.cameraViewHeight = c.number("view_height_m");
+    r.cameraViewHeightGiven = c.boolean("view_height_given");
+    if (const Json& target = c.required("target_xz"); !target.is_null()) {
+      doc.array(target, "camera.target_xz", 2);
+      s.cameraTarget = std::array<double, 2>{doc.number(target[0], "camera.target_xz[0]"), doc.number(target[1], "camera.target_xz[1]")};
+    }
+    s.cameraFollow = c.string("follow");
     c.finish();
   }
   s.seed = doc.unsignedInteger(f.required("seed"), "seed");

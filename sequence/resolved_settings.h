@@ -32,6 +32,7 @@ struct ResolvedSettings {
   std::string script, scriptHash;  // the path as given and the FNV-1a of its text
   motion::ScriptSettings settings;
   std::string models, runningForm, runningModelHash, jumpingModelHash;
+  bool cameraViewHeightGiven = false;  // camera_view_height set in the script (a fixed camera frames the path otherwise)
   int width = 0, height = 0, spp = 0, bounces = 0;
   double shutterDeg = 180.0;
   float exposureEv = 0.0f;

@@ -61,6 +61,7 @@ add_subdirectory(cli)
 add_executable(sequence_tests
   sequence/frame_claim_test.cpp
   sequence/frame_pattern_test.cpp
+  sequence/frame_scene_test.cpp
   sequence/frame_selection_test.cpp
   sequence/render_sequence_test.cpp
   sequence/resolved_settings_test.cpp

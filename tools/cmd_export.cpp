@@ -41,7 +41,7 @@ int run(const Args& a) {
   const motion::Timeline& timeline = loaded.timeline;
   if (!a.geometry.empty() && a.time > timeline.duration())
     throw UserError(SourceLocation{{}, 0, 0, "--time"}, fmt::format("the script ends at {:.3f} s (got {})", timeline.duration(), a.time));
-  const std::string geometry = a.geometry.empty() ? std::string() : sceneToJson(frameScene(timeline, a.time));
+  const std::string geometry = a.geometry.empty() ? std::string() : sceneToJson(frameScene(timeline, FrameCamera(timeline, kDefaultAspect), a.time));
   const std::string bvh = a.bvh.empty() ? std::string() : motion::writeBvh(motion::timelineToBvh(timeline));
   // Both outputs' folders are checked (and made) before either is written: an error writes nothing.
   for (const std::string* path : {&a.geometry, &a.bvh})

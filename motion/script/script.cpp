@@ -16,7 +16,8 @@ namespace hashire::motion {
 
 namespace {
 
-constexpr double kMaxDuration = 3600.0;  // an hour of film; longer scripts are almost surely typos
+constexpr double kMaxDuration = 3600.0;         // an hour of film; longer scripts are almost surely typos
+constexpr double kMaxCameraTargetM = 100000.0;  // 100 km: beyond any hour's run
 
 struct Line {
   const std::string& file;
@@ -125,6 +126,22 @@ const std::map<std::string, SettingReader, std::less<>>& settingReaders() {
       {"camera_azimuth", number(&ScriptSettings::cameraAzimuth, -360, 360, " degrees")},
       {"camera_elevation", number(&ScriptSettings::cameraElevation, -89, 89, " degrees")},
       {"camera_view_height", number(&ScriptSettings::cameraViewHeight, 0.1, 1000, " m")},
+      {"camera_target",
+       [](ScriptSettings& s, std::string_view v) {
+         const auto comma = v.find(',');
+         const auto trimmed = [](std::string_view x) {
+           while (!x.empty() && x.front() == ' ') x.remove_prefix(1);
+           while (!x.empty() && x.back() == ' ') x.remove_suffix(1);
+           return x;
+         };
+         const auto x = comma == std::string_view::npos ? std::nullopt : parseNumber(trimmed(v.substr(0, comma)));
+         const auto z = comma == std::string_view::npos ? std::nullopt : parseNumber(trimmed(v.substr(comma + 1)));
+         if (!x || !z || std::abs(*x) > kMaxCameraTargetM || std::abs(*z) > kMaxCameraTargetM)
+           throw std::runtime_error(
+               fmt::format("expected x, z: two numbers of metres from {0} to {1}, e.g. 5, -2", -kMaxCameraTargetM, kMaxCameraTargetM));
+         s.cameraTarget = std::array<double, 2>{*x, *z};
+       }},
+      {"camera_follow", choice(&ScriptSettings::cameraFollow, {"world", "heading"})},
       {"seed",
        [](ScriptSettings& s, std::string_view v) {
          std::uint64_t x = 0;
@@ -247,6 +264,12 @@ Script parseScript(const std::string& rawText, const std::string& file) {
   if (script.events.empty())
     throw UserError(SourceLocation{file, number, 1, {}},
                     "the script has no commands: give at least one, as a time and a command (0 走れ, or 0 停止 to stand)");
+  // Settings that the chosen camera would ignore are a contradiction, not a preference.
+  const auto settingAt = [&](const char* name) { return SourceLocation{file, script.settingLines.at(name), 1, {}}; };
+  if (script.settings.camera != "fixed" && script.settingLines.count("camera_target"))
+    throw UserError(settingAt("camera_target"), "camera_target is for camera = fixed (the tracking camera looks at the runner)");
+  if (script.settings.camera == "fixed" && script.settingLines.count("camera_follow"))
+    throw UserError(settingAt("camera_follow"), "camera_follow is for camera = tracking (a fixed camera does not move)");
   if (script.settings.duration && script.events.back().time > *script.settings.duration)
     throw UserError(
         SourceLocation{file, script.events.back().line, 1, {}},

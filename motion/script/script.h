@@ -9,6 +9,7 @@
 // Times are absolute seconds (2.5) or relative to the previous command (+1.5); they must increase.
 // Every mistake is a UserError at file:line:column.
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -28,6 +29,12 @@ struct ScriptSettings {
   std::string model = "default";    // running model form: default (the lower held-out error), sine (the paper's) or fourier
   std::string camera = "tracking";  // tracking or fixed
   double cameraAzimuth = -45.0, cameraElevation = 30.0, cameraViewHeight = 3.0;
+  // camera = fixed: the ground point it looks at (x, z metres); by default the middle of the path,
+  // framed so that the whole path is in view unless camera_view_height is given.
+  std::optional<std::array<double, 2>> cameraTarget;
+  // camera = tracking: "world" keeps camera_azimuth in the world; "heading" turns it with the runner,
+  // so that the camera stays at the same side of them through every turn.
+  std::string cameraFollow = "world";
   std::uint64_t seed = 0;
 };
 

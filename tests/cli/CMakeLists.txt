@@ -101,7 +101,11 @@ script_error(script_jump_centimetres_too_far "hashire: error: bad/script_jump_ce
              bad/script_jump_centimetres_too_far.txt)
 script_error(script_stop_all_out "hashire: error: bad/script_stop_all_out.txt:2:3: unknown command '思い切り止まれ' (did you mean 思い切り跳べ, 走れ or 停止?)"
              bad/script_stop_all_out.txt)
-script_error(script_unknown_setting "hashire: error: bad/script_unknown_setting.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_view_height, duration, fps, jump_distance, model, seed, speed)"
+script_error(script_camera_target_tracking "hashire: error: bad/script_camera_target_tracking.txt:1:1: camera_target is for camera = fixed (the tracking camera looks at the runner)"
+             bad/script_camera_target_tracking.txt)
+script_error(script_camera_target_malformed "hashire: error: bad/script_camera_target_malformed.txt:2:17: camera_target: expected x, z: two numbers of metres from -100000 to 100000, e.g. 5, -2 (got '1; 2')"
+             bad/script_camera_target_malformed.txt)
+script_error(script_unknown_setting "hashire: error: bad/script_unknown_setting.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_follow, camera_target, camera_view_height, duration, fps, jump_distance, model, seed, speed)"
              bad/script_unknown_setting.txt)
 script_error(script_setting_twice "hashire: error: bad/script_setting_twice.txt:3:1: 'fps' is already set on line 1" bad/script_setting_twice.txt)
 script_error(script_setting_no_value "hashire: error: bad/script_setting_no_value.txt:1:7: 'speed' needs a value" bad/script_setting_no_value.txt)

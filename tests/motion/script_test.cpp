@@ -72,7 +72,9 @@ TEST(Script, DefaultsAreDocumented) {
 
 TEST(Script, MistakesAreNamedByLineAndColumn) {
   EXPECT_EQ(errorOf("fps = 24\ncolour = red\n"),
-            "s.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_view_height, duration, fps, "
+            "s.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_follow, camera_target, "
+            "camera_view_height, "
+            "duration, fps, "
             "jump_distance, model, seed, speed)");
   EXPECT_EQ(errorOf("fps = 24\n fps = 30\n"), "s.txt:2:2: 'fps' is already set on line 1");
   EXPECT_EQ(errorOf("fps = fast\n"), "s.txt:1:7: fps: expected a number from 1 to 240 frames per second (got 'fast')");

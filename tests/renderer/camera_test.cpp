@@ -1,4 +1,6 @@
 #include "renderer/camera.h"
+#include "renderer/render_frame.h"
+#include "test_scenes.h"
 
 #include <cmath>
 
@@ -51,6 +53,22 @@ TEST(Camera, WorldToCameraPutsTheTargetOnTheAxis) {
   EXPECT_NEAR(p.x, 0.0f, 1e-5f);
   EXPECT_NEAR(p.y, 0.0f, 1e-5f);
   EXPECT_NEAR(p.z, -12.0f, 1e-4f);  // looking down −z, 12 m in front of the ray-start plane
+}
+
+// A tall view (a fixed camera framing a 40 m path) starts its lowest rays far below the target: they
+// must still start above the ground, or the bottom of the frame shows sky where the ground is.
+TEST(Camera, ATallViewSeesTheGroundToItsBottomRow) {
+  SceneDescription scene = testing::floatingObjects();
+  scene.ground.enabled = true;
+  scene.ground.albedo = scene.ground.checker_albedo = glm::dvec3(0.5);
+  for (double viewHeight : {3.0, 40.0, 400.0}) {
+    scene.camera.view_height = viewHeight;
+    EmbreeDevice device;
+    TraceableScene traceable(device, scene);
+    const FrameResult frame = renderFrame(traceable, scene, testing::settings(64, 36, 1, 0));
+    for (int x = 0; x < frame.film.width(); ++x)
+      EXPECT_NEAR(frame.film.pixel(x, frame.film.height() - 1)[Film::kAlbedo], 0.5f, 1e-3f) << viewHeight << " m, column " << x;
+  }
 }
 
 }  // namespace
