@@ -30,7 +30,9 @@ namespace {
 
 // kGo is "go" / 行け: a turn with a side (go left, 右へ行け), otherwise run.
 enum class Verb { kRun, kStop, kTurn, kFaster, kSlower, kJump, kGo };
-enum class Unit { kNone, kDegree, kKmh, kKm, kMetre, kCentimetre };  // kKm is a speed only after 時速 (時速15km)
+// kKm is a speed only after 時速 (時速15km); kKiro (キロ) is a speed after 時速, before で (15キロで走れ) or
+// with a speed change (2キロ加速), but 10キロ走って is a distance (run 10 km) and is not read.
+enum class Unit { kNone, kDegree, kKmh, kKm, kKiro, kMetre, kCentimetre };
 enum class Tag { kAction, kSide, kAdverb, kNumber, kUnit, kJisoku, kTarget, kFiller, kPolite, kSeparator };
 
 // Adverbs of degree and manner. Each verb's rule says which it takes and what it makes of them
@@ -59,6 +61,7 @@ struct Token {
   Adverb adverb = Adverb::kNone;   // kAdverb; on a kAction, the manner its word carries (jog, bear)
   bool light = false;              // "take a", "hang a": a turn verb that a turn noun (a right, u-turn) completes
   bool adverbForm = false;         // ゆっくり, slowly: a verb said as an adverb of another (ゆっくり止まって)
+  bool de = false;                 // the particle で
   bool endsClause = false;         // a Japanese verb form: its clause ends here (after a polite suffix)
   bool connective = false;         // a te-form (走って) or て+から: another clause may follow without 、
   bool particle = false;           // に へ で を まで: only after a side, a number or a unit
@@ -157,6 +160,7 @@ const std::vector<Stem>& japaneseVerbs() {
       {U"停止", kSuru, japanese(V::kStop)},
       {U"ストップ", kSuru, japanese(V::kStop)},
       {U"急停止", kSuru, withAdverb(japanese(V::kStop), Adverb::kSudden)},
+      {U"急ブレーキ", kSuru, withAdverb(japanese(V::kStop), Adverb::kSudden)},
       {U"曲が", kGodanRu, japanese(V::kTurn)},
       {U"まが", kGodanRu, japanese(V::kTurn)},
       {U"回", kGodanRu, japanese(V::kTurn)},
@@ -187,6 +191,7 @@ const std::vector<Stem>& japaneseVerbs() {
       {U"遅く", kAdverb, japanese(V::kSlower)},
       {U"おそく", kAdverb, japanese(V::kSlower)},
       {U"ゆっくり", kAdverb, japanese(V::kSlower)},
+      {U"ゆっくりと", kAdverb, japanese(V::kSlower)},
       {U"跳", kGodanBu, japanese(V::kJump)},
       {U"飛", kGodanBu, japanese(V::kJump)},
       {U"と", kGodanBu, japanese(V::kJump)},
@@ -211,6 +216,7 @@ const std::vector<Phrase>& phrases() {
       // Japanese fixed commands (drill words): 回れ右 is an about-turn to the right.
       {U"回れ右", japanese(V::kTurn, -1, 180)},
       {U"右向け右", japanese(V::kTurn, -1)},
+      {U"回れ左", japanese(V::kTurn, +1, 180)},
       {U"左向け左", japanese(V::kTurn, +1)},
       // English verbs; their modifiers may stand on either side (turn right, slightly faster).
       {U"run", english(V::kRun)},
@@ -226,10 +232,16 @@ const std::vector<Phrase>& phrases() {
       {U"start running", english(V::kRun)},
       {U"begin running", english(V::kRun)},
       {U"keep running", english(V::kRun)},
+      {U"keep going", english(V::kRun)},
+      {U"carry on", english(V::kRun)},
+      {U"jogging", withAdverb(english(V::kRun), Adverb::kGentle)},
+      {U"go for a jog", withAdverb(english(V::kRun), Adverb::kGentle)},
       {U"stop", english(V::kStop)},
       {U"halt", english(V::kStop)},
       {U"stop running", english(V::kStop)},
       {U"stand still", english(V::kStop)},
+      {U"come to a stop", english(V::kStop)},
+      {U"come to a halt", english(V::kStop)},
       {U"turn", english(V::kTurn)},
       // Turning idioms: "hang a right", "take a left turn", "bear left" (a slight turn).
       {U"hang a", lightTurn()},
@@ -238,6 +250,11 @@ const std::vector<Phrase>& phrases() {
       {U"do a", lightTurn()},
       {U"right turn", english(V::kTurn, -1)},
       {U"left turn", english(V::kTurn, +1)},
+      {U"right-turn", english(V::kTurn, -1)},
+      {U"left-turn", english(V::kTurn, +1)},
+      {U"about-turn", english(V::kTurn, -1, 180)},
+      {U"about-face", english(V::kTurn, -1, 180)},
+      {U"take the next", lightTurn()},
       {U"bear", withAdverb(english(V::kTurn), Adverb::kDiagonal)},
       {U"veer", withAdverb(english(V::kTurn), Adverb::kDiagonal)},
       {U"turn around", english(V::kTurn, 0, 180)},
@@ -252,6 +269,7 @@ const std::vector<Phrase>& phrases() {
       {U"speed up", english(V::kFaster)},
       {U"accelerate", english(V::kFaster)},
       {U"faster", english(V::kFaster)},
+      {U"fast", english(V::kFaster)},
       {U"pick up the pace", english(V::kFaster)},
       {U"slow down", english(V::kSlower)},
       {U"decelerate", english(V::kSlower)},
@@ -283,6 +301,7 @@ const std::vector<Phrase>& phrases() {
       {U"もうちょっと", adverb(Adverb::kLittle)},
       {U"小さく", adverb(Adverb::kLittle)},
       {U"わずかに", adverb(Adverb::kLittle)},
+      {U"やや", adverb(Adverb::kLittle)},
       {U"a little", adverb(Adverb::kLittle)},
       {U"a little bit", adverb(Adverb::kLittle)},
       {U"a bit", adverb(Adverb::kLittle)},
@@ -291,6 +310,14 @@ const std::vector<Phrase>& phrases() {
       {U"かなり", adverb(Adverb::kMuch)},
       {U"大きく", adverb(Adverb::kMuch)},
       {U"ずっと", adverb(Adverb::kMuch)},
+      {U"さらに", adverb(Adverb::kMuch)},
+      {U"更に", adverb(Adverb::kMuch)},
+      {U"高く", adverb(Adverb::kMuch)},
+      {U"遠く", adverb(Adverb::kMuch)},
+      {U"遠くへ", adverb(Adverb::kMuch)},
+      {U"far", adverb(Adverb::kMuch)},
+      {U"high", adverb(Adverb::kMuch)},
+      {U"even", adverb(Adverb::kMuch)},
       {U"much", adverb(Adverb::kMuch)},
       {U"a lot", adverb(Adverb::kMuch)},
       {U"lots", adverb(Adverb::kMuch)},
@@ -321,6 +348,8 @@ const std::vector<Phrase>& phrases() {
       {U"精一杯", adverb(Adverb::kAllOut)},
       {U"全力", adverb(Adverb::kAllOut)},
       {U"全力で", adverb(Adverb::kAllOut)},
+      {U"全速力", adverb(Adverb::kAllOut)},
+      {U"全速力で", adverb(Adverb::kAllOut)},
       {U"as far as you can", adverb(Adverb::kAllOut)},
       {U"as far as possible", adverb(Adverb::kAllOut)},
       {U"as hard as you can", adverb(Adverb::kAllOut)},
@@ -351,7 +380,7 @@ const std::vector<Phrase>& phrases() {
       {U"deg", unitWord(Unit::kDegree)},
       {U"degree", unitWord(Unit::kDegree)},
       {U"degrees", unitWord(Unit::kDegree)},
-      {U"キロ", unitWord(Unit::kKmh)},
+      {U"キロ", unitWord(Unit::kKiro)},
       {U"km/h", unitWord(Unit::kKmh)},
       {U"kmh", unitWord(Unit::kKmh)},
       {U"kph", unitWord(Unit::kKmh)},
@@ -379,18 +408,39 @@ const std::vector<Phrase>& phrases() {
       {U"to", tagged(Tag::kTarget)},
       {U"at", tagged(Tag::kTarget)},
       // Particles and fillers carry no meaning here.
-      {U"に", tagged(Tag::kFiller, true)},
+      {U"に", tagged(Tag::kTarget, true)},  // 時速20キロに加速 (to); ignored by other verbs (右に)
       {U"へ", tagged(Tag::kFiller, true)},
-      {U"で", tagged(Tag::kFiller, true)},
+      {U"で", [] {
+         Token t = tagged(Tag::kFiller, true);
+         t.de = true;
+         return t;
+       }()},
       {U"を", tagged(Tag::kFiller, true)},
       {U"please", tagged(Tag::kFiller)},
       {U"the", tagged(Tag::kFiller)},
       {U"by", tagged(Tag::kFiller)},
+      // Interjections and requests around a command: a PE teacher's はい、走って, "okay, run",
+      // "could you turn right".
+      {U"はい", tagged(Tag::kFiller)},
+      {U"じゃあ", tagged(Tag::kFiller)},
+      {U"では", tagged(Tag::kFiller)},
+      {U"よし", tagged(Tag::kFiller)},
+      {U"さあ", tagged(Tag::kFiller)},
+      {U"okay", tagged(Tag::kFiller)},
+      {U"ok", tagged(Tag::kFiller)},
+      {U"all right", tagged(Tag::kFiller)},
+      {U"alright", tagged(Tag::kFiller)},
+      {U"now then", tagged(Tag::kFiller)},
+      {U"could you", tagged(Tag::kFiller)},
+      {U"would you", tagged(Tag::kFiller)},
+      {U"can you", tagged(Tag::kFiller)},
+      {U"will you", tagged(Tag::kFiller)},
       // Politeness after a te-form (走ってください, 走ってね); から keeps the chain going (走ってから跳べ).
       {U"ください", tagged(Tag::kPolite)},
       {U"下さい", tagged(Tag::kPolite)},
       {U"くれ", tagged(Tag::kPolite)},
       {U"ね", tagged(Tag::kPolite)},
+      {U"よ", tagged(Tag::kPolite)},
       {U"から", tagged(Tag::kPolite, false, true)},
       // Separators between commands.
       {U"、", tagged(Tag::kSeparator)},
@@ -402,6 +452,11 @@ const std::vector<Phrase>& phrases() {
       {U"それから", tagged(Tag::kSeparator)},
       {U"次に", tagged(Tag::kSeparator)},
       {U"その後", tagged(Tag::kSeparator)},
+      {U"最後に", tagged(Tag::kSeparator)},
+      // A drawn-out ending (走れー, 止まって〜) ends the command as 。 does.
+      {U"ー", tagged(Tag::kSeparator)},
+      {U"〜", tagged(Tag::kSeparator)},
+      {U"~", tagged(Tag::kSeparator)},
       {U"then", tagged(Tag::kSeparator)},
       {U"and", tagged(Tag::kSeparator)},
       {U"after that", tagged(Tag::kSeparator)},
@@ -596,6 +651,7 @@ struct Quantity {
   double value = 0.0;
   Unit unit = Unit::kNone;
   bool jisoku = false;  // written after 時速: a speed, with or without a unit
+  bool de = false;      // followed by で (15キロで): a manner, so キロ is a speed
   std::size_t begin = 0, end = 0;
 };
 
@@ -643,9 +699,11 @@ bool followsContent(const std::vector<Token>& tokens, std::size_t i) {
 std::optional<Parts> collectParts(const std::vector<Token>& tokens) {
   Parts p;
   bool lightVerb = false;
+  int sideWords = 0;
   for (std::size_t i = 0; i < tokens.size();) {
     const Token& t = tokens[i];
     if (t.particle && !followsContent(tokens, i)) return std::nullopt;
+    if (t.de && p.quantity && p.quantity->end == t.begin) p.quantity->de = true;
     if (t.tag == Tag::kJisoku || t.tag == Tag::kNumber) {
       const auto next = addQuantity(p, tokens, i);
       if (!next) return std::nullopt;
@@ -662,6 +720,7 @@ std::optional<Parts> collectParts(const std::vector<Token>& tokens) {
       if (t.adverb != Adverb::kNone) p.verbAdverb = true;
     }
     if ((t.tag == Tag::kAction || t.tag == Tag::kSide) && !addSide(p, t.side, t.degrees)) return std::nullopt;
+    if (t.tag == Tag::kSide && ++sideWords > 1) return std::nullopt;  // right right: one turn or two? (右に右折 is one)
     if (t.adverb != Adverb::kNone) {
       if (p.adverb != Adverb::kNone) return std::nullopt;  // one adverb per command: 少し鋭く is not read
       p.adverb = t.adverb;
@@ -687,12 +746,20 @@ struct Context {
 
 constexpr double kMaxSpeedKmh = 40.0, kMaxJumpM = kMaxJumpDistanceM, kMaxDegrees = 999.0;
 
-Reading outOfRange(const Context& ctx, const Quantity& q, const char* rule) {
-  const auto written = toUtf8(ctx.input.substr(q.begin, q.end - q.begin));
-  return {{}, std::make_exception_ptr(UserError(ctx.where, fmt::format("'{}': {} is out of range: {}", toUtf8(ctx.input), written, rule)))};
+std::string written(const Context& ctx, const Quantity& q) { return toUtf8(ctx.input.substr(q.begin, q.end - q.begin)); }
+
+// Understood, but impossible: thrown once the whole line is read.
+Reading refused(const Context& ctx, const std::string& why) {
+  return {{}, std::make_exception_ptr(UserError(ctx.where, fmt::format("'{}': {}", toUtf8(ctx.input), why)))};
 }
 
+Reading outOfRange(const Context& ctx, const Quantity& q, const char* rule) {
+  return refused(ctx, fmt::format("{} is out of range: {}", written(ctx, q), rule));
+}
+
+// bareNumber: the verb takes only speeds (a speed change), so a bare number or キロ is one.
 bool isSpeed(const Quantity& q, bool bareNumber) {
+  if (q.unit == Unit::kKiro) return q.jisoku || q.de || bareNumber;
   return q.unit == Unit::kKmh || (q.jisoku && (q.unit == Unit::kKm || q.unit == Unit::kNone)) || (bareNumber && q.unit == Unit::kNone);
 }
 
@@ -725,7 +792,7 @@ std::optional<Reading> readStop(const Parts& p, const Context&) {
   Command c{CommandKind::kStop};
   if (p.adverb == Adverb::kGentle)
     c.manner = Manner::kGentle;
-  else if (p.adverb == Adverb::kSudden)
+  else if (p.adverb == Adverb::kSudden || p.adverb == Adverb::kSharp)  // 急に止まれ, stop hard
     c.manner = Manner::kForceful;
   else if (p.adverb != Adverb::kNone)
     return std::nullopt;
@@ -752,8 +819,11 @@ std::optional<Reading> readTurn(const Parts& p, const Context& ctx) {
     degrees = p.quantity->value;
   }
   if (p.side == 0 && degrees != 180.0) return std::nullopt;
-  if (p.quantity && (degrees < 0 || degrees > kMaxDegrees || degrees != std::floor(degrees)))
-    return outOfRange(ctx, *p.quantity, "an angle is a whole number of degrees from 0 to 999");
+  if (p.quantity && degrees != std::floor(degrees))
+    return refused(ctx, fmt::format("{} is not a whole number of degrees (an angle is 0 to 999 degrees)", written(ctx, *p.quantity)));
+  if (p.quantity && (degrees < 0 || degrees > kMaxDegrees))
+    return outOfRange(ctx, *p.quantity,
+                      degrees < 0 ? "an angle is 0 to 999 degrees (for the other way, turn to the other side)" : "an angle is 0 to 999 degrees");
   return Reading{{Command{CommandKind::kTurn, (p.side == 0 ? -1 : p.side) * degrees}}, {}};
 }
 
@@ -772,7 +842,7 @@ std::optional<Reading> readSpeedChange(const Parts& p, const Context& ctx, doubl
   if (!p.quantity) return Reading{{Command{CommandKind::kSpeed, 0, sign * kmh}}, {}};
   const Quantity& q = *p.quantity;
   if (p.adverb != Adverb::kNone || !isSpeed(q, true)) return std::nullopt;
-  if (q.jisoku || p.target) return setSpeed(q, ctx);
+  if (p.target) return setSpeed(q, ctx);  // 時速20キロまで加速, slow down to 5 km/h; 時速3キロ減速 is by 3
   if (q.value <= 0 || q.value > kMaxSpeedKmh) return outOfRange(ctx, q, "a speed change is more than 0 and at most 40 km/h");
   return Reading{{Command{CommandKind::kSpeed, 0, sign * q.value}}, {}};
 }
@@ -797,6 +867,9 @@ std::optional<Reading> readJump(const Parts& p, const Context& ctx) {
     if (c.manner != Manner::kPlain || q.jisoku) return std::nullopt;
     if (q.unit != Unit::kNone && q.unit != Unit::kMetre && q.unit != Unit::kCentimetre) return std::nullopt;
     const double metres = q.unit == Unit::kCentimetre ? q.value / 100.0 : q.value;
+    if (metres > kMaxJumpM && q.unit == Unit::kNone && q.value / 100.0 <= kMaxJumpM)  // jump 150: centimetres, surely
+      return refused(ctx, fmt::format("{} m is out of range: a jump is more than 0 and at most 10 m (for centimetres, write {} cm)", written(ctx, q),
+                                      written(ctx, q)));
     if (metres <= 0 || metres > kMaxJumpM) return outOfRange(ctx, q, "a jump is more than 0 and at most 10 m");
     c.distanceM = metres;
   }
@@ -826,6 +899,11 @@ std::optional<Reading> readParts(Parts p, bool ownSegment, const Context& ctx) {
   // ゆっくり止まって / stop slowly: a gentle stop.
   const bool stopAndSlower = std::count(p.verbs.begin(), p.verbs.end(), Verb::kStop) == 1 &&
                              std::count(p.verbs.begin(), p.verbs.end(), Verb::kSlower) == 1 && p.slowerAdverb;
+  // ゆっくり走って / run slowly: a jog, whatever the speed was (a slow-down from standing would do nothing).
+  const bool slowRun = std::count(p.verbs.begin(), p.verbs.end(), Verb::kRun) == 1 &&
+                       std::count(p.verbs.begin(), p.verbs.end(), Verb::kSlower) == 1 && p.slowerAdverb && p.adverb == Adverb::kNone && !p.quantity &&
+                       !p.target && !hasDirection(p);
+  if (slowRun) return Reading{{Command{CommandKind::kSetSpeed, 0, 0, kJogKmh}, Command{CommandKind::kRun}}, {}};
   if (stopAndSlower) {
     if (p.adverb != Adverb::kNone || p.quantity || hasDirection(p)) return std::nullopt;
     Command c{CommandKind::kStop};

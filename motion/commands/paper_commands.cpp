@@ -73,13 +73,19 @@ std::vector<std::u32string> allPaperForms(std::u32string_view near) {
   std::vector<std::u32string> numbers;
   if (digits.size() >= 3) numbers.push_back(digits.substr(0, 3)), numbers.push_back(digits.substr(digits.size() - 3));
   if (!digits.empty() && digits.size() < 3) numbers.push_back(std::u32string(3 - digits.size(), U'0') + digits);
+  // Angles from the input's digits only where the input is about turning (1000右折 → 100右折; not
+  // 15キロ → 015右折).
+  const bool paperAngle = near.size() == 5 && digits.size() == 3;  // 045加速: the paper's form of an angle
+  const bool turning = paperAngle || near.find_first_of(U"右左折曲回向") != std::u32string_view::npos;
   for (const auto& n : numbers)
-    for (auto cmd : {U"右折", U"左折"}) forms.push_back(n + cmd);
+    for (auto cmd : {U"右折", U"左折"})
+      if (turning) forms.push_back(n + cmd);
   for (const auto& w : kCommands) forms.emplace_back(w.text);
   for (auto sub : {U"大きく", U"小さく"})
     for (auto cmd : {U"加速", U"減速"}) forms.push_back(std::u32string(sub) + cmd);
   for (auto n : {U"045", U"090", U"180"})
-    for (auto cmd : {U"右折", U"左折"}) forms.push_back(std::u32string(n) + cmd);
+    for (auto cmd : {U"右折", U"左折"})
+      if (turning) forms.push_back(std::u32string(n) + cmd);
   forms.push_back(U"1.5跳躍");
   return forms;
 }

@@ -230,10 +230,10 @@ const std::vector<Case> kPhrases = {
     // A speed adverb with run: the change, then run.
     {"速く走れ", "加速、走れ"},
     {"もっと速く走って", "大きく加速、走れ"},
-    {"ゆっくり走って", "減速、走れ"},
+    {"ゆっくり走って", "時速9キロ、走れ"},
     {"run faster", "加速、走れ"},
     {"run a little faster", "小さく加速、走れ"},
-    {"run slowly", "減速、走れ"},
+    {"run slowly", "時速9キロ、走れ"},
     // Jumps: the script's default distance, or metres.
     {"跳べ", "跳躍"},
     {"跳んで", "跳躍"},
@@ -342,6 +342,43 @@ const std::vector<Case> kPhrases = {
     {"思い切り走って", "時速20キロ、走れ"},
     {"jog, then sprint", "時速9キロ、走れ、時速20キロ、走れ"},
     {"軽く走って、そっと止まって", "時速9キロ、走れ、ゆっくり停止"},
+    // 時速 with a speed change is by how much; に / まで make it a target.
+    {"時速2キロ加速", "2km/h加速"},
+    {"時速3キロ減速して", "大きく減速"},
+    {"時速18キロに加速", "時速18キロ"},
+    {"時速12キロまで減速", "時速12キロ"},
+    {"12キロで走れ", "時速12キロ、走れ"},
+    // A slow run is a jog, from standing too.
+    {"ゆっくりと走って", "時速9キロ、走れ"},
+    {"go slowly", "時速9キロ、走れ"},
+    // Interjections, drawn-out endings, requests.
+    {"はい、止まって", "停止"},
+    {"じゃあ右に曲がって", "右折"},
+    {"よし、跳べ", "跳躍"},
+    {"OK, jump", "跳躍"},
+    {"alright, run", "走れ"},
+    {"止まれー", "停止"},
+    {"走って〜", "走れ"},
+    {"跳んでよ", "跳躍"},
+    {"can you stop", "停止"},
+    {"would you please jump", "跳躍"},
+    {"走って、それから最後に止まって", "走れ、停止"},
+    // More words of the same kinds.
+    {"come to a halt", "停止"},
+    {"stop hard", "急停止"},
+    {"急ブレーキ", "急停止"},
+    {"keep going", "走れ"},
+    {"run fast", "加速、走れ"},
+    {"even faster", "大きく加速"},
+    {"さらに加速", "大きく加速"},
+    {"高く跳べ", "全力で跳躍"},
+    {"jump far", "全力で跳躍"},
+    {"全速力で走って", "時速20キロ、走れ"},
+    {"go for a jog", "時速9キロ、走れ"},
+    {"take the next left", "左折"},
+    {"about-face", "180右折"},
+    {"回れ左", "180左折"},
+    {"やや左に曲がって", "045左折"},
     // Several commands in one line.
     {"走って、右に曲がって、跳べ", "走れ、右折、跳躍"},
     {"走って右に曲がって跳べ", "走れ、右折、跳躍"},
@@ -449,6 +486,12 @@ const std::vector<Refusal> kRefused = {
     {"少し止まって", "unknown command"},   // a little of a stop?
     {"head", "unknown command"},           // a direction verb needs its side
     {"jump 1500 cm", "out of range"},
+    {"10キロ走って", "unknown command"},  // a distance (run 10 km), not a speed
+    {"15キロ", "unknown command"},        // alone: 15 km or 15 km/h?
+    {"right right", "unknown command"},   // one turn or two? (right, right is two)
+    {"turn left left", "unknown command"},
+    {"jump 150", "(for centimetres, write 150 cm)"},
+    {"turn right -45 degrees", "for the other way, turn to the other side"},
     {"-1.0跳躍", "a jump is more than 0 and at most 10 m (got -1.0 m)"},
     {"0.0跳躍", "a jump is more than 0 and at most 10 m (got 0.0 m)"},
     {"左に右折", "unknown command"},     // two sides
@@ -479,7 +522,7 @@ const std::vector<Refusal> kRefused = {
     {"run at -5 km/h", "out of range"},
     {"turn right 1000 degrees", "out of range"},
     {"千度右に曲がれ", "out of range"},
-    {"右に22.5度曲がれ", "out of range"},
+    {"右に22.5度曲がれ", "is not a whole number of degrees"},
     {"jump 0 m", "out of range"},
     {"jump 12 m", "out of range"},
     {"speed up by 50 km/h", "out of range"},
@@ -495,9 +538,8 @@ TEST(NaturalLanguage, ImpossibleRequestsNameTheInputAndTheQuantity) {
   EXPECT_EQ(errorOf("run 1000 km/h"), "s.txt:3: 'run 1000 km/h': 1000 km/h is out of range: a speed is more than 0 and at most 40 km/h");
   EXPECT_EQ(errorOf("走って、時速50キロで走れ"),
             "s.txt:3: '走って、時速50キロで走れ': 時速50キロ is out of range: a speed is more than 0 and at most 40 km/h");
-  EXPECT_EQ(errorOf("turn right 1000 degrees"),
-            "s.txt:3: 'turn right 1000 degrees': 1000 degrees is out of range: an angle is a whole number of degrees from 0 to 999");
-  EXPECT_EQ(errorOf("右に22.5度曲がれ"), "s.txt:3: '右に22.5度曲がれ': 22.5度 is out of range: an angle is a whole number of degrees from 0 to 999");
+  EXPECT_EQ(errorOf("turn right 1000 degrees"), "s.txt:3: 'turn right 1000 degrees': 1000 degrees is out of range: an angle is 0 to 999 degrees");
+  EXPECT_EQ(errorOf("右に22.5度曲がれ"), "s.txt:3: '右に22.5度曲がれ': 22.5度 is not a whole number of degrees (an angle is 0 to 999 degrees)");
   EXPECT_EQ(errorOf("十二メートル跳べ"), "s.txt:3: '十二メートル跳べ': 十二メートル is out of range: a jump is more than 0 and at most 10 m");
   EXPECT_EQ(errorOf("speed up by 50 km/h"),
             "s.txt:3: 'speed up by 50 km/h': 50 km/h is out of range: a speed change is more than 0 and at most 40 km/h");

@@ -67,7 +67,7 @@ TEST(PaperCommands, StrictWhereThePapersRuleWouldMisread) {
   EXPECT_EQ(errorOf("1.5加速"), "s.txt:3:7: '1.5加速': 加速 takes no subcommand here (did you mean 1.5跳躍, 加速 or 大きく加速?)");
   EXPECT_EQ(errorOf("9.9.跳躍"),
             "s.txt:3:7: '9.9.跳躍': the distance before 跳躍 must be a number of metres, e.g. 1.5 (did you mean "
-            "1.5跳躍, 跳躍 or 099右折?)");
+            "1.5跳躍, 跳躍 or 走れ?)");
 }
 
 TEST(PaperCommands, InvalidUtf8NamesTheByte) {
