@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -17,7 +18,7 @@
 
 namespace hashire::render {
 
-constexpr float kPi = 3.14159265358979323846f;
+constexpr float kPi = std::numbers::pi_v<float>;
 
 // An orthonormal basis around a unit vector n (Duff et al., "Building an Orthonormal Basis,
 // Revisited", JCGT 2017): no branch on the direction other than its sign.

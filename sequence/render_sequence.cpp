@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <future>
+#include <numbers>
 #include <optional>
 
 #include <fmt/format.h>
@@ -35,7 +36,7 @@ double cpuSeconds(clockid_t clock) {
 }  // namespace
 
 double compassDegrees(double radians) {
-  double degrees = std::fmod(radians * 180.0 / M_PI, 360.0);
+  double degrees = std::fmod(radians * 180.0 / std::numbers::pi, 360.0);
   if (degrees < 0.0) degrees += 360.0;
   return degrees >= 360.0 ? 0.0 : degrees;
 }

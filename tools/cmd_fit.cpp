@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -49,14 +50,14 @@ void plotRunning(const std::string& path, const std::string& title, const Runnin
       PlotSeries measured{{}, {}, colour, false, true, label}, fitted{{}, {}, colour, false, false, ""};
       for (std::size_t s = 0; s < run.time.size(); ++s) {
         // Periodic: a window that starts before its strike wraps into the plotted strides.
-        const double percent = 100.0 * run.sine.omega * run.time[s] / (2.0 * M_PI);
+        const double percent = 100.0 * run.sine.omega * run.time[s] / (2.0 * std::numbers::pi);
         const double span = 100.0 * run.strides;
         measured.x.push_back(percent - span * std::floor(percent / span));
         measured.y.push_back(run.angles[i][s]);
       }
       for (int k = 0; k <= 100; ++k) {
-        const double phase = 2.0 * M_PI * k / 100.0 * run.strides;
-        fitted.x.push_back(100.0 * phase / (2.0 * M_PI));
+        const double phase = 2.0 * std::numbers::pi * k / 100.0 * run.strides;
+        fitted.x.push_back(100.0 * phase / (2.0 * std::numbers::pi));
         fitted.y.push_back(model.angles(run.speedKmh, phase)[i]);
       }
       panels[i].series.push_back(measured);

@@ -2,6 +2,7 @@
 // rendering. --json prints exactly one JSON object (docs/commands.md); errors go to stderr only.
 
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -93,7 +94,7 @@ int planScript(const Args& a) {
                                   {"time_s", t},
                                   {"state", motion::englishName(s.state)},
                                   {"speed_kmh", rounded(s.speedKmh, 3)},
-                                  {"heading_deg", rounded(s.heading * 180.0 / M_PI, 3)},
+                                  {"heading_deg", rounded(s.heading * 180.0 / std::numbers::pi, 3)},
                                   {"root", {rounded(pose.root.x, 4), rounded(pose.root.y, 4), rounded(pose.root.z, 4)}},
                                   {"angles_deg", angles}};
       fmt::print("{}{}", f > 0 ? "," : "", frame.dump());
@@ -108,7 +109,7 @@ int planScript(const Args& a) {
   fmt::print("  {:>7} {:>9} {:>8} {:>8} {:>8} {:>8}\n", "time", "state", "km/h", "heading", "x", "z");
   for (double t = 0.0; t <= timeline.duration() + 1e-9; t += 0.5) {
     const MotionState s = timeline.stateAt(t);
-    fmt::print("  {:7.2f} {:>9} {:8.2f} {:8.1f} {:8.2f} {:8.2f}\n", t, motion::englishName(s.state), s.speedKmh, s.heading * 180.0 / M_PI,
+    fmt::print("  {:7.2f} {:>9} {:8.2f} {:8.1f} {:8.2f} {:8.2f}\n", t, motion::englishName(s.state), s.speedKmh, s.heading * 180.0 / std::numbers::pi,
                s.position.x, s.position.z);
   }
   return 0;

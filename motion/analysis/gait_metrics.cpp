@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -14,7 +15,7 @@ namespace hashire::motion {
 
 namespace {
 
-constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+constexpr double kDegrees = 180.0 / std::numbers::pi;
 constexpr double kRate = 240.0;  // frames per second analysed
 
 void widen(std::array<AngleRange, kAngleCount>& ranges, const Angles& angles, bool first) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -10,7 +11,7 @@ namespace hashire::motion {
 
 namespace {
 
-constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+constexpr double kDegrees = 180.0 / std::numbers::pi;
 
 double horizontalDistance(glm::dvec3 a, glm::dvec3 b) { return std::hypot(a.x - b.x, a.z - b.z); }
 

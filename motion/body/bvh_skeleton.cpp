@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -13,8 +14,8 @@ namespace hashire::motion {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegrees = 180.0 / kPi;
+using std::numbers::pi;
+constexpr double kDegrees = 180.0 / pi;
 
 // Each segment's orientation in the body frame (X forward, Y up, Z right) as a rotation about +Z, in
 // degrees, from its rest direction. skeleton.cpp measures limbs from the downward vertical and

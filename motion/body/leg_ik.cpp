@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -9,7 +10,7 @@ namespace hashire::motion {
 
 namespace {
 
-constexpr double kRadians = 3.14159265358979323846 / 180.0;
+constexpr double kRadians = std::numbers::pi / 180.0;
 
 // The foot frame pitched by `pitchDeg` from flat, for a flat foot `flat`.
 LegPose pitched(const LegPose& flat, glm::dvec3 forward, double pitchDeg, glm::dvec3 pivot) {

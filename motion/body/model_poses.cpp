@@ -4,13 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace hashire::motion {
 
 BodyPose runningPose(const RunningModel& model, const BodyDimensions& body, double v, double phase) {
   BodyPose pose;
   pose.right = model.angles(v, phase);
-  pose.left = model.angles(v, phase + 3.14159265358979323846);
+  pose.left = model.angles(v, phase + std::numbers::pi);
   pose.root = {0.0, model.rootHeight(v, phase) * body.legLength(), 0.0};
   placeOnGround(pose, body);
   return pose;
@@ -37,7 +38,6 @@ double placeOnGround(BodyPose& pose, const BodyDimensions& body) {
 namespace hashire::motion {
 
 double runningWaistHeight(const RunningModel& model, const BodyDimensions& body, double v, double stanceFraction, double phase) {
-  constexpr double kPi = 3.14159265358979323846;
   const double step = 0.5 * model.strideSeconds(v);
   const double contact = stanceFraction * 2.0 * step;
   // The right foot at its touch-down (phase 0) with the waist at the bounce's touch-down height over
@@ -48,7 +48,7 @@ double runningWaistHeight(const RunningModel& model, const BodyDimensions& body,
   atTouchDown.root = {0.0, touchDown, 0.0};
   const FootMarkers foot = footMarkers(legFromAngles(atTouchDown.right, pelvisFrame(atTouchDown), body, 0), body);
   const double sole = std::min(foot.heel.y, foot.toe.y) - body.footRadius;
-  return touchDown - sole + bounceOffset(phase / kPi, contact, step) - bounceOffset(0.0, contact, step);
+  return touchDown - sole + bounceOffset(phase / std::numbers::pi, contact, step) - bounceOffset(0.0, contact, step);
 }
 
 }  // namespace hashire::motion

@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace hashire::motion {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using std::numbers::pi;
 constexpr double kG = 9.81;
 
 struct Step {
@@ -16,11 +17,11 @@ struct Step {
       : contact(std::clamp(contactSeconds, 1e-3, stepSeconds)),
         flight(stepSeconds - contact),
         takeOffSpeed(0.5 * kG * flight),
-        peakForce(kPi * kG * (flight + contact) / (2.0 * contact)) {}
+        peakForce(pi * kG * (flight + contact) / (2.0 * contact)) {}
   // Height relative to the height at touch-down, τ seconds after it.
   double height(double tau) const {
     if (tau <= contact) {
-      const double k = contact / kPi;
+      const double k = contact / pi;
       return -takeOffSpeed * tau + peakForce * k * (tau - k * std::sin(tau / k)) - 0.5 * kG * tau * tau;
     }
     const double t = tau - contact;
@@ -29,7 +30,7 @@ struct Step {
   // The step's mean of height(): the integrals of both parts over their durations.
   double mean() const {
     const double c = contact, v = takeOffSpeed, f = peakForce;
-    const double stance = -v * c * c / 2.0 + f * c * c * c / (2.0 * kPi) - 2.0 * f * c * c * c / (kPi * kPi * kPi) - kG * c * c * c / 6.0;
+    const double stance = -v * c * c / 2.0 + f * c * c * c / (2.0 * pi) - 2.0 * f * c * c * c / (pi * pi * pi) - kG * c * c * c / 6.0;
     const double air = kG * flight * flight * flight / 12.0;
     return (stance + air) / (contact + flight);
   }
@@ -45,7 +46,7 @@ double bounceOffset(double q, double contactSeconds, double stepSeconds) {
 double bounceAcceleration(double q, double contactSeconds, double stepSeconds) {
   const Step s(contactSeconds, stepSeconds);
   const double tau = (q - std::floor(q)) * stepSeconds;
-  return tau <= s.contact ? s.peakForce * std::sin(kPi * tau / s.contact) - kG : -kG;
+  return tau <= s.contact ? s.peakForce * std::sin(pi * tau / s.contact) - kG : -kG;
 }
 
 }  // namespace hashire::motion
@@ -58,14 +59,14 @@ namespace {
 struct Contact {
   double T, vIn, c, e;
   Contact(double seconds, double in, double out, double rise) : T(std::max(seconds, 1e-3)), vIn(in) {
-    c = kPi * (in + out + kG * T) / (2.0 * T);
-    e = 2.0 * kPi * (in * T - c * T * T / kPi + 0.5 * kG * T * T + rise) / (T * T);
+    c = pi * (in + out + kG * T) / (2.0 * T);
+    e = 2.0 * pi * (in * T - c * T * T / pi + 0.5 * kG * T * T + rise) / (T * T);
   }
   double height(double tau) const {
-    const double k1 = T / kPi, k2 = T / (2.0 * kPi);
+    const double k1 = T / pi, k2 = T / (2.0 * pi);
     return -vIn * tau + c * k1 * (tau - k1 * std::sin(tau / k1)) + e * k2 * (tau - k2 * std::sin(tau / k2)) - 0.5 * kG * tau * tau;
   }
-  double acceleration(double tau) const { return c * std::sin(kPi * tau / T) + e * std::sin(2.0 * kPi * tau / T) - kG; }
+  double acceleration(double tau) const { return c * std::sin(pi * tau / T) + e * std::sin(2.0 * pi * tau / T) - kG; }
 };
 
 }  // namespace
@@ -81,7 +82,7 @@ double contactAcceleration(double tau, double contactSeconds, double vIn, double
 double nearestPushingRise(double contactSeconds, double vIn, double vOut, double rise) {
   // e = 2π(vIn·T − c·T²/π + g·T²/2 + rise)/T² is linear in the rise; |e| ≤ c/2 bounds it.
   const Contact contact(contactSeconds, vIn, vOut, 0.0);
-  const double T = contact.T, e0 = contact.e, slope = 2.0 * kPi / (T * T), limit = 0.5 * contact.c;
+  const double T = contact.T, e0 = contact.e, slope = 2.0 * pi / (T * T), limit = 0.5 * contact.c;
   const double e = std::clamp(e0 + slope * rise, -limit, limit);
   return (e - e0) / slope;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -13,7 +14,7 @@ namespace hashire::motion {
 
 namespace {
 
-constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+constexpr double kDegrees = 180.0 / std::numbers::pi;
 
 // A segment whose projection on the sagittal plane is shorter than this fraction of its length (an arm
 // raised sideways) has no meaningful sagittal angle: such frames are bridged by interpolation.

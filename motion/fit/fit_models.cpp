@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -161,7 +162,7 @@ FitResults fitModels(const ClipManifest& manifest) {
       const MotionReport report = analyseCapture(bvh, clipSettings);
       RunClipFit run = fitRunClip(clip, rightTouchDowns(report));
       run.subject = entry.subject;
-      run.stanceFraction = stanceFraction(bvh, report, 2.0 * 3.14159265358979323846 / run.sine.omega);
+      run.stanceFraction = stanceFraction(bvh, report, 2.0 * std::numbers::pi / run.sine.omega);
       out.runs.push_back(run);
       out.runFiles.push_back(entry.file);
     } else {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
@@ -14,8 +15,8 @@ namespace hashire::motion {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
+using std::numbers::pi;
+constexpr double kTwoPi = 2.0 * pi;
 
 // Phases are angles: bring each onto the branch nearest the first, so that a line through them
 // does not jump by 2π between clips.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace hashire::motion {
@@ -23,7 +24,7 @@ double saturate(double x, const AngleRange& r) {
   return x;
 }
 
-double RunningModel::strideSeconds(double v) const { return 2.0 * 3.14159265358979323846 / omega(v); }
+double RunningModel::strideSeconds(double v) const { return 2.0 * std::numbers::pi / omega(v); }
 
 double RunningModel::rootSurge(double v, double phase) const {
   return p_.surgeSin(v) * std::sin(2.0 * phase) + p_.surgeCos(v) * std::cos(2.0 * phase);

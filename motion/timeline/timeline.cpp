@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -13,10 +14,10 @@ namespace hashire::motion {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
+using std::numbers::pi;
+constexpr double kTwoPi = 2.0 * pi;
 
-double radians(double deg) { return deg * kPi / 180.0; }
+double radians(double deg) { return deg * pi / 180.0; }
 double lerp(double a, double b, double w) { return a + (b - a) * w; }
 double approach(double value, double target, double maxStep) { return value + std::clamp(target - value, -maxStep, maxStep); }
 double smoothstep(double x) {
@@ -214,7 +215,7 @@ void Timeline::lift(const MotionState& s, Footstep& step) {
 void Timeline::stepGait(MotionState& s) {
   const double duty = stanceFraction(s.speedKmh);
   for (int side = 0; side < 2; ++side) {
-    double u = (s.phase - side * kPi) / kTwoPi;
+    double u = (s.phase - side * pi) / kTwoPi;
     u -= std::floor(u);
     const bool stance = u < duty;
     const int open = openStep_[side];
@@ -240,7 +241,7 @@ void Timeline::stepGait(MotionState& s) {
       // rest level with it, over at least the time the other foot needs to land beside it.
       const double v0 = s.speedKmh / 3.6;
       const glm::dvec3 forward = headingForward(s.heading);
-      double toOther = (s.phase - (1 - side) * kPi) / kTwoPi;
+      double toOther = (s.phase - (1 - side) * pi) / kTwoPi;
       toOther = (std::ceil(toOther) - toOther) * kTwoPi / running_.omega(modelSpeed(s.speedKmh));
       const Footprint print = modelFootprint(s, side, s.heading);
       glide_.active = true;
@@ -332,7 +333,7 @@ double Timeline::leapPhaseRate(const MotionState& s, double runRate) const {
   const LeapInstance& l = leaps_[static_cast<std::size_t>(s.leap)];
   const double t = s.time - l.takeOff;
   if (t < l.contact) return runRate * l.runContact / l.contact;
-  if (t < l.contact + l.flight) return (kPi - kTwoPi * l.stanceFraction) / l.flight;
+  if (t < l.contact + l.flight) return (pi - kTwoPi * l.stanceFraction) / l.flight;
   return runRate * l.runContact / l.landingContact;
 }
 
@@ -446,7 +447,7 @@ void Timeline::simulate() {
         // A start: the left foot steps off first, as its stance ends, while the right stays planted
         // until the left has landed (104_06 does the same).
         s.stepping = true;
-        s.phase = kTwoPi * stanceFraction(s.speedKmh) - kPi;
+        s.phase = kTwoPi * stanceFraction(s.speedKmh) - pi;
         startedAt_ = t;
       }
       // Speed: towards the target with bounded acceleration and jerk. Stopping brakes to just below

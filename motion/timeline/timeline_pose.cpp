@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -14,7 +15,7 @@ namespace hashire::motion {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using std::numbers::pi;
 // The waist's drop (for reach) is widened by this much either side, then smoothed over it, so that
 // it is always at least what the feet need and its acceleration stays small.
 constexpr double kDropSmoothingSeconds = 0.08;
@@ -35,9 +36,9 @@ double smootherstep(double x) {
   return x * x * x * (x * (6.0 * x - 15.0) + 10.0);
 }
 double angleLerp(double a, double b, double w) {
-  double d = std::fmod(b - a, 2.0 * kPi);
-  if (d > kPi) d -= 2.0 * kPi;
-  if (d < -kPi) d += 2.0 * kPi;
+  double d = std::fmod(b - a, 2.0 * pi);
+  if (d > pi) d -= 2.0 * pi;
+  if (d < -pi) d += 2.0 * pi;
   return a + d * w;
 }
 
@@ -113,12 +114,12 @@ BodyPose Timeline::modelPose(const MotionState& s) const {
     // its foot lifting as the planted one does.
     const double duty = stanceFraction(s.speedKmh), modelDuty = running_.stanceFraction(v);
     auto legPhase = [&](double phase) {
-      const double turns = std::floor(phase / (2.0 * kPi)), u = phase / (2.0 * kPi) - turns;
+      const double turns = std::floor(phase / (2.0 * pi)), u = phase / (2.0 * pi) - turns;
       const double warped = u < duty ? u * modelDuty / duty : modelDuty + (u - duty) * (1.0 - modelDuty) / (1.0 - duty);
-      return 2.0 * kPi * (turns + warped);
+      return 2.0 * pi * (turns + warped);
     };
     pose.right = lerp(stand.right, running_.angles(v, legPhase(s.phase)), w);
-    pose.left = lerp(stand.left, running_.angles(v, legPhase(s.phase + kPi)), w);
+    pose.left = lerp(stand.left, running_.angles(v, legPhase(s.phase + pi)), w);
     // A spring–mass bounce from the stance and flight times (running_bounce.h): highest mid-flight,
     // falling at g; its mean puts the model's foot on the ground as it touches down.
     const double run = s.leap >= 0 ? leapHeight(leaps_[static_cast<std::size_t>(s.leap)], s.time, runningWaistHeight(running_, body_, v, duty, 0.0))
@@ -132,7 +133,7 @@ BodyPose Timeline::modelPose(const MotionState& s) const {
   }
   // Speeding up and braking lean the trunk by tan φ = a/g; the neck and head keep their own angles
   // from the vertical, so the gaze stays level.
-  const double trunkLean = std::atan(s.forwardAcceleration / kGravity) * 180.0 / kPi;
+  const double trunkLean = std::atan(s.forwardAcceleration / kGravity) * 180.0 / pi;
   pose.right[kTrunk] += trunkLean;
   pose.left[kTrunk] += trunkLean;
   pose.heading = heading;

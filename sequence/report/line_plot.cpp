@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -151,7 +152,7 @@ void drawPanel(cairo_t* cr, const PlotPanel& panel, double x0, double y0, double
     const std::size_t n = std::min(s.x.size(), s.y.size());
     if (s.markers) {
       for (std::size_t i = 0; i < n; ++i)
-        if (finite(s.x[i], s.y[i])) cairo_new_sub_path(cr), cairo_arc(cr, X(s.x[i]), Y(s.y[i]), kMarkerRadius, 0.0, 2.0 * M_PI);
+        if (finite(s.x[i], s.y[i])) cairo_new_sub_path(cr), cairo_arc(cr, X(s.x[i]), Y(s.y[i]), kMarkerRadius, 0.0, 2.0 * std::numbers::pi);
       cairo_fill(cr);
       continue;
     }
@@ -179,7 +180,7 @@ void drawPanel(cairo_t* cr, const PlotPanel& panel, double x0, double y0, double
   text(cr, panel.xLabel, px + 0.5 * pw, y0 + height - 8, kLabelSize, Align::kCentre);
   cairo_save(cr);
   cairo_translate(cr, x0 + 14, py + 0.5 * ph);
-  cairo_rotate(cr, -M_PI / 2);
+  cairo_rotate(cr, -std::numbers::pi / 2);
   text(cr, panel.yLabel, 0.0, 0.0, kLabelSize, Align::kCentre);
   cairo_restore(cr);
   std::vector<const PlotSeries*> labelled;
@@ -203,7 +204,7 @@ void drawPanel(cairo_t* cr, const PlotPanel& panel, double x0, double y0, double
     const double y = by + 3 + row * (static_cast<double>(k) + 0.5);
     setColour(cr, s.colour);
     if (s.markers) {
-      cairo_arc(cr, bx + 14, y, kMarkerRadius, 0.0, 2.0 * M_PI), cairo_fill(cr);
+      cairo_arc(cr, bx + 14, y, kMarkerRadius, 0.0, 2.0 * std::numbers::pi), cairo_fill(cr);
     } else {
       const double dash[] = {kDashOn, kDashOff};
       cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0.0);

@@ -2,6 +2,7 @@
 // every failure message).
 
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -64,7 +65,7 @@ TEST(Body, LeftSideIsTheRightSideHalfAStrideLater) {
   const auto body = BodyDimensions::fromHeight(1.7);
   for (double phase = 0.0; phase < 6.3; phase += 0.37) {
     const BodyPose now = runningPose(run, body, 13.0, phase);
-    const BodyPose later = runningPose(run, body, 13.0, phase + M_PI);
+    const BodyPose later = runningPose(run, body, 13.0, phase + std::numbers::pi);
     for (int i = 0; i < kAngleCount; ++i) EXPECT_NEAR(now.left[i], later.right[i], 1e-9);
   }
 }
@@ -75,7 +76,7 @@ TEST(Body, FeetNeverGoThroughTheGround) {
     const auto run = runningModel(form);
     for (double v = run.minSpeed(); v <= run.maxSpeed(); v += 1.0)
       for (int k = 0; k < 200; ++k)
-        EXPECT_GE(lowestFootPoint(markers(runningPose(run, body, v, 2 * M_PI * k / 200), body), body), -0.01) << form << " " << v;
+        EXPECT_GE(lowestFootPoint(markers(runningPose(run, body, v, 2 * std::numbers::pi * k / 200), body), body), -0.01) << form << " " << v;
   }
   const auto jump = jumpingModel();
   for (double d = jump.minDistance(); d <= jump.maxDistance(); d += 0.2)
@@ -92,7 +93,7 @@ TEST(Body, HeadingZeroFacesPlusXWithTheRightSideOnPlusZ) {
   EXPECT_GT(m.right.p[kKnee].x, 0.1);
   EXPECT_GT(m.right.p[kKnee].z, 0.0);
   EXPECT_LT(m.left.p[kKnee].z, 0.0);
-  pose.heading = M_PI / 2;  // counter-clockwise seen from above: now facing −Z
+  pose.heading = std::numbers::pi / 2;  // counter-clockwise seen from above: now facing −Z
   m = markers(pose, body);
   EXPECT_LT(m.right.p[kKnee].z, -0.1);
   EXPECT_GT(m.right.p[kShoulder].x, 0.0);  // the right side is now +X

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include <fmt/format.h>
@@ -87,8 +88,8 @@ Comparison compare(const Export& e) {
       // The hand sphere sits 0.45 of the hand's length along the forearm (skeleton.cpp).
       check("hand", at(j.wrist) + 0.45 * (at(j.fingertips) - at(j.wrist)), x.hand);
     }
-    out.largestLeanDeg = std::max(out.largestLeanDeg, std::abs(pose.lean) * 180.0 / 3.14159265358979323846);
-    if (f > 0) out.headingTravelDeg += std::abs(pose.heading - previousHeading) * 180.0 / 3.14159265358979323846;
+    out.largestLeanDeg = std::max(out.largestLeanDeg, std::abs(pose.lean) * 180.0 / std::numbers::pi);
+    if (f > 0) out.headingTravelDeg += std::abs(pose.heading - previousHeading) * 180.0 / std::numbers::pi;
     previousHeading = pose.heading;
     out.jumpingFrames += e.timeline.stateAt(t).state == Activity::kJumping ? 1 : 0;
   }
@@ -197,7 +198,7 @@ TEST(BvhExport, OffsetsAreTheBodysBones) {
     EXPECT_LE(glm::length(offset(j.knee) - glm::dvec3(0, -b.thigh, 0)), 1e-12);
     EXPECT_LE(glm::length(offset(j.ankle) - glm::dvec3(0, -b.shank, 0)), 1e-12);
     // The rest foot is flat: heel and ball at the same height, the ankle → ball line tilted down.
-    const double flat = flatFootDeg(b) * M_PI / 180.0;
+    const double flat = flatFootDeg(b) * std::numbers::pi / 180.0;
     EXPECT_LT(flat, 0.0);
     EXPECT_LE(glm::length(offset(j.toe) - b.ankleToToe * glm::dvec3(std::cos(flat), std::sin(flat), 0)), 1e-12);
     EXPECT_NEAR(offset(j.heel).y, offset(j.toe).y, 1e-12);

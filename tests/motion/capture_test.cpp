@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -18,11 +19,11 @@ TEST(GaitEvents, StrikesAndLiftOffsAreInterpolatedThresholdCrossings) {
   // Height 0.5 + 0.5 cos(2πt): minimum 0 at t = 0.5, threshold 0.1 (10 % of the range), crossed
   // downwards where cos(2πt) = −0.8.
   std::vector<double> t, h;
-  for (int i = 0; i <= 2000; ++i) t.push_back(i * 0.001), h.push_back(0.5 + 0.5 * std::cos(2 * M_PI * t.back()));
+  for (int i = 0; i <= 2000; ++i) t.push_back(i * 0.001), h.push_back(0.5 + 0.5 * std::cos(2 * std::numbers::pi * t.back()));
   const auto strikes = footStrikes(t, h), lifts = footLiftOffs(t, h);
   ASSERT_EQ(strikes.size(), 2u);
   ASSERT_EQ(lifts.size(), 2u);
-  const double down = std::acos(-0.8) / (2 * M_PI);
+  const double down = std::acos(-0.8) / (2 * std::numbers::pi);
   EXPECT_NEAR(strikes[0], down, 1e-5);
   EXPECT_NEAR(strikes[1], 1.0 + down, 1e-5);
   EXPECT_NEAR(lifts[0], 1.0 - down, 1e-5);
@@ -31,13 +32,13 @@ TEST(GaitEvents, StrikesAndLiftOffsAreInterpolatedThresholdCrossings) {
 TEST(HarmonicFit, RecoversFrequencyAmplitudesAndPhasesOfSeveralSignals) {
   std::vector<double> t;
   std::vector<std::vector<double>> s(2);
-  const double w = 2 * M_PI * 1.4;
+  const double w = 2 * std::numbers::pi * 1.4;
   for (int i = 0; i < 300; ++i) {
     t.push_back(i / 240.0);
     s[0].push_back(30 * std::sin(w * t.back() - 0.7) + 5);
     s[1].push_back(-12 + 8 * std::sin(w * t.back() + 2.0) + 3 * std::cos(2 * w * t.back()));
   }
-  const auto fit = fitSharedFrequency(t, s, 2 * M_PI * 0.8, 2 * M_PI * 2.2, 2);
+  const auto fit = fitSharedFrequency(t, s, 2 * std::numbers::pi * 0.8, 2 * std::numbers::pi * 2.2, 2);
   EXPECT_NEAR(fit.omega, w, 1e-6);
   EXPECT_NEAR(fit.series[0].amplitude(), 30, 1e-6);
   EXPECT_NEAR(fit.series[0].phase(), 0.7, 1e-6);
@@ -110,11 +111,11 @@ TEST(JumpEvents, TakeOffLandingAndDistanceOfASyntheticJump) {
   jump.right = jump.left = [](double) { return Angles{0, 0, 0, 0, 0, 0, 0, -20}; };
   jump.seconds = 2.5;
   auto u = [](double t) { return std::clamp((t - 1.0) / 0.4, 0.0, 1.0); };
-  jump.waistHeight = [u](double t) { return 0.9 + 0.3 * std::sin(M_PI * u(t)); };
+  jump.waistHeight = [u](double t) { return 0.9 + 0.3 * std::sin(std::numbers::pi * u(t)); };
   jump.forward = [u](double t) { return 0.8 * u(t); };
   const auto e = findJumpEvents(analyseClip(parseBvh(testing::synthesiseBvh(jump), "j.bvh"), metres()));
   // Airborne once the feet are 2.5 cm up: 0.3·sin(π·u) = 0.025.
-  const double rise = 0.4 * std::asin(0.025 / 0.3) / M_PI;
+  const double rise = 0.4 * std::asin(0.025 / 0.3) / std::numbers::pi;
   EXPECT_NEAR(e.takeOff, 1.0 + rise, 1.0 / 120);
   EXPECT_NEAR(e.landing, 1.4 - rise, 1.0 / 120);
   EXPECT_NEAR(e.distance, 0.8, 1e-6);

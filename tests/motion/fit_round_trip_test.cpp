@@ -4,6 +4,7 @@
 // flat angle added back.
 
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -45,7 +46,7 @@ RunClipFit fitSynthetic(const Truth& truth, double v) {
   run.speedMs = v / 3.6;
   const double w = truth.omega(v);
   run.right = [&](double t) { return truth.at(v, t); };
-  run.left = [&, w](double t) { return truth.at(v, t + M_PI / w); };
+  run.left = [&, w](double t) { return truth.at(v, t + std::numbers::pi / w); };
   run.waistHeight = [w](double t) { return 0.9 + 0.03 * std::sin(2 * w * t); };
   CaptureSettings settings;
   settings.metresPerUnit = 1.0;
@@ -66,7 +67,7 @@ TEST(FitRoundTrip, PerClipParametersAreRecovered) {
       // Phases are measured from the detected right foot strike, so compare them relative to the thigh's.
       const double fitted = fit.sine.series[i].phase() - fit.sine.series[kThigh].phase();
       const double expected = (t.phase[i] + t.phaseSlope[i] * v) - (t.phase[kThigh] + t.phaseSlope[kThigh] * v);
-      EXPECT_NEAR(std::remainder(fitted - expected, 2 * M_PI), 0.0, 0.1 * M_PI / 180.0) << kAngleNames[i] << " at " << v;
+      EXPECT_NEAR(std::remainder(fitted - expected, 2 * std::numbers::pi), 0.0, 0.1 * std::numbers::pi / 180.0) << kAngleNames[i] << " at " << v;
     }
   }
 }

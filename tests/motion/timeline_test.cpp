@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -35,7 +36,7 @@ struct Motion {
 // How far a joint turns between two local rotations (degrees).
 double turnDeg(const glm::dmat3& a, const glm::dmat3& b) {
   const glm::dmat3 r = glm::transpose(a) * b;
-  return std::acos(std::clamp((r[0][0] + r[1][1] + r[2][2] - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+  return std::acos(std::clamp((r[0][0] + r[1][1] + r[2][2] - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
 // The largest turn of any joint between frames `span` frames apart, over the frames in [from, to] s:
@@ -124,7 +125,7 @@ TEST(Timeline, ALongTurnTakesTimeAndTracesACurve) {
   const Timeline& t = r.timeline;
   EXPECT_GE(t.duration(), 4.0);
   // At most 120°/s: after 2 s of turning the heading has not reached 999°.
-  EXPECT_LT(t.stateAt(3.0).heading, (999.0 - 100.0) * M_PI / 180.0);
+  EXPECT_LT(t.stateAt(3.0).heading, (999.0 - 100.0) * std::numbers::pi / 180.0);
   const double h1 = t.stateAt(1.5).heading, h2 = t.stateAt(2.5).heading;
   EXPECT_GT(h2 - h1, 1.0);
   const glm::dvec3 a = t.stateAt(1.5).position, b = t.stateAt(2.0).position, c = t.stateAt(2.5).position;
@@ -136,7 +137,7 @@ TEST(Timeline, ALongTurnTakesTimeAndTracesACurve) {
 
 TEST(Timeline, LeftIncreasesHeadingAndPointsTheRunnerToMinusZ) {
   const Motion r("0 走れ\n1 左折\nduration = 6\n");
-  EXPECT_NEAR(r.timeline.stateAt(6.0).heading, M_PI / 2, 1e-3);
+  EXPECT_NEAR(r.timeline.stateAt(6.0).heading, std::numbers::pi / 2, 1e-3);
   EXPECT_LT(r.timeline.stateAt(6.0).position.z - r.timeline.stateAt(5.0).position.z, -2.0);  // moving along −Z
 }
 
@@ -311,14 +312,14 @@ TEST(Acceptance, TurnsLeanAsFastAsDocumentedAndSmallOnesLess) {
     for (double s = 0.0; s <= r.timeline.duration(); s += 1.0 / kStepsPerSecond) {
       const double lean = r.timeline.stateAt(s).lean;
       largest = std::max(largest, std::abs(lean));
-      EXPECT_LE(std::abs(lean - previous) * kStepsPerSecond, kMaxRollDegPerS * M_PI / 180.0 + 1e-6) << angle << "° at " << s;
+      EXPECT_LE(std::abs(lean - previous) * kStepsPerSecond, kMaxRollDegPerS * std::numbers::pi / 180.0 + 1e-6) << angle << "° at " << s;
       previous = lean;
     }
     (angle == 20 ? lean20 : lean90) = largest;
     // Physics: tan φ = v·ψ̇/g within the lateral acceleration runners manage.
     EXPECT_LE(std::tan(largest), kMaxLateralAccelerationMs2 / kGravity + 1e-6) << angle;
   }
-  EXPECT_GT(lean90, 15.0 * M_PI / 180.0);
+  EXPECT_GT(lean90, 15.0 * std::numbers::pi / 180.0);
   EXPECT_LT(lean20, 0.7 * lean90);
 }
 

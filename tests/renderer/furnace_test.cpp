@@ -1,6 +1,7 @@
 // Known answers for the light transport.
 
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include <gtest/gtest.h>
@@ -76,7 +77,7 @@ TEST(Furnace, SunlitGroundMatchesTheAnalyticRadiance) {
   TraceableScene traceable(device, scene);
   const Film film = renderFrame(traceable, scene, small(16, 1)).film;
   const double cosAxis = 1.0 / glm::length(scene.sun.direction);
-  const double expected = 0.8 / M_PI * 2.0 * cosAxis * (1.0 + std::cos(glm::radians(5.0))) / 2.0;
+  const double expected = 0.8 / std::numbers::pi * 2.0 * cosAxis * (1.0 + std::cos(glm::radians(5.0))) / 2.0;
   double sum = 0.0;
   for (int y = 0; y < film.height(); ++y)
     for (int x = 0; x < film.width(); ++x) sum += film.pixel(x, y)[Film::kB];

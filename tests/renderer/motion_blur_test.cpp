@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -50,16 +51,16 @@ TEST(MotionBlur, CoverageIsConservedAndSpreadOverTheSweep) {
   const double r = 0.2, L = 0.8;
   const Areas blurred = render(movingSphere(r, L, 3));
   const Areas still = render(movingSphere(r, 0.0, 2));
-  EXPECT_NEAR(blurred.mean, M_PI * r * r, 0.01 * M_PI * r * r);
-  EXPECT_NEAR(still.mean, M_PI * r * r, 0.01 * M_PI * r * r);
+  EXPECT_NEAR(blurred.mean, std::numbers::pi * r * r, 0.01 * std::numbers::pi * r * r);
+  EXPECT_NEAR(still.mean, std::numbers::pi * r * r, 0.01 * std::numbers::pi * r * r);
   // The pixels touched at all cover the swept stadium πr² + 2rL; the reconstruction filter adds at
   // most a rim as wide as the still sphere's (its edges are covered the whole shutter; the stadium's
   // long edges only briefly, so fewer samples reach them).
-  const double swept = M_PI * r * r + 2 * r * L;
-  const double rim = (still.touched - M_PI * r * r) / (2 * M_PI * r);
+  const double swept = std::numbers::pi * r * r + 2 * r * L;
+  const double rim = (still.touched - std::numbers::pi * r * r) / (2 * std::numbers::pi * r);
   ASSERT_GT(rim, 0.0);
   EXPECT_GE(blurred.touched, 0.98 * swept);
-  EXPECT_LE(blurred.touched, 1.02 * (swept + (2 * M_PI * r + 2 * L) * rim));
+  EXPECT_LE(blurred.touched, 1.02 * (swept + (2 * std::numbers::pi * r + 2 * L) * rim));
 }
 
 TEST(MotionBlur, BlurredFramesAreDeterministicAcrossThreadCounts) {

@@ -1,6 +1,7 @@
 #include "renderer/sampler.h"
 
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -45,8 +46,8 @@ TEST(Sampler, SinCosTurnIsAccurate) {
   for (int i = -2000; i <= 2000; ++i) {
     const float u = static_cast<float>(i) / 1000.0f + 0.000123f;
     const glm::vec2 sc = sinCosTurn(u);
-    EXPECT_NEAR(sc.x, std::sin(2.0 * M_PI * u), 1e-6);
-    EXPECT_NEAR(sc.y, std::cos(2.0 * M_PI * u), 1e-6);
+    EXPECT_NEAR(sc.x, std::sin(2.0 * std::numbers::pi * u), 1e-6);
+    EXPECT_NEAR(sc.y, std::cos(2.0 * std::numbers::pi * u), 1e-6);
   }
 }
 

@@ -2,6 +2,7 @@
 // orthographic camera: a capsule projects to a rectangle 2r × |b−a|⊥ plus a disc of radius r.
 
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -45,7 +46,7 @@ TEST_P(Silhouette, CapsuleCoverageMatchesProjectedArea) {
   const glm::dvec3 axis = c.b - c.a;
   const glm::dvec3 view(frame.camera.forward());
   const double projectedLength = glm::length(axis - glm::dot(axis, view) * view);
-  const double expected = 2.0 * c.radius * projectedLength + M_PI * c.radius * c.radius;
+  const double expected = 2.0 * c.radius * projectedLength + std::numbers::pi * c.radius * c.radius;
   EXPECT_NEAR(coveredArea(frame), expected, expected * 0.005);
 }
 
@@ -61,7 +62,7 @@ TEST(Silhouette, SphereCoverageIsADisc) {
   SceneDescription scene = testing::floatingObjects();
   scene.capsules.clear();
   scene.spheres = {{"ball", {0.1, 1.0, -0.1}, 0.35, "white"}};
-  EXPECT_NEAR(coveredArea(render(scene)), M_PI * 0.35 * 0.35, M_PI * 0.35 * 0.35 * 0.005);
+  EXPECT_NEAR(coveredArea(render(scene)), std::numbers::pi * 0.35 * 0.35, std::numbers::pi * 0.35 * 0.35 * 0.005);
 }
 
 }  // namespace

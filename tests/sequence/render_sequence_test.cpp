@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -27,8 +28,8 @@ struct Counting : SequenceObserver {
 
 TEST(CompassDegrees, IsInZeroTo360) {
   EXPECT_DOUBLE_EQ(compassDegrees(0.0), 0.0);
-  EXPECT_NEAR(compassDegrees(-M_PI / 2), 270.0, 1e-9);
-  EXPECT_NEAR(compassDegrees(5 * M_PI / 2), 90.0, 1e-9);
+  EXPECT_NEAR(compassDegrees(-std::numbers::pi / 2), 270.0, 1e-9);
+  EXPECT_NEAR(compassDegrees(5 * std::numbers::pi / 2), 90.0, 1e-9);
   EXPECT_LT(compassDegrees(-1e-18), 360.0);
 }
 
