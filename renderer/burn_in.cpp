@@ -1,6 +1,7 @@
 #include "renderer/burn_in.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <mutex>
@@ -8,6 +9,7 @@
 
 #include <fmt/format.h>
 #include <ft2build.h>
+#include <utf8proc.h>
 #include FT_FREETYPE_H
 
 #include "base/user_error.h"
@@ -44,6 +46,22 @@ struct Glyph {
   std::vector<unsigned char> coverage;
 };
 
+// utf8proc_iterate says only that the sequence at `s` is invalid, not how many bytes to replace.
+// Unicode's maximal subpart is the longest start of it that begins some valid sequence. A start of
+// k >= 2 bytes does exactly when, completed with the smallest continuation byte 0x80, it decodes to
+// a sequence longer than k (only the lead and the second byte restrict what may follow: overlongs,
+// surrogates, values above U+10FFFF). Otherwise the lead byte alone is replaced, and the next byte
+// starts the next attempt.
+utf8proc_ssize_t maximalInvalidSubpart(const utf8proc_uint8_t* s, utf8proc_ssize_t size) {
+  for (utf8proc_ssize_t k = std::min<utf8proc_ssize_t>(size, 3); k >= 2; --k) {
+    std::array<utf8proc_uint8_t, 4> completed{0x80, 0x80, 0x80, 0x80};
+    std::copy_n(s, k, completed.begin());
+    utf8proc_int32_t cp = 0;
+    if (utf8proc_iterate(completed.data(), completed.size(), &cp) > k) return k;
+  }
+  return 1;
+}
+
 std::vector<std::u32string> splitLines(const std::vector<std::string>& utf8Lines) {
   std::vector<std::u32string> lines;
   for (const std::string& s : utf8Lines) {
@@ -66,46 +84,13 @@ std::vector<std::u32string> splitLines(const std::vector<std::string>& utf8Lines
 std::u32string decodeUtf8(std::string_view utf8) {
   std::u32string out;
   out.reserve(utf8.size());
-  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(utf8[i]); };
-  std::size_t i = 0;
-  while (i < utf8.size()) {
-    const unsigned char b = byte(i);
-    if (b < 0x80) {
-      out.push_back(b);
-      ++i;
-      continue;
-    }
-    // Length and the allowed range of the second byte (Unicode 15, table 3-7).
-    int length = 0;
-    unsigned char lo = 0x80, hi = 0xBF;
-    char32_t cp = 0;
-    if (b >= 0xC2 && b <= 0xDF) {
-      length = 2, cp = b & 0x1Fu;
-    } else if (b >= 0xE0 && b <= 0xEF) {
-      length = 3, cp = b & 0x0Fu;
-      if (b == 0xE0) lo = 0xA0;  // no overlongs
-      if (b == 0xED) hi = 0x9F;  // no surrogates
-    } else if (b >= 0xF0 && b <= 0xF4) {
-      length = 4, cp = b & 0x07u;
-      if (b == 0xF0) lo = 0x90;  // no overlongs
-      if (b == 0xF4) hi = 0x8F;  // nothing above U+10FFFF
-    }
-    if (length == 0) {  // a continuation byte, C0, C1 or F5…FF: never a valid lead
-      out.push_back(kReplacement);
-      ++i;
-      continue;
-    }
-    int k = 1;
-    for (; k < length; ++k) {
-      if (i + k >= utf8.size()) break;
-      const unsigned char c = byte(i + k);
-      if (c < (k == 1 ? lo : 0x80) || c > (k == 1 ? hi : 0xBF)) break;
-      cp = (cp << 6) | (c & 0x3Fu);
-    }
-    // A complete sequence, or one U+FFFD for the maximal subpart read so far (the lead and the
-    // continuation bytes that were still valid); the offending byte starts the next attempt.
-    out.push_back(k == length ? cp : kReplacement);
-    i += static_cast<std::size_t>(k);
+  const auto* bytes = reinterpret_cast<const utf8proc_uint8_t*>(utf8.data());
+  const auto size = static_cast<utf8proc_ssize_t>(utf8.size());
+  for (utf8proc_ssize_t i = 0; i < size;) {
+    utf8proc_int32_t cp = 0;
+    const utf8proc_ssize_t n = utf8proc_iterate(bytes + i, size - i, &cp);
+    out.push_back(n > 0 ? static_cast<char32_t>(cp) : kReplacement);
+    i += n > 0 ? n : maximalInvalidSubpart(bytes + i, size - i);
   }
   return out;
 }

@@ -54,7 +54,7 @@ struct BurnInStyle {
                                               // use 2^-EV to keep it white in a PNG written with --exposure EV)
 };
 
-// UTF-8 → code points, replacing each maximal invalid subpart with U+FFFD (see above).
+// UTF-8 → code points (utf8proc), replacing each maximal invalid subpart with U+FFFD (see above).
 std::u32string decodeUtf8(std::string_view utf8);
 
 class BurnIn {

@@ -215,6 +215,15 @@ TEST_F(BurnInTest, InvalidUtf8DrawsLikeTheReplacementCharacter) {
   EXPECT_FALSE(sameRgb(invalid, without));  // something is drawn for it, and it takes space
 }
 
+// A truncated three-byte sequence inside a line is one U+FFFD, and the characters after it are still
+// drawn (the lead of the next character is not swallowed).
+TEST_F(BurnInTest, TruncatedSequenceInsideALineIsOneReplacementAndTheLineGoesOn) {
+  const Film truncated = drawn(*burnIn_, 320, 180, 0.0f, {"右\xE5\x8F左 12"});
+  EXPECT_TRUE(identical(truncated, drawn(*burnIn_, 320, 180, 0.0f, {"右\uFFFD左 12"})));
+  EXPECT_FALSE(identical(truncated, drawn(*burnIn_, 320, 180, 0.0f, {"右\uFFFD\uFFFD左 12"})));
+  EXPECT_FALSE(identical(truncated, drawn(*burnIn_, 320, 180, 0.0f, {"右\uFFFD"})));
+}
+
 TEST_F(BurnInTest, NewlinesSplitLinesAndTheBoxGrows) {
   EXPECT_TRUE(identical(drawn(*burnIn_, 320, 180, 0.3f, {"右\n左"}), drawn(*burnIn_, 320, 180, 0.3f, {"右", "左"})));
   const Film two = drawn(*burnIn_, 320, 180, 0.3f, {"右", "左"});
