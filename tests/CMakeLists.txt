@@ -68,6 +68,7 @@ add_executable(motion_tests
   motion/bvh_export_test.cpp
   motion/bvh_test.cpp
   motion/bvh_writer_test.cpp
+  motion/euler_angles_test.cpp
   motion/body_test.cpp
   motion/capture_test.cpp
   motion/fit_round_trip_test.cpp

@@ -9,6 +9,8 @@
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
+#define GLM_ENABLE_EXPERIMENTAL  // gtx/: GLM's extensions, of which euler_angles is one
+#include <glm/gtx/euler_angles.hpp>
 
 namespace hashire::motion {
 
@@ -89,22 +91,12 @@ std::array<int, N> addParts(BvhClip& clip, const std::array<Part, N>& parts, con
   return index;
 }
 
-// The rotation Rz(z)·Rx(x)·Ry(y) as three angles (radians), the order the channels are listed in.
-// glm matrices are indexed column first: r[c][k] is row k of column c.
+// The rotation Rz(z)·Rx(x)·Ry(y) as three angles (radians), the order the channels are listed in
+// (tests/motion/euler_angles_test.cpp: GLM's ZXY is the reader's Zrotation Xrotation Yrotation).
 glm::dvec3 eulerZXY(const glm::dmat3& r) {
-  const double sx = std::clamp(r[1][2], -1.0, 1.0);  // row 2, column 1 = sin x
-  const double x = std::asin(sx);
-  if (std::abs(sx) > 1.0 - 1e-12) return {std::atan2(r[0][1], r[0][0]), x, 0.0};  // gimbal lock: all of it in z
-  return {std::atan2(-r[1][0], r[1][1]), x, std::atan2(-r[0][2], r[2][2])};
-}
-
-glm::dmat3 rotationX(double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return glm::dmat3(1, 0, 0, 0, c, s, 0, -s, c);  // columns
-}
-glm::dmat3 rotationY(double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return glm::dmat3(c, 0, -s, 0, 1, 0, s, 0, c);
+  glm::dvec3 e;
+  glm::extractEulerAngleZXY(glm::dmat4(r), e.x, e.y, e.z);
+  return e;
 }
 
 // Writes the Z rotation of each of one side's joints (its X and Y stay 0); returns the next joint's channels.
@@ -135,8 +127,7 @@ glm::dmat3 limbRotation(glm::dvec3 direction, glm::dvec3 axis) {
 double* legChannels(const glm::dmat3& hips, const glm::dvec3& hip, const LegPose& leg, double flatDeg, double* v) {
   const glm::dmat3 thigh = limbRotation(leg.knee - hip, leg.kneeAxis);
   const glm::dmat3 shank = limbRotation(leg.ankle - leg.knee, leg.kneeAxis);
-  const double f = flatDeg / kDegrees;
-  const glm::dmat3 rest(glm::dvec3(std::cos(f), std::sin(f), 0.0), glm::dvec3(-std::sin(f), std::cos(f), 0.0), glm::dvec3(0.0, 0.0, 1.0));
+  const glm::dmat3 rest(glm::eulerAngleZ(flatDeg / kDegrees));
   const glm::dmat3 foot = glm::dmat3(leg.footForward, leg.footUp, glm::cross(leg.footForward, leg.footUp)) * glm::transpose(rest);
   for (const glm::dmat3& local : {glm::transpose(hips) * thigh, glm::transpose(thigh) * shank, glm::transpose(shank) * foot}) {
     const glm::dvec3 e = eulerZXY(local) * kDegrees;
@@ -196,7 +187,8 @@ void appendBvhFrame(BvhBody& bvh, const BodyPose& pose, const BodyDimensions& bo
   // The root: heading turns the body frame about +Y; the lean then rolls the pelvis and all above it
   // about the forward axis through the ground point below the waist, by −lean (skeleton.cpp).
   // Rolling about the world's forward axis after the heading is rolling about the body's +X before it.
-  const glm::dmat3 hips = rotationY(pose.heading) * rotationX(-pose.lean);
+  // (glm::eulerAngleYX is Ry·Rx.)
+  const glm::dmat3 hips(glm::eulerAngleYX(pose.heading, -pose.lean));
   const PelvisFrame pelvis = pelvisFrame(pose);
   const glm::dvec3 euler = eulerZXY(hips) * kDegrees;
   for (int i = 0; i < 3; ++i) v[i] = pelvis.waist[i], v[3 + i] = euler[i];
