@@ -55,6 +55,7 @@ add_subdirectory(cli)
 # Unit tests of sequence/: frame selection, frame claims, sequence limits, frame patterns and the
 # resolved settings. The whole-program behaviour is tests/cli's; faults during a sequence below.
 add_executable(sequence_tests
+  sequence/contact_sheet_test.cpp
   sequence/frame_claim_test.cpp
   sequence/frame_pattern_test.cpp
   sequence/frame_selection_test.cpp

@@ -1,7 +1,8 @@
 #pragma once
 // A contact sheet: one labelled tile per sweep variant, the same frame of each, in a grid, as PNG.
 // Tiles are read back from the frames on disk (EXR as linear, PNG decoded from sRGB), scaled, and
-// labelled with the burn-in's text box; a variant without a frame gets a dark tile saying why.
+// labelled in a dark band across their top, as the burn-in's box; a variant without a frame gets a
+// dark tile saying why.
 
 #include <optional>
 #include <string>

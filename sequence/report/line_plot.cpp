@@ -18,6 +18,7 @@
 
 #include "base/atomic_file.h"
 #include "renderer/image_output.h"
+#include "sequence/report/report_fonts.h"
 
 // Drawn with cairo: the same drawing goes to a PNG (an image surface) and to an SVG beside it. Cairo
 // antialiases, clips, dashes and lays out the text, in DejaVu Sans (fonts-dejavu-core) loaded with
@@ -33,8 +34,6 @@ constexpr double kFigureTitleHeight = 34;
 // The plot area inside a panel.
 constexpr double kMarginLeft = 62, kMarginRight = 18, kMarginTop = 30, kMarginBottom = 44;
 constexpr int kMinPanelWidth = 160, kMinPanelHeight = 120;
-const char* kRegularFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-const char* kBoldFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
 
 // The two faces, loaded once and kept for the process (cairo's caches may hold them to the end).
 struct PlotFonts {
@@ -43,12 +42,12 @@ struct PlotFonts {
   cairo_font_face_t* bold = nullptr;
   PlotFonts() {
     if (FT_Init_FreeType(&library) != 0) throw std::runtime_error("cannot start FreeType for the plot's text");
-    regular = load(kRegularFont), bold = load(kBoldFont);
+    regular = load(kReportFont), bold = load(kReportBoldFont);
   }
   cairo_font_face_t* load(const char* path) const {
     FT_Face face = nullptr;
     if (FT_New_Face(library, path, 0, &face) != 0)
-      throw std::runtime_error(fmt::format("cannot read the plot font {} (Debian: fonts-dejavu-core)", path));
+      throw std::runtime_error(fmt::format("cannot read the plot font {} ({})", path, kReportFontPackage));
     return cairo_ft_font_face_create_for_ft_face(face, 0);
   }
 };
