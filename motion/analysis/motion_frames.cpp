@@ -27,13 +27,18 @@ MotionFrames framesFromBvh(const BvhClip& clip, const FramesFromBvh& options) {
   const int rShoulder = clip.require(j.rightShoulder), lShoulder = clip.require(j.leftShoulder);
   const int rAnkle = clip.require(j.rightAnkle), lAnkle = clip.require(j.leftAnkle);
   const int rBall = clip.require(j.rightBall), lBall = clip.require(j.leftBall);
-  // The heel: an End Site directly under the ankle joint (CMU's ankle has none: its child is the toe).
   auto endSiteOf = [&](int parent) {
     for (std::size_t i = 0; i < clip.joints.size(); ++i)
       if (clip.joints[i].endSite && clip.joints[i].parent == parent) return static_cast<int>(i);
     return -1;
   };
-  const int rHeel = endSiteOf(rAnkle), lHeel = endSiteOf(lAnkle);
+  // The heel: the End Site of the heel joint, which only hashire's skeleton has (CMU's ankle has just
+  // the toe below it).
+  auto heelOf = [&](const std::string& name) {
+    const int joint = clip.find(name);
+    return joint >= 0 ? endSiteOf(joint) : -1;
+  };
+  const int rHeel = heelOf(j.rightHeel), lHeel = heelOf(j.leftHeel);
   const int rTip = endSiteOf(rBall), lTip = endSiteOf(lBall);
   if (rTip < 0 || lTip < 0)
     throw UserError(SourceLocation{clip.source, 0, 0, {}},

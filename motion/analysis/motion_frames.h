@@ -19,7 +19,7 @@ namespace hashire::motion {
 struct FootPoints {
   glm::dvec3 ankle{0.0}, ball{0.0};  // the ankle joint and the ball of the foot (CMU's toe base)
   glm::dvec3 tip{0.0};               // the toes' end: the ball joint's End Site
-  glm::dvec3 heel{0.0};              // the ankle joint's End Site, where the skeleton has one (hashire's)
+  glm::dvec3 heel{0.0};              // the heel joint's End Site, where the skeleton has one (hashire's)
   bool hasHeel = false;
 };
 
@@ -59,6 +59,7 @@ struct AnalysisJoints {
   std::string rightShoulder = "RightArm", leftShoulder = "LeftArm";
   std::string rightAnkle = "RightFoot", leftAnkle = "LeftFoot";
   std::string rightBall = "RightToeBase", leftBall = "LeftToeBase";
+  std::string rightHeel = "RightHeel", leftHeel = "LeftHeel";  // optional (hashire's only): the heel is its End Site
 };
 
 struct FramesFromBvh {

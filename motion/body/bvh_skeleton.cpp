@@ -39,13 +39,16 @@ struct Part {
   Segment segment;
 };
 // The legs are written from their world positions (legChannels), not from angles: inverse kinematics
-// takes them out of the sagittal plane. The ball (ToeBase) is rigid on the foot: its rotation is 0.
-constexpr std::array<Part, 6> kLeg = {{{"UpLeg", -1, kThighSeg},
+// takes them out of the sagittal plane. The heel and the ball (ToeBase) are rigid on the foot: their
+// rotations are 0. The heel is a joint of its own at the ankle, with the heel point as its End Site,
+// so that every joint has at most one End Site and an End Site is always its joint's only child.
+constexpr std::array<Part, 7> kLeg = {{{"UpLeg", -1, kThighSeg},
                                        {"Leg", 0, kShankSeg},
                                        {"Foot", 1, kFootSeg},
-                                       {nullptr, 2, kFootSeg} /* heel */,
+                                       {"Heel", 2, kFootSeg} /* at the ankle */,
+                                       {nullptr, 3, kFootSeg} /* the heel */,
                                        {"ToeBase", 2, kFootSeg} /* the ball */,
-                                       {nullptr, 4, kFootSeg} /* the toes' tip */}};
+                                       {nullptr, 5, kFootSeg} /* the toes' tip */}};
 constexpr std::array<Part, 8> kUpper = {{{"Spine", -1, kTrunkSeg},
                                          {"Neck", 0, kNeckSeg},
                                          {"Head", 1, kHeadSeg},
@@ -56,7 +59,9 @@ constexpr std::array<Part, 8> kUpper = {{{"Spine", -1, kTrunkSeg},
                                          {nullptr, 6, kForearmSeg} /* fingertips */}};
 
 // Rest positions of one side's parts, from markers() of the all-zero pose at the origin.
-std::array<glm::dvec3, kLeg.size()> legRest(const SideMarkers& m) { return {m.hipJoint, m.p[kKnee], m.ankle, m.p[kHeel], m.p[kToe], m.toeTip}; }
+std::array<glm::dvec3, kLeg.size()> legRest(const SideMarkers& m) {
+  return {m.hipJoint, m.p[kKnee], m.ankle, m.ankle, m.p[kHeel], m.p[kToe], m.toeTip};
+}
 std::array<glm::dvec3, kUpper.size()> upperRest(const SideMarkers& m, const BodyDimensions& b) {
   // The fingertips: the whole hand (Winter's wrist to fingertip) along the forearm, through the hand
   // sphere's centre.
@@ -122,7 +127,7 @@ glm::dmat3 limbRotation(glm::dvec3 direction, glm::dvec3 axis) {
   return world * glm::transpose(rest);
 }
 
-// One leg's UpLeg, Leg, Foot and ToeBase rotations (ZXY Euler, degrees) relative to their parents.
+// One leg's UpLeg, Leg, Foot, Heel and ToeBase rotations (ZXY Euler, degrees) relative to their parents.
 // The rest pose's foot is flat, its ankle → toe line `flatDeg` from the horizontal.
 double* legChannels(const glm::dmat3& hips, const glm::dvec3& hip, const LegPose& leg, double flatDeg, double* v) {
   const glm::dmat3 thigh = limbRotation(leg.knee - hip, leg.kneeAxis);
@@ -134,11 +139,11 @@ double* legChannels(const glm::dmat3& hips, const glm::dvec3& hip, const LegPose
     v[0] = e.x, v[1] = e.y, v[2] = e.z;
     v += 3;
   }
-  return v + 3;  // the ball: rigid, all zero
+  return v + 6;  // the heel and the ball: rigid, all zero
 }
 
 constexpr int kRootChannels = 6;
-constexpr int kChannels = kRootChannels + 2 * 3 * (4 + 6);  // per side: 4 leg joints and 6 upper-body joints
+constexpr int kChannels = kRootChannels + 2 * 3 * (5 + 6);  // per side: 5 leg joints and 6 upper-body joints
 
 // Moves each angle onto the turn nearest the same channel's value in the previous frame, so that
 // curves in an animation editor stay continuous.
@@ -166,7 +171,7 @@ BvhBody bvhBody(const BodyDimensions& body) {
   for (int s = 0; s < 2; ++s) {
     BvhSideJoints& j = s == 0 ? bvh.right : bvh.left;
     const auto leg = addParts(bvh.clip, kLeg, legRest(s == 0 ? rest.right : rest.left), s == 0 ? "Right" : "Left");
-    j.hipJoint = leg[0], j.knee = leg[1], j.ankle = leg[2], j.heel = leg[3], j.toe = leg[4], j.tip = leg[5];
+    j.hipJoint = leg[0], j.knee = leg[1], j.ankle = leg[2], j.heelJoint = leg[3], j.heel = leg[4], j.toe = leg[5], j.tip = leg[6];
   }
   for (int s = 0; s < 2; ++s) {
     BvhSideJoints& j = s == 0 ? bvh.right : bvh.left;

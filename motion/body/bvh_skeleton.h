@@ -8,7 +8,7 @@
 // therefore keeps each half whole, both rooted at the waist:
 //
 //   Hips (root: the waist, 6 channels)
-//   ├─ RightUpLeg ─ RightLeg ─ RightFoot ─┬─ End Site (heel)
+//   ├─ RightUpLeg ─ RightLeg ─ RightFoot ─┬─ RightHeel (at the ankle) ─ End Site (the heel)
 //   │                                     └─ RightToeBase (the ball) ─ End Site (the toes' tip)
 //   ├─ LeftUpLeg  ─ LeftLeg  ─ LeftFoot  …  (as the right)
 //   ├─ RightSpine (at the waist) ─┬─ RightNeck (shoulder centre) ─ RightHead (chin level) ─ End Site (top)
@@ -23,7 +23,8 @@
 // are rotations about the body's lateral axis, each joint's local Z, so there only Z is non-zero. The
 // legs are written from where they are in the world (inverse kinematics places them on footprints,
 // out of the sagittal plane): any rotation, the knee's hinge kept as each leg segment's local Z. The
-// ball is rigid on the foot (ToeBase's rotation is always 0), as in hashire's capsule foot.
+// heel and the ball are rigid on the foot (Heel's and ToeBase's rotations are always 0), as in
+// hashire's capsule foot. Every joint has at most one End Site, and then no other child.
 
 #include "motion/body/body_dimensions.h"
 #include "motion/body/skeleton.h"
@@ -33,9 +34,11 @@ namespace hashire::motion {
 
 // Where the points markers() places are in the skeleton: indices into BvhBody::clip.joints.
 struct BvhSideJoints {
-  int hipJoint = -1, knee = -1, ankle = -1, heel = -1, toe = -1, tip = -1;  // UpLeg, Leg, Foot, its End Site, ToeBase, its End Site
-  int spine = -1, shoulderCentre = -1, headJoint = -1, headTop = -1;        // Spine (at the waist), Neck, Head, its End Site
-  int shoulder = -1, elbow = -1, wrist = -1, fingertips = -1;               // Arm, ForeArm, Hand, its End Site
+  int hipJoint = -1, knee = -1, ankle = -1;                           // UpLeg, Leg, Foot
+  int heelJoint = -1, heel = -1;                                      // Heel (at the ankle), its End Site (the heel point)
+  int toe = -1, tip = -1;                                             // ToeBase (the ball), its End Site
+  int spine = -1, shoulderCentre = -1, headJoint = -1, headTop = -1;  // Spine (at the waist), Neck, Head, its End Site
+  int shoulder = -1, elbow = -1, wrist = -1, fingertips = -1;         // Arm, ForeArm, Hand, its End Site
 };
 
 struct BvhBody {

@@ -8,11 +8,13 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "motion/analysis/motion_frames.h"
 #include "motion/body/bvh_skeleton.h"
 #include "motion/bvh/bvh_writer.h"
 #include "motion/timeline/timeline_bvh.h"
@@ -175,8 +177,8 @@ TEST(BvhExport, HierarchyChannelsAndFrames) {
     EXPECT_EQ(joint.channels, (std::vector<C>{C::Zrotation, C::Xrotation, C::Yrotation})) << joint.name;
   }
   EXPECT_EQ(names,
-            "RightUpLeg RightLeg RightFoot RightFoot_End RightToeBase RightToeBase_End "
-            "LeftUpLeg LeftLeg LeftFoot LeftFoot_End LeftToeBase LeftToeBase_End "
+            "RightUpLeg RightLeg RightFoot RightHeel RightHeel_End RightToeBase RightToeBase_End "
+            "LeftUpLeg LeftLeg LeftFoot LeftHeel LeftHeel_End LeftToeBase LeftToeBase_End "
             "RightSpine RightNeck RightHead RightHead_End RightArm RightForeArm RightHand RightHand_End "
             "LeftSpine LeftNeck LeftHead LeftHead_End LeftArm LeftForeArm LeftHand LeftHand_End");
   EXPECT_EQ(clip.frameTime, 1.0 / 30.0);
@@ -184,6 +186,53 @@ TEST(BvhExport, HierarchyChannelsAndFrames) {
   EXPECT_NE(e->text.find("MOTION\nFrames: 76\nFrame Time: 0.03333333333333333\n"), std::string::npos);
   EXPECT_EQ(frameCount(2.51, 30.0), 76);
   EXPECT_EQ(frameCount(12.0, 24.0), 289);
+}
+
+// Standard BVH: an End Site ends a chain, so a joint has at most one, and then no other child (the
+// heel used to be a second End Site under the foot, beside the toe base). Read back with our parser.
+TEST(BvhExport, EveryEndSiteIsItsJointsOnlyChild) {
+  const auto e = exportOfFile("scenes/demo.txt");
+  const BvhClip& clip = e->clip;
+  std::vector<int> endSites(clip.joints.size(), 0), children(clip.joints.size(), 0);
+  for (const BvhJoint& joint : clip.joints) {
+    if (joint.parent < 0) continue;
+    ++children[static_cast<std::size_t>(joint.parent)];
+    if (joint.endSite) ++endSites[static_cast<std::size_t>(joint.parent)];
+  }
+  int withEndSite = 0;
+  for (std::size_t j = 0; j < clip.joints.size(); ++j) {
+    EXPECT_LE(endSites[j], 1) << clip.joints[j].name;
+    if (endSites[j] == 1) {
+      EXPECT_EQ(children[j], 1) << clip.joints[j].name << " has an End Site and other children";
+    }
+    withEndSite += endSites[j];
+  }
+  EXPECT_EQ(withEndSite, 8) << "per side: the heel, the toes' tip, the top of the head and the fingertips";
+  // The heel joint sits at the ankle and never turns; its End Site is the heel point.
+  for (const BvhSideJoints* side : {&e->skeleton.right, &e->skeleton.left}) {
+    EXPECT_EQ(clip.joints[static_cast<std::size_t>(side->heelJoint)].parent, side->ankle);
+    EXPECT_EQ(clip.joints[static_cast<std::size_t>(side->heelJoint)].offset, glm::dvec3(0.0));
+    EXPECT_EQ(clip.joints[static_cast<std::size_t>(side->heel)].parent, side->heelJoint);
+    for (int f = 0; f < clip.frameCount(); ++f)
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(clip.frame(f)[clip.joints[static_cast<std::size_t>(side->heelJoint)].firstChannel + c], 0.0);
+  }
+}
+
+// hashire analyze finds the heel (the heel joint's End Site) in an exported file, where the markers put it.
+TEST(BvhExport, AnalysisFindsTheHeel) {
+  const auto e = exportOfFile("scenes/commands/turn_left.txt");
+  const MotionFrames frames = framesFromBvh(e->clip, {});
+  ASSERT_EQ(static_cast<int>(frames.frames.size()), e->clip.frameCount());
+  double largest = 0.0;
+  for (int f = 0; f < e->clip.frameCount(); ++f) {
+    const BodyMarkers m = markers(e->timeline.poseAt(f / e->script.settings.fps), e->timeline.body());
+    for (int s = 0; s < 2; ++s) {
+      const FootPoints& foot = frames.frames[static_cast<std::size_t>(f)].feet[static_cast<std::size_t>(s)];
+      ASSERT_TRUE(foot.hasHeel);
+      largest = std::max(largest, glm::length(foot.heel - (s == 0 ? m.right : m.left).p[kHeel]));
+    }
+  }
+  EXPECT_LT(largest, kLimit);
 }
 
 // The rest pose is the body's dimensions: every offset is one bone, hips and shoulders to the sides.
