@@ -59,6 +59,7 @@ add_subdirectory(cli)
 # Unit tests of sequence/: frame selection, frame claims, sequence limits, frame patterns and the
 # resolved settings. The whole-program behaviour is tests/cli's; faults during a sequence below.
 add_executable(sequence_tests
+  sequence/contact_sheet_test.cpp
   sequence/frame_claim_test.cpp
   sequence/frame_pattern_test.cpp
   sequence/frame_scene_test.cpp
@@ -73,6 +74,7 @@ add_executable(motion_tests
   motion/bvh_export_test.cpp
   motion/bvh_test.cpp
   motion/bvh_writer_test.cpp
+  motion/euler_angles_test.cpp
   motion/body_test.cpp
   motion/capture_test.cpp
   motion/fit_round_trip_test.cpp

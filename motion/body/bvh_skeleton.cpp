@@ -3,18 +3,21 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
+#define GLM_ENABLE_EXPERIMENTAL  // gtx/: GLM's extensions, of which euler_angles is one
+#include <glm/gtx/euler_angles.hpp>
 
 namespace hashire::motion {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegrees = 180.0 / kPi;
+using std::numbers::pi;
+constexpr double kDegrees = 180.0 / pi;
 
 // Each segment's orientation in the body frame (X forward, Y up, Z right) as a rotation about +Z, in
 // degrees, from its rest direction. skeleton.cpp measures limbs from the downward vertical and
@@ -36,13 +39,16 @@ struct Part {
   Segment segment;
 };
 // The legs are written from their world positions (legChannels), not from angles: inverse kinematics
-// takes them out of the sagittal plane. The ball (ToeBase) is rigid on the foot: its rotation is 0.
-constexpr std::array<Part, 6> kLeg = {{{"UpLeg", -1, kThighSeg},
+// takes them out of the sagittal plane. The heel and the ball (ToeBase) are rigid on the foot: their
+// rotations are 0. The heel is a joint of its own at the ankle, with the heel point as its End Site,
+// so that every joint has at most one End Site and an End Site is always its joint's only child.
+constexpr std::array<Part, 7> kLeg = {{{"UpLeg", -1, kThighSeg},
                                        {"Leg", 0, kShankSeg},
                                        {"Foot", 1, kFootSeg},
-                                       {nullptr, 2, kFootSeg} /* heel */,
+                                       {"Heel", 2, kFootSeg} /* at the ankle */,
+                                       {nullptr, 3, kFootSeg} /* the heel */,
                                        {"ToeBase", 2, kFootSeg} /* the ball */,
-                                       {nullptr, 4, kFootSeg} /* the toes' tip */}};
+                                       {nullptr, 5, kFootSeg} /* the toes' tip */}};
 constexpr std::array<Part, 8> kUpper = {{{"Spine", -1, kTrunkSeg},
                                          {"Neck", 0, kNeckSeg},
                                          {"Head", 1, kHeadSeg},
@@ -53,7 +59,9 @@ constexpr std::array<Part, 8> kUpper = {{{"Spine", -1, kTrunkSeg},
                                          {nullptr, 6, kForearmSeg} /* fingertips */}};
 
 // Rest positions of one side's parts, from markers() of the all-zero pose at the origin.
-std::array<glm::dvec3, kLeg.size()> legRest(const SideMarkers& m) { return {m.hipJoint, m.p[kKnee], m.ankle, m.p[kHeel], m.p[kToe], m.toeTip}; }
+std::array<glm::dvec3, kLeg.size()> legRest(const SideMarkers& m) {
+  return {m.hipJoint, m.p[kKnee], m.ankle, m.ankle, m.p[kHeel], m.p[kToe], m.toeTip};
+}
 std::array<glm::dvec3, kUpper.size()> upperRest(const SideMarkers& m, const BodyDimensions& b) {
   // The fingertips: the whole hand (Winter's wrist to fingertip) along the forearm, through the hand
   // sphere's centre.
@@ -88,22 +96,12 @@ std::array<int, N> addParts(BvhClip& clip, const std::array<Part, N>& parts, con
   return index;
 }
 
-// The rotation Rz(z)·Rx(x)·Ry(y) as three angles (radians), the order the channels are listed in.
-// glm matrices are indexed column first: r[c][k] is row k of column c.
+// The rotation Rz(z)·Rx(x)·Ry(y) as three angles (radians), the order the channels are listed in
+// (tests/motion/euler_angles_test.cpp: GLM's ZXY is the reader's Zrotation Xrotation Yrotation).
 glm::dvec3 eulerZXY(const glm::dmat3& r) {
-  const double sx = std::clamp(r[1][2], -1.0, 1.0);  // row 2, column 1 = sin x
-  const double x = std::asin(sx);
-  if (std::abs(sx) > 1.0 - 1e-12) return {std::atan2(r[0][1], r[0][0]), x, 0.0};  // gimbal lock: all of it in z
-  return {std::atan2(-r[1][0], r[1][1]), x, std::atan2(-r[0][2], r[2][2])};
-}
-
-glm::dmat3 rotationX(double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return glm::dmat3(1, 0, 0, 0, c, s, 0, -s, c);  // columns
-}
-glm::dmat3 rotationY(double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return glm::dmat3(c, 0, -s, 0, 1, 0, s, 0, c);
+  glm::dvec3 e;
+  glm::extractEulerAngleZXY(glm::dmat4(r), e.x, e.y, e.z);
+  return e;
 }
 
 // Writes the Z rotation of each of one side's joints (its X and Y stay 0); returns the next joint's channels.
@@ -129,24 +127,23 @@ glm::dmat3 limbRotation(glm::dvec3 direction, glm::dvec3 axis) {
   return world * glm::transpose(rest);
 }
 
-// One leg's UpLeg, Leg, Foot and ToeBase rotations (ZXY Euler, degrees) relative to their parents.
+// One leg's UpLeg, Leg, Foot, Heel and ToeBase rotations (ZXY Euler, degrees) relative to their parents.
 // The rest pose's foot is flat, its ankle → toe line `flatDeg` from the horizontal.
 double* legChannels(const glm::dmat3& hips, const glm::dvec3& hip, const LegPose& leg, double flatDeg, double* v) {
   const glm::dmat3 thigh = limbRotation(leg.knee - hip, leg.kneeAxis);
   const glm::dmat3 shank = limbRotation(leg.ankle - leg.knee, leg.kneeAxis);
-  const double f = flatDeg / kDegrees;
-  const glm::dmat3 rest(glm::dvec3(std::cos(f), std::sin(f), 0.0), glm::dvec3(-std::sin(f), std::cos(f), 0.0), glm::dvec3(0.0, 0.0, 1.0));
+  const glm::dmat3 rest(glm::eulerAngleZ(flatDeg / kDegrees));
   const glm::dmat3 foot = glm::dmat3(leg.footForward, leg.footUp, glm::cross(leg.footForward, leg.footUp)) * glm::transpose(rest);
   for (const glm::dmat3& local : {glm::transpose(hips) * thigh, glm::transpose(thigh) * shank, glm::transpose(shank) * foot}) {
     const glm::dvec3 e = eulerZXY(local) * kDegrees;
     v[0] = e.x, v[1] = e.y, v[2] = e.z;
     v += 3;
   }
-  return v + 3;  // the ball: rigid, all zero
+  return v + 6;  // the heel and the ball: rigid, all zero
 }
 
 constexpr int kRootChannels = 6;
-constexpr int kChannels = kRootChannels + 2 * 3 * (4 + 6);  // per side: 4 leg joints and 6 upper-body joints
+constexpr int kChannels = kRootChannels + 2 * 3 * (5 + 6);  // per side: 5 leg joints and 6 upper-body joints
 
 // Moves each angle onto the turn nearest the same channel's value in the previous frame, so that
 // curves in an animation editor stay continuous.
@@ -174,7 +171,7 @@ BvhBody bvhBody(const BodyDimensions& body) {
   for (int s = 0; s < 2; ++s) {
     BvhSideJoints& j = s == 0 ? bvh.right : bvh.left;
     const auto leg = addParts(bvh.clip, kLeg, legRest(s == 0 ? rest.right : rest.left), s == 0 ? "Right" : "Left");
-    j.hipJoint = leg[0], j.knee = leg[1], j.ankle = leg[2], j.heel = leg[3], j.toe = leg[4], j.tip = leg[5];
+    j.hipJoint = leg[0], j.knee = leg[1], j.ankle = leg[2], j.heelJoint = leg[3], j.heel = leg[4], j.toe = leg[5], j.tip = leg[6];
   }
   for (int s = 0; s < 2; ++s) {
     BvhSideJoints& j = s == 0 ? bvh.right : bvh.left;
@@ -195,7 +192,8 @@ void appendBvhFrame(BvhBody& bvh, const BodyPose& pose, const BodyDimensions& bo
   // The root: heading turns the body frame about +Y; the lean then rolls the pelvis and all above it
   // about the forward axis through the ground point below the waist, by −lean (skeleton.cpp).
   // Rolling about the world's forward axis after the heading is rolling about the body's +X before it.
-  const glm::dmat3 hips = rotationY(pose.heading) * rotationX(-pose.lean);
+  // (glm::eulerAngleYX is Ry·Rx.)
+  const glm::dmat3 hips(glm::eulerAngleYX(pose.heading, -pose.lean));
   const PelvisFrame pelvis = pelvisFrame(pose);
   const glm::dvec3 euler = eulerZXY(hips) * kDegrees;
   for (int i = 0; i < 3; ++i) v[i] = pelvis.waist[i], v[3 + i] = euler[i];

@@ -11,12 +11,14 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
 #include "renderer/image_output.h"
+#include "sequence/report/report_fonts.h"
 
 // Drawn with cairo: the same drawing goes to a PNG (an image surface) and to an SVG beside it. Cairo
 // antialiases, clips, dashes and lays out the text, in DejaVu Sans (fonts-dejavu-core) loaded with
@@ -32,8 +34,6 @@ constexpr double kFigureTitleHeight = 34;
 // The plot area inside a panel.
 constexpr double kMarginLeft = 62, kMarginRight = 18, kMarginTop = 30, kMarginBottom = 44;
 constexpr int kMinPanelWidth = 160, kMinPanelHeight = 120;
-const char* kRegularFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-const char* kBoldFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
 
 // The two faces, loaded once and kept for the process (cairo's caches may hold them to the end).
 struct PlotFonts {
@@ -42,12 +42,12 @@ struct PlotFonts {
   cairo_font_face_t* bold = nullptr;
   PlotFonts() {
     if (FT_Init_FreeType(&library) != 0) throw std::runtime_error("cannot start FreeType for the plot's text");
-    regular = load(kRegularFont), bold = load(kBoldFont);
+    regular = load(kReportFont), bold = load(kReportBoldFont);
   }
   cairo_font_face_t* load(const char* path) const {
     FT_Face face = nullptr;
     if (FT_New_Face(library, path, 0, &face) != 0)
-      throw std::runtime_error(fmt::format("cannot read the plot font {} (Debian: fonts-dejavu-core)", path));
+      throw std::runtime_error(fmt::format("cannot read the plot font {} ({})", path, kReportFontPackage));
     return cairo_ft_font_face_create_for_ft_face(face, 0);
   }
 };
@@ -151,7 +151,7 @@ void drawPanel(cairo_t* cr, const PlotPanel& panel, double x0, double y0, double
     const std::size_t n = std::min(s.x.size(), s.y.size());
     if (s.markers) {
       for (std::size_t i = 0; i < n; ++i)
-        if (finite(s.x[i], s.y[i])) cairo_new_sub_path(cr), cairo_arc(cr, X(s.x[i]), Y(s.y[i]), kMarkerRadius, 0.0, 2.0 * M_PI);
+        if (finite(s.x[i], s.y[i])) cairo_new_sub_path(cr), cairo_arc(cr, X(s.x[i]), Y(s.y[i]), kMarkerRadius, 0.0, 2.0 * std::numbers::pi);
       cairo_fill(cr);
       continue;
     }
@@ -179,7 +179,7 @@ void drawPanel(cairo_t* cr, const PlotPanel& panel, double x0, double y0, double
   text(cr, panel.xLabel, px + 0.5 * pw, y0 + height - 8, kLabelSize, Align::kCentre);
   cairo_save(cr);
   cairo_translate(cr, x0 + 14, py + 0.5 * ph);
-  cairo_rotate(cr, -M_PI / 2);
+  cairo_rotate(cr, -std::numbers::pi / 2);
   text(cr, panel.yLabel, 0.0, 0.0, kLabelSize, Align::kCentre);
   cairo_restore(cr);
   std::vector<const PlotSeries*> labelled;
@@ -203,7 +203,7 @@ void drawPanel(cairo_t* cr, const PlotPanel& panel, double x0, double y0, double
     const double y = by + 3 + row * (static_cast<double>(k) + 0.5);
     setColour(cr, s.colour);
     if (s.markers) {
-      cairo_arc(cr, bx + 14, y, kMarkerRadius, 0.0, 2.0 * M_PI), cairo_fill(cr);
+      cairo_arc(cr, bx + 14, y, kMarkerRadius, 0.0, 2.0 * std::numbers::pi), cairo_fill(cr);
     } else {
       const double dash[] = {kDashOn, kDashOff};
       cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0.0);
