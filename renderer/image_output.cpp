@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
+#include "base/check.h"
 #include "base/user_error.h"
 #include "renderer/exr_pixels.h"
 
@@ -76,8 +77,8 @@ void packDisplayRows(const Film& film, const DisplayEncoder& encode, int y0, int
 // a whole frame packed at once is 25 MB of new pages at 1280x720, and faulting them in cost more
 // than packing them. 16 rows is OpenEXR's largest zip block, so each call completes blocks.
 bool writeRows(OIIO::ImageOutput& out, const Film& film, const OIIO::ImageSpec& spec, bool linear, const OutputOptions& options) {
-  if (linear && !options.floatExr && spec.pixel_bytes(true) != kExrPixelBytes)
-    throw std::logic_error("the EXR channel formats do not match renderer/exr_pixels.h");
+  HASHIRE_CHECK(!linear || options.floatExr || spec.pixel_bytes(true) == kExrPixelBytes,
+                "the EXR channel formats do not match renderer/exr_pixels.h");
   constexpr int kRows = 16;
   std::vector<unsigned char> rows;
   std::optional<DisplayEncoder> encode;  // its table costs about 8000 powf: for display formats only

@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "base/check.h"
+
 namespace hashire::render {
 
 namespace {
@@ -70,7 +72,7 @@ TraceableScene::~TraceableScene() {
 }
 
 void TraceableScene::build(const std::vector<SceneDescription>& instants) {
-  if (instants.empty()) throw std::invalid_argument("TraceableScene: no instants");
+  HASHIRE_CHECK(!instants.empty(), "TraceableScene: no instants");
   const SceneDescription& scene = instants.front();
   timeSteps_ = static_cast<unsigned>(instants.size());
   if (scene_) rtcReleaseScene(scene_);
@@ -132,8 +134,8 @@ void TraceableScene::writeBuffers(const std::vector<SceneDescription>& instants)
   bounds_ = Bounds{};
   ground_ = instants.front().ground.enabled;
   for (const auto& scene : instants)
-    if (scene.capsules.size() != capsuleCount_ || scene.spheres.size() != sphereCount_)
-      throw std::invalid_argument("TraceableScene: every instant of the shutter needs the same capsules and spheres");
+    HASHIRE_CHECK(scene.capsules.size() == capsuleCount_ && scene.spheres.size() == sphereCount_,
+                  "TraceableScene: every instant of the shutter needs the same capsules and spheres");
   for (unsigned step = 0; step < timeSteps_; ++step) writeStep(instants[step], step);
   if (capsules_) rtcCommitGeometry(capsules_), rtcCommitGeometry(capsuleEnds_);
   if (spheres_) rtcCommitGeometry(spheres_);

@@ -3,6 +3,8 @@
 #include <csignal>
 #include <stdexcept>
 
+#include "base/check.h"
+
 namespace hashire::tools {
 
 namespace {
@@ -30,7 +32,7 @@ extern "C" void onSignal(int number) {
 }  // namespace
 
 InterruptionGuard::InterruptionGuard() {
-  if (gInstalled.exchange(true)) throw std::logic_error("InterruptionGuard: one at a time");
+  HASHIRE_CHECK(!gInstalled.exchange(true), "InterruptionGuard: one at a time");
   gRaised = false;
   gSignal = 0;
   struct sigaction action {};

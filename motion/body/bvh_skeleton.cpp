@@ -12,6 +12,8 @@
 #define GLM_ENABLE_EXPERIMENTAL  // gtx/: GLM's extensions, of which euler_angles is one
 #include <glm/gtx/euler_angles.hpp>
 
+#include "base/check.h"
+
 namespace hashire::motion {
 
 namespace {
@@ -179,13 +181,13 @@ BvhBody bvhBody(const BodyDimensions& body) {
     j.spine = upper[0], j.shoulderCentre = upper[1], j.headJoint = upper[2], j.headTop = upper[3];
     j.shoulder = upper[4], j.elbow = upper[5], j.wrist = upper[6], j.fingertips = upper[7];
   }
-  if (bvh.clip.channelCount != kChannels) throw std::logic_error("bvhBody: channel layout changed without appendBvhFrame");
+  HASHIRE_CHECK(bvh.clip.channelCount == kChannels, "bvhBody: the channel layout changed without appendBvhFrame");
   return bvh;
 }
 
 void appendBvhFrame(BvhBody& bvh, const BodyPose& pose, const BodyDimensions& body) {
   BvhClip& clip = bvh.clip;
-  if (clip.channelCount != kChannels) throw std::logic_error("appendBvhFrame: not a clip made by bvhBody");
+  HASHIRE_CHECK(clip.channelCount == kChannels, "appendBvhFrame: not a clip made by bvhBody");
   const std::size_t at = clip.values.size();
   clip.values.resize(at + kChannels, 0.0);  // X and Y rotations of the upper body stay 0
   double* v = clip.values.data() + at;

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "base/check.h"
+
 namespace hashire::motion {
 
 namespace {
@@ -19,7 +21,7 @@ const char* channelName(BvhChannel c) {
     case BvhChannel::Yrotation: return "Yrotation";
     case BvhChannel::Zrotation: return "Zrotation";
   }
-  throw std::logic_error("writeBvh: unknown channel");
+  HASHIRE_CHECK(false, "writeBvh: unknown channel {}", static_cast<int>(c));
 }
 
 // Six decimals; a value that rounds to zero is written "0.000000", never "-0.000000", so that equal
@@ -33,22 +35,22 @@ void appendNumber(std::string& out, double v) {
 class Writer {
  public:
   explicit Writer(const BvhClip& clip) : clip_(clip), children_(clip.joints.size()) {
-    if (clip.joints.empty() || clip.joints[0].parent != -1) throw std::logic_error("writeBvh: the first joint must be the root");
-    if (!(clip.frameTime > 0.0) || !std::isfinite(clip.frameTime)) throw std::logic_error("writeBvh: the frame time must be > 0 s");
+    HASHIRE_CHECK(!clip.joints.empty() && clip.joints[0].parent == -1, "writeBvh: the first joint must be the root");
+    HASHIRE_CHECK(clip.frameTime > 0.0 && std::isfinite(clip.frameTime), "writeBvh: the frame time must be > 0 s (got {})", clip.frameTime);
     for (std::size_t j = 0; j < clip.joints.size(); ++j) {
       const BvhJoint& joint = clip.joints[j];
-      if (j > 0 && (joint.parent < 0 || static_cast<std::size_t>(joint.parent) >= j))
-        throw std::logic_error(fmt::format("writeBvh: joint {} ('{}') needs a parent listed before it", j, joint.name));
-      if (joint.name.find_first_of("\r\n") != std::string::npos || (!joint.endSite && joint.name.empty()))
-        throw std::logic_error(fmt::format("writeBvh: joint {} has no name that fits on a line", j));
-      if (joint.endSite && (!joint.channels.empty() || j == 0)) throw std::logic_error("writeBvh: an End Site has no channels and is not the root");
+      HASHIRE_CHECK(j == 0 || (joint.parent >= 0 && static_cast<std::size_t>(joint.parent) < j),
+                    "writeBvh: joint {} ('{}') needs a parent listed before it", j, joint.name);
+      HASHIRE_CHECK(joint.name.find_first_of("\r\n") == std::string::npos && (joint.endSite || !joint.name.empty()),
+                    "writeBvh: joint {} has no name that fits on a line", j);
+      HASHIRE_CHECK(!joint.endSite || (joint.channels.empty() && j != 0), "writeBvh: an End Site has no channels and is not the root");
       if (j > 0) {
-        if (clip.joints[static_cast<std::size_t>(joint.parent)].endSite) throw std::logic_error("writeBvh: an End Site has no children");
+        HASHIRE_CHECK(!clip.joints[static_cast<std::size_t>(joint.parent)].endSite, "writeBvh: an End Site has no children");
         children_[static_cast<std::size_t>(joint.parent)].push_back(j);
       }
       for (std::size_t c = 0; c < joint.channels.size(); ++c)
-        if (joint.firstChannel < 0 || joint.firstChannel + static_cast<int>(c) >= clip.channelCount)
-          throw std::logic_error(fmt::format("writeBvh: joint '{}' has channels outside the frame", joint.name));
+        HASHIRE_CHECK(joint.firstChannel >= 0 && joint.firstChannel + static_cast<int>(c) < clip.channelCount,
+                      "writeBvh: joint '{}' has channels outside the frame", joint.name);
     }
   }
 

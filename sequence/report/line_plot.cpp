@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
+#include "base/check.h"
 #include "renderer/image_output.h"
 #include "sequence/report/report_fonts.h"
 
@@ -245,10 +246,9 @@ void writeSurface(const std::string& path, const std::function<cairo_surface_t*(
 
 void writeLinePlots(const std::string& path, const std::string& title, const std::vector<PlotPanel>& panels, int columns, int panelWidth,
                     int panelHeight) {
-  if (columns < 1) throw std::invalid_argument(fmt::format("{}: plot grid needs at least one column (got {})", path, columns));
-  if (panelWidth < kMinPanelWidth || panelHeight < kMinPanelHeight)
-    throw std::invalid_argument(
-        fmt::format("{}: plot panels must be at least {}x{} pixels (got {}x{})", path, kMinPanelWidth, kMinPanelHeight, panelWidth, panelHeight));
+  HASHIRE_CHECK(columns >= 1, "{}: a plot grid needs at least one column (got {})", path, columns);
+  HASHIRE_CHECK(panelWidth >= kMinPanelWidth && panelHeight >= kMinPanelHeight, "{}: plot panels must be at least {}x{} pixels (got {}x{})", path,
+                kMinPanelWidth, kMinPanelHeight, panelWidth, panelHeight);
   const int used = std::max(1, std::min(columns, static_cast<int>(panels.size())));
   const int rows = std::max(1, (static_cast<int>(panels.size()) + columns - 1) / columns);
   const int width = used * panelWidth, height = static_cast<int>(kFigureTitleHeight) + rows * panelHeight;
