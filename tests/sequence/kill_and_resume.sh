@@ -27,15 +27,17 @@ wait "$pid" 2>/dev/null || true
 no_partial_frames "$WORK/killed" "$CLEAN"
 echo "killed while writing: $(find "$WORK/killed" -maxdepth 1 -name 'f.[0-9]*.exr' | wc -l) EXR frames complete"
 # A frame truncated behind our back (a disk error, a careless copy) is not "done".
-victim=$(find "$WORK/killed" -maxdepth 1 -name 'f.[0-9]*.exr' | sort | head -1)
+# (sed reads all of sort's output: `head -1` may exit first, and with pipefail sort's SIGPIPE failed
+# the script silently whenever the names outgrew one write, i.e. when every frame was done.)
+victim=$(find "$WORK/killed" -maxdepth 1 -name 'f.[0-9]*.exr' | sort | sed -n 1p)
 [ -n "$victim" ] || fail "no frame was written before the kills"
 truncate -s 1000 "$victim"
 out=$("$HASHIRE" render "$SCRIPT" -o "$WORK/killed/f.####.exr" --png --width 128 --height 72 --spp 4 --resume 2>&1) || fail "the resume failed: $out"
 echo "$out"
-echo "$out" | grep -q "already done" || fail "resume did not skip the finished frames"
+grep -q "already done" <<<"$out" || fail "resume did not skip the finished frames"
 rm -f "$WORK"/killed/.f.*.partial-*   # the temporaries the kills left (hidden, never a frame's name)
 same_frames "$CLEAN" "$WORK/killed"
 # Frames made with other settings are not done either: a resume at another spp redoes them all.
 out=$("$HASHIRE" render "$SCRIPT" -o "$WORK/killed/f.####.exr" --frames 0-3 --width 128 --height 72 --spp 2 --resume)
-echo "$out" | grep -q "rendered 4 of frames 0-3.*4 redone" || fail "resume kept frames of other settings: $out"
+grep -q "rendered 4 of frames 0-3.*4 redone" <<<"$out" || fail "resume kept frames of other settings: $out"
 echo PASS
