@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <optional>
 #include <set>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -14,15 +17,19 @@ namespace hashire {
 
 namespace {
 
+constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+
 // Editors count columns in characters, not bytes: a Japanese name before the mistake must not
-// shift the column by two per character.
+// shift the column by two per character. Lines end with LF, CRLF or CR alone, as in scripts; a byte
+// order mark (which nlohmann skips) is no column.
 SourceLocation locateOffset(const std::string& text, std::size_t offset, const std::string& file) {
   SourceLocation where{file, 1, 1, {}};
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
+  const std::size_t start = text.starts_with(kByteOrderMark) ? kByteOrderMark.size() : 0;
+  for (std::size_t i = start; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n' || (text[i] == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'))) {
       ++where.line;
       where.column = 1;
-    } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+    } else if (text[i] != '\r' && (static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
       ++where.column;
     }
   }
@@ -44,20 +51,68 @@ std::string parseMessage(const std::string& what) {
   return "invalid JSON: " + msg;
 }
 
-// nlohmann keeps no positions, so this walks the text it has already accepted (so it may assume
-// valid JSON) and records where each value starts, by field path. It also refuses a key given twice,
-// at the second one, which nlohmann would let replace the first.
-class StartScanner {
+// A step of a field path: an object's key or an array's index.
+struct Step {
+  std::string key;
+  std::size_t index = 0;
+  bool isIndex = false;
+};
+
+// "capsules[3].radius" → capsules, [3], radius.
+std::vector<Step> steps(const std::string& field) {
+  std::vector<Step> out;
+  std::size_t i = 0;
+  while (i < field.size()) {
+    if (field[i] == '.') {
+      ++i;
+    } else if (field[i] == '[') {
+      const std::size_t close = field.find(']', i);
+      if (close == std::string::npos) break;
+      out.push_back({{}, static_cast<std::size_t>(std::strtoull(field.c_str() + i + 1, nullptr, 10)), true});
+      i = close + 1;
+    } else {
+      const std::size_t end = std::min(field.find('.', i), field.find('[', i));
+      out.push_back({field.substr(i, end - i), 0, false});
+      i = end;
+    }
+  }
+  return out;
+}
+
+// nlohmann keeps no positions, so this walks the text it has already accepted (it may assume valid
+// JSON). check() refuses a key given twice, at the second one, which nlohmann would let replace the
+// first, and nesting deeper than kMaxDepth; find() returns where the value (or key) at a path
+// starts, or the deepest part of the path that is there. Memory grows with the depth only: paths
+// are built for a message, never for every value.
+class Walker {
  public:
-  static constexpr int kMaxDepth = 512;  // recursion here; nlohmann's own parser is iterative
+  static constexpr int kMaxDepth = 512;  // this walk recurses; nlohmann's parser does not
 
-  StartScanner(const std::string& text, const std::string& file, std::map<std::string, std::size_t>& starts,
-               std::map<std::string, std::size_t>& keyStarts)
-      : text_(text), file_(file), starts_(starts), keyStarts_(keyStarts) {}
-
-  void run() {
+  Walker(const std::string& text, const std::string& file) : text_(text), file_(file) {
+    if (text_.starts_with(kByteOrderMark)) i_ = kByteOrderMark.size();
     whitespace();
-    value("", 0);
+    root_ = i_;
+  }
+
+  void check() {
+    checking_ = true;
+    i_ = root_;
+    value(0);
+  }
+
+  // The byte offset of the value at `path` (or of its key, when `key`), and how many steps of the
+  // path were found: fewer than all when the path goes where the document does not.
+  std::pair<std::size_t, std::size_t> find(const std::vector<Step>& path, bool key) {
+    checking_ = false;
+    i_ = root_;
+    std::size_t at = root_, found = 0;
+    for (const Step& step : path) {
+      const auto next = enter(step);
+      if (!next) break;
+      at = key && found + 1 == path.size() && !step.isIndex ? next->first : next->second;
+      ++found;
+    }
+    return {at, found};
   }
 
  private:
@@ -70,17 +125,10 @@ class StartScanner {
     where.field = field;
     throw UserError(where, message);
   }
-
-  void value(const std::string& path, int depth) {
-    if (depth > kMaxDepth) fail(i_, path, fmt::format("nested deeper than {} levels", kMaxDepth));
-    starts_.emplace(path, i_);
-    switch (at()) {
-      case '{': object(path, depth); break;
-      case '[': array(path, depth); break;
-      case '"': skipString(); break;
-      default:
-        while (i_ < text_.size() && at() != ',' && at() != ']' && at() != '}' && at() != ' ' && at() != '\t' && at() != '\n' && at() != '\r') ++i_;
-    }
+  std::string pathOfStack() const {
+    std::string out;
+    for (const Step& s : stack_) out += s.isIndex ? fmt::format("[{}]", s.index) : (out.empty() ? "" : ".") + s.key;
+    return out;
   }
 
   void skipString() {
@@ -88,46 +136,99 @@ class StartScanner {
     while (i_ < text_.size() && at() != '"') i_ += at() == '\\' ? 2 : 1;
     ++i_;
   }
+  std::string readKey() {
+    const std::size_t start = i_;
+    skipString();
+    const std::string raw = text_.substr(start, i_ - start);
+    return raw.find('\\') == std::string::npos ? raw.substr(1, raw.size() - 2) : Json::parse(raw).get<std::string>();
+  }
 
-  void object(const std::string& path, int depth) {
+  // Moves past the value at i_ (checking it when check() runs).
+  void value(int depth) {
+    if (depth >= kMaxDepth) fail(i_, {}, fmt::format("nested deeper than {} levels", kMaxDepth));
+    switch (at()) {
+      case '{': object(depth); break;
+      case '[': array(depth); break;
+      case '"': skipString(); break;
+      default:
+        while (i_ < text_.size() && at() != ',' && at() != ']' && at() != '}' && at() != ' ' && at() != '\t' && at() != '\n' && at() != '\r') ++i_;
+    }
+  }
+  void object(int depth) {
     ++i_;
     whitespace();
     std::set<std::string> keys;
     while (at() != '}') {
       const std::size_t keyStart = i_;
-      skipString();
-      const std::string raw = text_.substr(keyStart, i_ - keyStart);
-      const std::string key = raw.find('\\') == std::string::npos ? raw.substr(1, raw.size() - 2) : Json::parse(raw).get<std::string>();
-      const std::string field = JsonDocument::join(path, key);
-      if (!keys.insert(key).second) fail(keyStart, field, "appears twice in the same object (JSON would keep the last silently)");
-      keyStarts_.emplace(field, keyStart);
+      const std::string key = readKey();
+      stack_.push_back({key, 0, false});
+      if (checking_ && !keys.insert(key).second)
+        fail(keyStart, pathOfStack(), "appears twice in the same object (JSON would keep the last silently)");
       whitespace();
       ++i_;  // ':'
       whitespace();
-      value(field, depth + 1);
+      value(depth + 1);
+      stack_.pop_back();
+      whitespace();
+      if (at() == ',') ++i_, whitespace();
+    }
+    ++i_;
+  }
+  void array(int depth) {
+    ++i_;
+    whitespace();
+    for (std::size_t k = 0; at() != ']'; ++k) {
+      stack_.push_back({{}, k, true});
+      value(depth + 1);
+      stack_.pop_back();
       whitespace();
       if (at() == ',') ++i_, whitespace();
     }
     ++i_;
   }
 
-  void array(const std::string& path, int depth) {
+  // From the container at i_, to the element `step` names: its key's and its value's offsets.
+  std::optional<std::pair<std::size_t, std::size_t>> enter(const Step& step) {
+    if (step.isIndex ? at() != '[' : at() != '{') return std::nullopt;
     ++i_;
     whitespace();
-    for (std::size_t k = 0; at() != ']'; ++k) {
-      value(JsonDocument::index(path, k), depth + 1);
+    for (std::size_t k = 0; at() != (step.isIndex ? ']' : '}'); ++k) {
+      const std::size_t keyStart = i_;
+      bool match = step.isIndex && k == step.index;
+      if (!step.isIndex) {
+        match = readKey() == step.key;
+        whitespace();
+        ++i_;  // ':'
+        whitespace();
+      }
+      if (match) return std::pair{keyStart, i_};
+      value(0);
       whitespace();
       if (at() == ',') ++i_, whitespace();
     }
-    ++i_;
+    return std::nullopt;
   }
 
   const std::string& text_;
   const std::string& file_;
-  std::map<std::string, std::size_t>& starts_;
-  std::map<std::string, std::size_t>& keyStarts_;
-  std::size_t i_ = 0;
+  std::size_t i_ = 0, root_ = 0;
+  bool checking_ = false;
+  std::vector<Step> stack_;
 };
+
+// Where a number literal stands outside strings (nlohmann names an overflowing one but not where).
+std::optional<std::size_t> numberAt(const std::string& text, const std::string& literal) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '"') {
+      for (++i; i < text.size() && text[i] != '"'; i += text[i] == '\\' ? 2 : 1) {
+      }
+      continue;
+    }
+    if (text.compare(i, literal.size(), literal) == 0 && (i == 0 || std::string_view(",[: \t\r\n").find(text[i - 1]) != std::string_view::npos))
+      return i;
+  }
+  return std::nullopt;
+}
 
 const char* typeName(const Json& v) {
   if (v.is_number()) return "a number";
@@ -144,18 +245,18 @@ JsonDocument::JsonDocument(const std::string& text, std::string file) : file_(st
   try {
     root_ = Json::parse(text_);
   } catch (const Json::parse_error& e) {
-    // e.byte is the 1-based index of the last character read: the end of the offending token.
+    // e.byte is the 1-based index of the last character read: where the parser stopped.
     throw UserError(locateOffset(text_, e.byte > 0 ? e.byte - 1 : 0, file_), parseMessage(e.what()));
   } catch (const Json::out_of_range& e) {
     // A number too large for a double ("1e999"): nlohmann names the literal but not its position.
     std::string literal = e.what();
     const auto q = literal.find('\'');
     literal = q == std::string::npos ? "" : literal.substr(q + 1, literal.rfind('\'') - q - 1);
-    const auto at = literal.empty() ? std::string::npos : text_.find(literal);
-    const SourceLocation where = at == std::string::npos ? SourceLocation{file_, 0, 0, {}} : locateOffset(text_, at, file_);
+    const auto at = literal.empty() ? std::nullopt : numberAt(text_, literal);
+    const SourceLocation where = at ? locateOffset(text_, *at, file_) : SourceLocation{file_, 0, 0, {}};
     throw UserError(where, fmt::format("invalid JSON: number {} is out of range", literal));
   }
-  StartScanner(text_, file_, starts_, keyStarts_).run();
+  Walker(text_, file_).check();
 }
 
 JsonDocument JsonDocument::load(const std::string& path) { return JsonDocument(readTextFile(path), path); }
@@ -169,30 +270,20 @@ std::string JsonDocument::join(const std::string& field, std::string_view key) {
 std::string JsonDocument::index(const std::string& field, std::size_t i) { return fmt::format("{}[{}]", field, i); }
 
 SourceLocation JsonDocument::locate(const std::string& field) const {
-  // A missing field has no start of its own: walk up ("a.b[2].c" → "a.b[2]" → "a.b" → "a" → "").
-  std::string path = field;
-  for (;;) {
-    if (auto it = starts_.find(path); it != starts_.end()) {
-      SourceLocation where = locateOffset(text_, it->second, file_);
-      where.field = field;
-      return where;
-    }
-    if (path.empty()) return SourceLocation{file_, 0, 0, field};
-    const auto cut = path.find_last_of(".[");
-    path = cut == std::string::npos ? "" : path.substr(0, cut);
-  }
+  // A missing field has no start of its own: the deepest part of its path that is there stands in.
+  const auto [offset, found] = Walker(text_, file_).find(steps(field), false);
+  (void)found;
+  SourceLocation where = locateOffset(text_, offset, file_);
+  where.field = field.empty() ? "(top level)" : field;
+  return where;
 }
 
-void JsonDocument::fail(const std::string& field, const std::string& message) const {
-  SourceLocation where = locate(field);
-  if (where.field.empty()) where.field = "(top level)";
-  throw UserError(where, message);
-}
+void JsonDocument::fail(const std::string& field, const std::string& message) const { throw UserError(locate(field), message); }
 
 void JsonDocument::failAtKey(const std::string& field, const std::string& message) const {
-  const auto it = keyStarts_.find(field);
-  if (it == keyStarts_.end()) fail(field, message);
-  SourceLocation where = locateOffset(text_, it->second, file_);
+  const std::vector<Step> path = steps(field);
+  const auto [offset, found] = Walker(text_, file_).find(path, true);
+  SourceLocation where = found == path.size() ? locateOffset(text_, offset, file_) : locate(field);
   where.field = field;
   throw UserError(where, message);
 }

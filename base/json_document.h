@@ -1,7 +1,7 @@
 #pragma once
 // The one way hashire reads a JSON file a user gave it (scenes, models, clip lists, resolved
 // settings). Three things nlohmann does not do on its own:
-//  - every complaint names the file, line and column: syntax errors at the offending token, a wrong
+//  - every complaint names the file, line and column: syntax errors where the parser stopped, a wrong
 //    value where the value starts, a missing field at the object that lacks it;
 //  - a key given twice in one object is refused ({"radius": -1, "radius": 0.1} would keep the last
 //    silently and hide a value);
@@ -10,7 +10,6 @@
 
 #include <cstdint>
 #include <initializer_list>
-#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -56,8 +55,6 @@ class JsonDocument {
   std::string file_;
   std::string text_;
   Json root_;
-  std::map<std::string, std::size_t> starts_;     // field path → byte offset where its value starts
-  std::map<std::string, std::size_t> keyStarts_;  // field path → byte offset of its key
 };
 
 // One object's fields. Each field asked for (or allowed) is known; finish() refuses the others.

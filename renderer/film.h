@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "base/check.h"
+
 namespace hashire::render {
 
 class Film {
@@ -22,8 +24,15 @@ class Film {
 
   int width() const { return width_; }
   int height() const { return height_; }
-  float* pixel(int x, int y) { return &data_[(static_cast<std::size_t>(y) * width_ + x) * kChannels]; }
-  const float* pixel(int x, int y) const { return &data_[(static_cast<std::size_t>(y) * width_ + x) * kChannels]; }
+  // In the sanitized build (HASHIRE_DCHECKS) a pixel outside the film is a bug named, not a stray write.
+  float* pixel(int x, int y) {
+    HASHIRE_DCHECK(x >= 0 && x < width_ && y >= 0 && y < height_, "pixel ({}, {}) outside a {}x{} film", x, y, width_, height_);
+    return &data_[(static_cast<std::size_t>(y) * width_ + x) * kChannels];
+  }
+  const float* pixel(int x, int y) const {
+    HASHIRE_DCHECK(x >= 0 && x < width_ && y >= 0 && y < height_, "pixel ({}, {}) outside a {}x{} film", x, y, width_, height_);
+    return &data_[(static_cast<std::size_t>(y) * width_ + x) * kChannels];
+  }
   const std::vector<float>& data() const { return data_; }
 
   static constexpr std::uint64_t bytesPerPixel() { return kChannels * sizeof(float); }

@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
@@ -213,6 +214,21 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
     fail(path, "cannot write image: " + (why.empty() ? std::string("unknown error") : why));
   }
   file.commit();
+}
+
+std::vector<unsigned char> encodeJpeg(const Film& film, float exposureEv, int quality) {
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  auto out = OIIO::ImageOutput::create("frame.jpg", &memory);
+  HASHIRE_CHECK(out != nullptr, "OIIO has no JPEG writer: {}", OIIO::geterror());
+  OIIO::ImageSpec spec(film.width(), film.height(), 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  spec.attribute("Compression", fmt::format("jpeg:{}", quality));
+  std::vector<unsigned char> pixels;
+  packDisplayRows(film, DisplayEncoder(std::exp2(exposureEv)), 0, film.height(), pixels);
+  const bool ok = out->open("frame.jpg", spec) && out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) && out->close();
+  HASHIRE_CHECK(ok, "cannot encode a JPEG in memory: {}", out->geterror());
+  return bytes;
 }
 
 }  // namespace hashire::render

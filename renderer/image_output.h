@@ -53,6 +53,9 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
 // for the same file). Files are byte-identical either way. Process-wide (an OIIO attribute).
 void encodeImagesOnTheWritingThread();
 
+// The film's colour as a JPEG in memory (the live view's frames), with the display transfer below.
+std::vector<unsigned char> encodeJpeg(const Film& film, float exposureEv, int quality);
+
 // The PNG/JPEG transfer: linear radiance → 8-bit sRGB code value.
 unsigned char encodeDisplay(float linear, float exposureScale);
 

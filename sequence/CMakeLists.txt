@@ -11,6 +11,8 @@ add_library(hashire_sequence STATIC
   frame_pattern.cpp
   frame_scene.cpp
   frame_selection.cpp
+  live/live_session.cpp
+  live/live_view.cpp
   loaded_script.cpp
   model_loading.cpp
   movie.cpp

@@ -21,7 +21,7 @@ function(hashire_gtests target)
 endfunction()
 
 # Unit and analytic tests, one binary per library as in pbrt-v4.
-add_executable(base_tests base/json_document_test.cpp)
+add_executable(base_tests base/check_test.cpp base/json_document_test.cpp)
 target_link_libraries(base_tests PRIVATE hashire_base GTest::gtest_main hashire_warnings)
 hashire_gtests(base_tests)
 
@@ -55,6 +55,11 @@ add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DI
 find_program(CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
 add_test(NAME format COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/format.cmake)
 
+# tools/: the live server over real HTTP.
+add_executable(tools_tests tools/live_server_test.cpp)
+target_link_libraries(tools_tests PRIVATE hashire_cli GTest::gtest_main hashire_warnings)
+hashire_gtests(tools_tests)
+
 add_subdirectory(cli)
 # Unit tests of sequence/: frame selection, frame claims, sequence limits, frame patterns and the
 # resolved settings. The whole-program behaviour is tests/cli's; faults during a sequence below.
@@ -64,6 +69,7 @@ add_executable(sequence_tests
   sequence/frame_pattern_test.cpp
   sequence/frame_scene_test.cpp
   sequence/frame_selection_test.cpp
+  sequence/live_session_test.cpp
   sequence/render_sequence_test.cpp
   sequence/resolved_settings_test.cpp
   sequence/sequence_limits_test.cpp)

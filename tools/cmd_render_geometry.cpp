@@ -52,7 +52,7 @@ Runner addRenderGeometry(CLI::App& app) {
   auto* cmd = app.add_subcommand("render-geometry", "render a static capsule/sphere scene (docs/geometry.md)");
   cmd->add_option("geometry", args->geometry, "scene JSON file")->required();
   cmd->add_option("-o,--output", args->outputs, "output image (.exr linear with AOVs, .png/.jpg/.tif display); repeatable")->required();
-  addRenderOptions(*cmd, args->render, /*frameOption=*/true);
+  addRenderOptions(*cmd, args->render, /*oneImage=*/true);
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
   return [cmd, args] { return cmd->parsed() ? run(*args) : -1; };
 }

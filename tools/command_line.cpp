@@ -38,6 +38,9 @@ std::string unknownOption(const CLI::App& sub, const std::string& given) {
       const std::size_t d = motion::editDistance(motion::normaliseInput(name), motion::normaliseInput("--" + l));
       if (d < bestDistance) bestDistance = d, best = "--" + l;
     }
+  // A film's own settings, which a user may look for among the options.
+  if (name == "--seed" && sub.get_option_no_throw("--frames"))
+    return fmt::format("{} has no option '--seed': a film's seed is its script's setting (seed = N)", sub.get_name());
   return best.empty() ? fmt::format("{} has no option '{}' (hashire {} --help lists them)", sub.get_name(), name, sub.get_name())
                       : fmt::format("{} has no option '{}' (did you mean '{}'?)", sub.get_name(), name, best);
 }
@@ -57,8 +60,8 @@ int runCommandLine(int argc, char** argv) {
   CLI::App app("hashire: ray-traced film renderer for procedurally generated running and jumping", "hashire");
   app.set_version_flag("--version", "hashire " HASHIRE_VERSION);
   app.require_subcommand(1);
-  const std::vector<Runner> runners = {addRenderGeometry(app), addBench(app),  addFit(app),   addSample(app), addPlan(app),
-                                       addRender(app),         addExport(app), addSweep(app), addAnalyze(app)};
+  const std::vector<Runner> runners = {addRenderGeometry(app), addBench(app),  addFit(app),   addSample(app),  addPlan(app),
+                                       addRender(app),         addExport(app), addSweep(app), addAnalyze(app), addLive(app)};
   // CLI11 answers a mistyped subcommand, or an unknown option before it, with "A subcommand is
   // required", which hides the typo.
   if (argc > 1 && argv[1][0] == '-') {

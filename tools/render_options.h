@@ -15,8 +15,9 @@ struct RenderOptions {
   render::OutputOptions output;
 };
 
-// `frameOption`: whether --frame (the frame number, for one image's noise) is offered; a sequence
-// numbers its own frames.
-void addRenderOptions(CLI::App& command, RenderOptions& options, bool frameOption = false);
+// `oneImage`: whether --frame (the frame number, for one image's noise) and --seed are offered. A
+// sequence numbers its own frames and takes its seed from the script's `seed` setting (so that the
+// resolved settings, and --resume, know it): offering them there would do nothing.
+void addRenderOptions(CLI::App& command, RenderOptions& options, bool oneImage = false);
 
 }  // namespace hashire::tools

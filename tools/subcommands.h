@@ -19,5 +19,6 @@ Runner addRender(CLI::App& app);
 Runner addExport(CLI::App& app);
 Runner addSweep(CLI::App& app);
 Runner addAnalyze(CLI::App& app);
+Runner addLive(CLI::App& app);
 
 }  // namespace hashire::tools

@@ -33,12 +33,12 @@ MotionFrames framesFromBvh(const BvhClip& clip, const FramesFromBvh& options) {
     return -1;
   };
   // The heel: the End Site of the heel joint, which only hashire's skeleton has (CMU's ankle has just
-  // the toe below it).
-  auto heelOf = [&](const std::string& name) {
-    const int joint = clip.find(name);
-    return joint >= 0 ? endSiteOf(joint) : -1;
+  // the toe below it). Exports before the heel joint had the heel as an End Site of the foot itself.
+  auto heelOf = [&](const std::string& name, int ankle) {
+    if (const int joint = clip.find(name); joint >= 0) return endSiteOf(joint);
+    return endSiteOf(ankle);
   };
-  const int rHeel = heelOf(j.rightHeel), lHeel = heelOf(j.leftHeel);
+  const int rHeel = heelOf(j.rightHeel, rAnkle), lHeel = heelOf(j.leftHeel, lAnkle);
   const int rTip = endSiteOf(rBall), lTip = endSiteOf(lBall);
   if (rTip < 0 || lTip < 0)
     throw UserError(SourceLocation{clip.source, 0, 0, {}},

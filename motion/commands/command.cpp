@@ -65,7 +65,7 @@ std::string canonicalText(const Command& c) {
       // paper_commands.cpp reads any decimal number of metres before 跳躍 (2.25跳躍, 10跳躍).
       if (const std::string one = fmt::format("{:.1f}", c.distanceM); one.size() == 3 && std::stod(one) == c.distanceM) return one + "跳躍";
       if (const std::string two = fmt::format("{:.2f}", c.distanceM); c.distanceM < 1 && std::stod(two) == c.distanceM) return two.substr(1) + "跳躍";
-      return number(c.distanceM) + "跳躍";
+      return fmt::format("{}跳躍", c.distanceM);  // the shortest text that reads back as this distance
     }
   }
   return "?";

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <exception>
 #include <span>
@@ -489,9 +490,13 @@ const std::vector<Entry>& lexicon() {
 bool isLetter(char32_t c) { return c >= U'a' && c <= U'z'; }
 
 // English words match whole words only (m is not the start of much; run is not in rune).
-const Entry* longestEntry(std::u32string_view s, std::size_t pos) {
+// "right now" and "right away" are adverbs of time, unless the right is a side (turn right now):
+// `sideFirst` reads the side, for a second attempt at a line the first could not read.
+bool timeOfRight(const std::u32string& text) { return text == U"right now" || text == U"right away"; }
+
+const Entry* longestEntry(std::u32string_view s, std::size_t pos, bool sideFirst) {
   for (const auto& e : lexicon()) {
-    if (!s.substr(pos).starts_with(e.text)) continue;
+    if (!s.substr(pos).starts_with(e.text) || (sideFirst && timeOfRight(e.text))) continue;
     const std::size_t end = pos + e.text.size();
     if (isLetter(e.text.front()) && pos > 0 && isLetter(s[pos - 1])) continue;
     if (isLetter(e.text.back()) && end < s.size() && isLetter(s[end])) continue;
@@ -573,19 +578,27 @@ std::optional<Token> readNumber(std::u32string_view s, std::size_t pos) {
     value = value && fraction ? std::optional<double>(*value + *fraction) : std::nullopt;
   }
   if (!value) return std::nullopt;
+  // Arabic digits, point and all, are read as a script's numbers are, correctly rounded (2.2501 is
+  // the double nearest 2.2501, not 2 + 0.2 + 0.05 + 0.0001).
+  const std::u32string_view written = s.substr(i, end - i);
+  if (std::all_of(written.begin(), written.end(), [](char32_t c) { return isArabic(c) || c == U'.'; })) {
+    const std::string ascii(written.begin(), written.end());
+    double exact = 0.0;
+    if (const auto [ptr, error] = std::from_chars(ascii.data(), ascii.data() + ascii.size(), exact); error == std::errc()) value = exact;
+  }
   Token t;
   t.tag = Tag::kNumber, t.value = negative ? -*value : *value, t.begin = pos, t.end = end;
   return t;
 }
 
-std::optional<std::vector<Token>> tokenize(std::u32string_view s) {
+std::optional<std::vector<Token>> tokenize(std::u32string_view s, bool sideFirst) {
   std::vector<Token> out;
   for (std::size_t pos = 0; pos < s.size();) {
     if (s[pos] == U' ') {
       ++pos;
       continue;
     }
-    const Entry* word = longestEntry(s, pos);
+    const Entry* word = longestEntry(s, pos, sideFirst);
     const auto number = readNumber(s, pos);
     if (number && (!word || number->end > pos + word->text.size())) {
       out.push_back(*number), pos = number->end;
@@ -778,7 +791,7 @@ std::optional<Reading> readRun(const Parts& p, const Context& ctx) {
     if (p.quantity) return std::nullopt;  // jog at 12 km/h: which one?
     return Reading{{Command{CommandKind::kSetSpeed, 0, 0, p.adverb == Adverb::kGentle ? kJogKmh : kSprintKmh}, Command{CommandKind::kRun}}, {}};
   }
-  if (p.adverb != Adverb::kNone) return std::nullopt;  // 少し走れ: a little of what?
+  if (p.adverb != Adverb::kNone && p.adverb != Adverb::kSudden) return std::nullopt;  // 少し走れ: a little of what? (now: as every command is)
   if (!p.quantity) return Reading{{Command{CommandKind::kRun}}, {}};
   if (!isSpeed(*p.quantity, false)) return std::nullopt;  // run 15: fifteen what?
   Reading r = setSpeed(*p.quantity, ctx);
@@ -805,14 +818,15 @@ std::optional<Reading> readStop(const Parts& p, const Context&) {
 std::optional<Reading> readTurn(const Parts& p, const Context& ctx) {
   double degrees = p.fixedDegrees != 0 ? p.fixedDegrees : 90.0;
   switch (p.adverb) {
-    case Adverb::kNone: break;
+    case Adverb::kNone:
+    case Adverb::kSudden: break;  // now: as every command is
     case Adverb::kLittle:
     case Adverb::kGentle:
     case Adverb::kDiagonal: degrees = 45.0; break;
     case Adverb::kSharp: degrees = 135.0; break;
     default: return std::nullopt;  // 大きく曲がる is a wide turn, not a larger angle: not read
   }
-  if (p.adverb != Adverb::kNone && (p.quantity || p.fixedDegrees != 0)) return std::nullopt;
+  if (p.adverb != Adverb::kNone && p.adverb != Adverb::kSudden && (p.quantity || p.fixedDegrees != 0)) return std::nullopt;
   if (p.quantity && p.fixedDegrees != 0) return std::nullopt;
   if (p.quantity) {
     if (p.quantity->jisoku || (p.quantity->unit != Unit::kNone && p.quantity->unit != Unit::kDegree)) return std::nullopt;
@@ -833,7 +847,8 @@ std::optional<Reading> readSpeedChange(const Parts& p, const Context& ctx, doubl
   if (hasDirection(p)) return std::nullopt;
   double kmh = 1.0;
   switch (p.adverb) {
-    case Adverb::kNone: break;
+    case Adverb::kNone:
+    case Adverb::kSudden: break;  // now: as every command is
     case Adverb::kLittle:
     case Adverb::kGentle: kmh = 0.5; break;
     case Adverb::kMuch: kmh = 3.0; break;
@@ -855,7 +870,8 @@ std::optional<Reading> readJump(const Parts& p, const Context& ctx) {
   if (hasDirection(p)) return std::nullopt;
   Command c{CommandKind::kJump};
   switch (p.adverb) {
-    case Adverb::kNone: break;
+    case Adverb::kNone:
+    case Adverb::kSudden: break;  // now: as every command is
     case Adverb::kLittle:
     case Adverb::kGentle: c.manner = Manner::kGentle; break;
     case Adverb::kMuch:
@@ -889,7 +905,7 @@ std::optional<Reading> readParts(Parts p, bool ownSegment, const Context& ctx) {
   if (p.verbs.empty()) {
     if (!ownSegment) return std::nullopt;
     // A side on its own: a turn (right, 右へ, slightly left, 軽く左へ, 右に45度).
-    if (hasDirection(p)) return readTurn(p, ctx);
+    if (hasDirection(p)) return p.adverb == Adverb::kSudden ? std::nullopt : readTurn(p, ctx);  // "right now": which?
     // 時速15キロ on its own: the canonical text of an absolute speed.
     if (p.adverb != Adverb::kNone || !p.quantity || !isSpeed(*p.quantity, false)) return std::nullopt;
     return setSpeed(*p.quantity, ctx);
@@ -944,11 +960,9 @@ std::u32string lowerAscii(std::u32string_view s) {
   return out;
 }
 
-}  // namespace
-
-std::optional<std::vector<Command>> parseNaturalLanguage(std::u32string_view input, const SourceLocation& where) {
+std::optional<std::vector<Command>> readLine(std::u32string_view input, const SourceLocation& where, bool sideFirst) {
   const std::u32string lower = lowerAscii(input);
-  const auto tokens = tokenize(lower);
+  const auto tokens = tokenize(lower, sideFirst);
   if (!tokens) return std::nullopt;
   const auto clauses = splitClauses(*tokens);
   if (!clauses) return std::nullopt;
@@ -967,6 +981,13 @@ std::optional<std::vector<Command>> parseNaturalLanguage(std::u32string_view inp
     commands.insert(commands.end(), r.commands.begin(), r.commands.end());
   }
   return commands;
+}
+
+}  // namespace
+
+std::optional<std::vector<Command>> parseNaturalLanguage(std::u32string_view input, const SourceLocation& where) {
+  if (auto commands = readLine(input, where, false)) return commands;
+  return readLine(input, where, true);  // turn right now: the right was a side
 }
 
 const std::vector<std::u32string>& naturalLanguageExamples() {

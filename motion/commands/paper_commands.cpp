@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
+#include <cmath>
 #include <numeric>
 
 #include <fmt/format.h>
@@ -59,7 +61,13 @@ std::optional<double> jumpDistance(std::u32string_view s) {
   const std::string body = sign ? ascii.substr(1) : ascii;
   const bool digits = std::any_of(body.begin(), body.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (!digits || std::count(body.begin(), body.end(), '.') > 1 || body.find_first_of("+-") != std::string::npos) return std::nullopt;
-  const double d = std::stod(body.front() == '.' ? "0" + body : body);
+  const std::string number = body.front() == '.' ? "0" + body : body;
+  double d = 0.0;
+  const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), d);
+  if (error == std::errc::result_out_of_range)  // 400 nines, or 0.000…1: far outside any jump either way
+    d = number.find_first_not_of('0') < number.find('.') ? HUGE_VAL : 0.0;
+  else if (error != std::errc() || end != number.data() + number.size())
+    return std::nullopt;
   return ascii.front() == '-' ? -d : d;
 }
 

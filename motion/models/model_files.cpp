@@ -164,6 +164,13 @@ RunningModelParameters runningModelFromJson(const std::string& text, const std::
   p.harmonics = static_cast<int>(top.integer("harmonics", 1, 16));
   std::tie(p.minSpeedKmh, p.maxSpeedKmh) = range(top, "valid_speed_kmh");
   p.omega = linear(top, "omega");
+  // Laws of speed: what they must give over the whole valid range (linear, so at its two ends).
+  const auto overSpeeds = [&](std::string_view key, const Linear& law, double lo, double hi, const char* what) {
+    for (double v : {p.minSpeedKmh, p.maxSpeedKmh})
+      if (const double x = law.slope * v + law.intercept; !(x > lo && x < hi))
+        top.fail(key, fmt::format("gives {} at {} km/h, inside valid_speed_kmh: {}", x, v, what));
+  };
+  overSpeeds("omega", p.omega, 0.0, 1e3, "a stride frequency must be more than 0 rad/s");
   JsonObject angles(doc, top.required("angles"), "angles");
   for (int i = 0; i < kAngleCount; ++i) {
     const std::string name(kAngleNames[i]);
@@ -194,6 +201,7 @@ RunningModelParameters runningModelFromJson(const std::string& text, const std::
   surge.allow({"equation"});
   surge.finish();
   p.stanceFraction = linear(top, "stance_fraction");
+  overSpeeds("stance_fraction", p.stanceFraction, 0.0, 1.0, "a stance is a fraction of the stride, between 0 and 1");
   JsonObject ranges(doc, top.required("captured_range_deg"), "captured_range_deg");
   for (int i = 0; i < kAngleCount; ++i) {
     const auto [min, max] = range(ranges, kAngleNames[i]);
@@ -217,6 +225,7 @@ JumpingModelParameters jumpingModelFromJson(const std::string& text, const std::
   checkKind(top, "jumping");
   JumpingModelParameters p;
   std::tie(p.minDistance, p.maxDistance) = range(top, "valid_distance_m");
+  if (!(p.minDistance > 0.0)) top.fail("valid_distance_m", "the shortest jump must be more than 0 m");
   JsonObject phases(doc, top.required("phase_seconds"), "phase_seconds");
   const char* names[] = {"countermovement", "push_off", "flight", "landing"};
   for (int k = 0; k < kJumpPhaseCount; ++k) {

@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
+#include "base/user_error.h"
+
 namespace hashire::motion {
 
 namespace {
@@ -410,6 +412,11 @@ void Timeline::simulate() {
                                             : fmt::format("the jump is cut by duration = {} s (it has not begun)", duration_)});
       }
       if (fixedEnd || (settled && waiting.empty() && next >= events.size())) break;
+      // A safety net: a motion that never settles (no model file the loader accepts does that) must
+      // not simulate for ever.
+      if (t > duration_ + 1e-9 && t > kMaxUnsettledSeconds + (events.empty() ? 0.0 : events.back().time))
+        throw UserError(SourceLocation{script_.file, events.empty() ? 0 : events.back().line, 0, {}},
+                        fmt::format("the motion has not come to rest {} s after the last command: give a duration", kMaxUnsettledSeconds));
       duration_ = t;
     }
     s.time = t;

@@ -40,6 +40,8 @@ constexpr double kGravity = 9.81;
 // trunk up to 18° (tan⁻¹(3.5/9.81) = 19.6°).
 constexpr double kMaxAccelerationMs2 = 3.5;
 constexpr double kMaxBrakingMs2 = 3.0;
+// Without a duration, a film lasts until the motion is at rest: at most this long after the last command.
+constexpr double kMaxUnsettledSeconds = 600.0;
 constexpr double kGentleBrakingMs2 = 0.5 * kMaxBrakingMs2;
 constexpr double kMaxJerkMs3 = 10.0;  // the trunk's lean a/g then changes at most ≈ 58°/s
 // A stop plants the next foot that lands once the speed is below this, and gathers the other to it.

@@ -1,5 +1,6 @@
 #include "base/json_document.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 namespace hashire {
@@ -67,6 +68,33 @@ TEST(JsonDocument, TypedReadsRefuseWhatDoesNotFit) {
 TEST(JsonDocument, DeepNestingIsAnErrorNotACrash) {
   const std::string deep = std::string(100'000, '[') + std::string(100'000, ']');
   EXPECT_NE(errorOf([&] { JsonDocument(deep, "d.json"); }).find("nested deeper than 512 levels"), std::string::npos);
+  EXPECT_EQ(errorOf([] { JsonDocument(std::string(512, '[') + std::string(512, ']'), "d.json"); }), "(no error)");
+  EXPECT_EQ(errorOf([] { JsonDocument(std::string(513, '[') + std::string(513, ']'), "d.json"); }), "d.json:1:513: nested deeper than 512 levels");
+}
+
+TEST(JsonDocument, AByteOrderMarkAndEveryLineEndingAreRead) {
+  // nlohmann skips a BOM; the checks and the positions must too.
+  EXPECT_EQ(errorOf([] { JsonDocument("\xEF\xBB\xBF{\"a\": 1, \"a\": 2}", "d.json"); }),
+            "d.json:1:10: a: appears twice in the same object (JSON would keep the last silently)");
+  for (const char* newline : {"\n", "\r\n", "\r"}) {
+    const JsonDocument doc(fmt::format("{{{0} \"a\": 1,{0} \"b\": \"x\"{0}}}", newline), "d.json");
+    EXPECT_EQ(errorOf([&] { doc.number(doc.root()["b"], "b"); }), "d.json:3:7: b: expected a number, found a string")
+        << "newline " << int(newline[0]);
+  }
+}
+
+TEST(JsonDocument, ANumberTooLargeIsFoundWhereItIsNotInAString) {
+  EXPECT_EQ(errorOf([] { JsonDocument("{\"x\": \"1e999\",\n \"y\": [0, 1e999]}", "d.json"); }),
+            "d.json:2:11: invalid JSON: number 1e999 is out of range");
+}
+
+TEST(JsonDocument, PositionsOfFieldsThatAreNotThereAreTheirNearestPart) {
+  const JsonDocument doc("{\n \"a\": [{}, {\"b\": 1}]\n}", "d.json");
+  EXPECT_EQ(doc.locate("a[1].b").line, 2);
+  EXPECT_EQ(doc.locate("a[1].b").column, 18);
+  EXPECT_EQ(doc.locate("a[1].c").column, 12);  // a[1] is there, c is not
+  EXPECT_EQ(doc.locate("a[7]").column, 7);     // a is there, [7] is not
+  EXPECT_EQ(doc.locate("z").column, 1);        // nothing of it: the document
 }
 
 }  // namespace

@@ -143,6 +143,7 @@ cli_error(render.chunk_index_too_big "hashire: error: --chunk: expected I/N with
 cli_error(render.chunk_of_zero "hashire: error: --chunk: expected I/N with 0 <= I < N <= 100000 (got '1/0')" ${seq} --chunk 1/0)
 cli_error(render.chunk_not_a_fraction "hashire: error: --chunk: expected I/N with 0 <= I < N <= 100000 (got 'x')" ${seq} --chunk x)
 cli_error(render.chunk_too_many "hashire: error: --chunk: expected I/N with 0 <= I < N <= 100000 (got '0/100001')" ${seq} --chunk 0/100001)
+cli_error(render.seed_option "hashire: error: render has no option '--seed': a film's seed is its script's setting (seed = N)" ${seq} --seed 7)
 cli_error(render.frames_backwards "hashire: error: --frames: expected A-B with 0 <= A <= B (got '5-2')" ${seq} --frames 5-2)
 cli_error(render.frames_not_a_range "hashire: error: --frames: expected A-B with 0 <= A <= B (got 'x')" ${seq} --frames x)
 cli_error(render.frames_beyond_script "hashire: error: --frames: the script has frames 0-144 (got '0-9999')" ${seq} --frames 0-9999)
@@ -420,7 +421,7 @@ cli_error(main.no_subcommand "hashire: error: A subcommand is required")
 cli_error(main.unknown_option "hashire: error: unknown option '--frobnicate' (before a subcommand, only --help and --version; a subcommand's options come after it)" --frobnicate)
 cli_error(main.option_before_subcommand "hashire: error: unknown option '--threads' (before a subcommand, only --help and --version; a subcommand's options come after it)"
           --threads=2 render ${stop} -o "@DIR@/f.####.exr")
-cli_error(main.unknown_subcommand "hashire: error: unknown subcommand 'paint' (known: render-geometry, bench, fit, sample, plan, render, export, sweep, analyze)" paint)
+cli_error(main.unknown_subcommand "hashire: error: unknown subcommand 'paint' (known: render-geometry, bench, fit, sample, plan, render, export, sweep, analyze, live)" paint)
 
 # Files and folders in the wrong place.
 script_error(script_is_folder "hashire: error: bad: is a folder, not a file" bad)

@@ -312,6 +312,11 @@ const std::vector<Case> kPhrases = {
     {"かるく跳んで", "軽く跳躍"},
     {"小さく跳べ", "軽く跳躍"},
     {"a little jump", "軽く跳躍"},
+    // Now: as every command is (a stop: the usual, hardest one).
+    {"急に跳べ", "跳躍"},
+    {"turn right now", "右折"},
+    {"take a left right away", "左折"},
+    {"jump immediately", "跳躍"},
     // Stops by manner.
     {"そっと止まれ", "ゆっくり停止"},
     {"ゆっくり止まってください", "ゆっくり停止"},
@@ -477,7 +482,6 @@ const std::vector<Refusal> kRefused = {
     {"jog faster", "unknown command"},                 // jog carries its own speed
     {"jog at 12 km/h", "unknown command"},
     {"思い切り止まれ", "unknown command"},              // all-out goes with run and jump, not stop
-    {"急に跳べ", "unknown command"},                    // suddenly goes with stop only
     {"jump hard", "unknown command"},                   // hard is a sharp turn, not a long jump
     {"jump 2 m as far as you can", "unknown command"},  // a distance and all-out
     {"軽く2メートル跳べ", "unknown command"},

@@ -1,0 +1,149 @@
+#include "sequence/live/live_session.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "base/user_error.h"
+#include "motion/commands/command_parser.h"
+
+namespace hashire::sequence {
+
+using motion::Script;
+using motion::ScriptEvent;
+
+double LiveSession::steadySeconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+LiveSession::LiveSession(Script base, motion::RunningModel running, motion::JumpingModel jumping, Clock clock)
+    : clock_(std::move(clock)),
+      script_(std::move(base)),
+      baseEvents_(script_.events.size()),
+      running_(std::move(running)),
+      jumping_(std::move(jumping)) {
+  // The live timeline ends where this session says, not where the base script did.
+  script_.settings.duration.reset();
+  script_.settingLines.erase("duration");
+  wallAt_ = clock_();
+  std::unique_lock lock(mutex_);
+  rebuild(lock);
+}
+
+double LiveSession::nowLocked() const { return paused_ ? sessionAt_ : sessionAt_ + (clock_() - wallAt_) * factor_; }
+
+double LiveSession::now() const {
+  std::lock_guard lock(mutex_);
+  return nowLocked();
+}
+
+void LiveSession::rebuild(std::unique_lock<std::mutex>& lock) {
+  Script script = script_;
+  const double last = script.events.empty() ? 0.0 : script.events.back().time;
+  const double horizon = std::max(nowLocked(), last) + kLiveHorizonSeconds;
+  script.settings.duration = horizon;
+  const std::uint64_t version = version_;
+  lock.unlock();
+  auto built = std::make_shared<const motion::Timeline>(std::move(script), running_, jumping_);
+  lock.lock();
+  if (version != version_) return;  // the script changed meanwhile: that change rebuilds
+  timeline_ = std::move(built);
+  horizon_ = horizon;
+}
+
+double LiveSession::submit(std::string_view text) {
+  if (text.size() > kMaxLiveCommandBytes)
+    throw UserError(SourceLocation{"command", 0, 0, {}}, fmt::format("longer than {} bytes (got {})", kMaxLiveCommandBytes, text.size()));
+  // A script line holds one command: no line breaks, and # would start a comment in the recording.
+  for (char c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == '#' || c == '=')
+      throw UserError(SourceLocation{"command", 0, 0, {}}, "a command is one line of text, without control characters, # or =");
+  ScriptEvent event;
+  event.input = std::string(text);
+  event.commands = motion::parseCommandText(event.input, SourceLocation{"command", 0, 0, {}});
+  std::unique_lock lock(mutex_);
+  if (nowLocked() > kMaxLiveSessionSeconds)
+    throw UserError(SourceLocation{"command", 0, 0, {}}, "the session is an hour long, the longest script: restart it, or render the recording");
+  const double previous = script_.events.empty() ? -1.0 : script_.events.back().time;
+  event.time = std::max(nowLocked(), previous + 0.001);
+  event.line = static_cast<int>(script_.events.size()) + 1;
+  const double time = event.time;
+  script_.events.push_back(std::move(event));
+  ++version_;
+  rebuild(lock);
+  return time;
+}
+
+void LiveSession::pause() {
+  std::lock_guard lock(mutex_);
+  if (paused_) return;
+  sessionAt_ = nowLocked();
+  paused_ = true;
+}
+
+void LiveSession::resume() {
+  std::lock_guard lock(mutex_);
+  if (!paused_) return;
+  wallAt_ = clock_();
+  paused_ = false;
+}
+
+void LiveSession::restart() {
+  std::unique_lock lock(mutex_);
+  script_.events.resize(baseEvents_);
+  sessionAt_ = 0.0;
+  wallAt_ = clock_();
+  ++version_;
+  rebuild(lock);
+}
+
+void LiveSession::setSpeedFactor(double factor) {
+  if (!(factor >= 0.05 && factor <= 4.0))
+    throw UserError(SourceLocation{"speed factor", 0, 0, {}}, fmt::format("must be from 0.05 to 4 (got {})", factor));
+  std::lock_guard lock(mutex_);
+  sessionAt_ = nowLocked();
+  wallAt_ = clock_();
+  factor_ = factor;
+}
+
+LiveStatus LiveSession::status() const {
+  std::lock_guard lock(mutex_);
+  return {nowLocked(), paused_, factor_, script_.events.size(), script_.events.size() > baseEvents_ ? script_.events.back().input : std::string()};
+}
+
+std::vector<LiveEntry> LiveSession::recent(std::size_t count) const {
+  std::lock_guard lock(mutex_);
+  std::vector<LiveEntry> out;
+  for (std::size_t i = script_.events.size() > count ? script_.events.size() - count : 0; i < script_.events.size(); ++i)
+    out.push_back({script_.events[i].time, script_.events[i].input, motion::canonicalText(script_.events[i].commands)});
+  return out;
+}
+
+std::shared_ptr<const motion::Timeline> LiveSession::timeline() {
+  std::unique_lock lock(mutex_);
+  if (nowLocked() > horizon_ - kLiveLookahead) {
+    ++version_;  // the same script, further: nothing else may replace it meanwhile
+    rebuild(lock);
+  }
+  return timeline_;
+}
+
+std::string LiveSession::recording() const {
+  std::lock_guard lock(mutex_);
+  const auto& s = script_.settings;
+  std::string out = "# A hashire live session: `hashire render` of this file renders the motion that was seen.\n";
+  out += fmt::format("fps = {}\nspeed = {}\nbody_height = {}\njump_distance = {}\nmodel = {}\n", s.fps, s.speedKmh, s.bodyHeight, s.jumpDistance,
+                     s.model);
+  out += fmt::format("camera = {}\ncamera_azimuth = {}\ncamera_elevation = {}\n", s.camera, s.cameraAzimuth, s.cameraElevation);
+  // Only if it was set: a fixed camera without it frames the whole path.
+  if (script_.settingLines.count("camera_view_height")) out += fmt::format("camera_view_height = {}\n", s.cameraViewHeight);
+  if (s.camera == "fixed" && s.cameraTarget) out += fmt::format("camera_target = {}, {}\n", (*s.cameraTarget)[0], (*s.cameraTarget)[1]);
+  if (s.camera != "fixed") out += fmt::format("camera_follow = {}\n", s.cameraFollow);
+  out += fmt::format("seed = {}\n", s.seed);
+  // The film lasts as long as the session so far (and at least to its last command).
+  const double last = script_.events.empty() ? 0.0 : script_.events.back().time;
+  out += fmt::format("duration = {}\n", std::max({nowLocked(), last, 0.001}));
+  for (const ScriptEvent& e : script_.events) out += fmt::format("{} {}\n", e.time, e.input);
+  return out;
+}
+
+}  // namespace hashire::sequence

@@ -1,0 +1,90 @@
+// hashire live [SCRIPT] [--port P] [--bind ADDR] [--width W --height H] [--spp N] [--record FILE]:
+// the paper's interactive screen as a local web page (docs/live.md). Ctrl-C stops it and keeps the
+// recording.
+
+#include <atomic>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "base/atomic_file.h"
+#include "base/user_error.h"
+#include "renderer/embree_device.h"
+#include "renderer/render_settings.h"
+#include "sequence/live/live_session.h"
+#include "sequence/live/live_view.h"
+#include "sequence/loaded_script.h"
+#include "sequence/model_loading.h"
+#include "tools/interruption.h"
+#include "tools/live/live_server.h"
+#include "tools/subcommands.h"
+
+namespace hashire::tools {
+
+namespace {
+
+struct Args {
+  std::string script;
+  std::string models = sequence::kDefaultModelDir;
+  LiveServerOptions server;
+  sequence::LiveLook look;
+};
+
+// The session's starting point: a script's settings and commands, or the defaults and none.
+sequence::LiveSession startSession(const Args& a) {
+  if (a.script.empty()) {
+    motion::Script empty;
+    empty.file = "live";
+    const std::string form = sequence::resolveRunningForm(a.models, empty.settings.model);
+    return sequence::LiveSession(std::move(empty), sequence::loadRunningModel(a.models, form), sequence::loadJumpingModel(a.models));
+  }
+  sequence::LoadedScript loaded = sequence::loadScript(a.script, a.models);
+  return sequence::LiveSession(loaded.script(), loaded.timeline.runningModel(), loaded.timeline.jumpingModel());
+}
+
+int run(const Args& a) {
+  render::RenderSettings size;
+  size.width = a.look.width, size.height = a.look.height, size.spp = a.look.stillSpp;
+  render::validate(size);
+  if (a.look.movingSpp < 1 || a.look.movingSpp > a.look.stillSpp)
+    throw UserError(SourceLocation{{}, 0, 0, "--spp"}, fmt::format("must be from 1 to --still-spp ({}) (got {})", a.look.stillSpp, a.look.movingSpp));
+  if (!a.server.recordPath.empty()) ensureOutputFolder(a.server.recordPath);
+  sequence::LiveSession session = startSession(a);
+  sequence::LatestFrame frames;
+  LiveServer server(session, frames, a.server);
+  const int port = server.bind();
+  const render::EmbreeDevice device;
+  const InterruptionGuard interruption;
+  std::thread view([&] { sequence::runLiveView(device, session, a.look, frames, interruption.flag()); });
+  std::thread http([&] { server.listen(); });
+  if (a.server.bind != "127.0.0.1" && a.server.bind != "localhost" && a.server.bind != "::1")
+    fmt::print(stderr, "hashire: warning: listening on {}: anyone who can reach it can drive this session\n", a.server.bind);
+  fmt::print("hashire live: open http://{}:{}/  (Ctrl-C to stop)\n", a.server.bind == "0.0.0.0" ? "127.0.0.1" : a.server.bind, port);
+  std::fflush(stdout);
+  while (!interruption.raised()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  view.join();  // the view closes the frames, which ends every stream
+  server.stop();
+  http.join();
+  server.saveRecording();
+  if (!a.server.recordPath.empty()) fmt::print("hashire live: the session is in {}\n", a.server.recordPath);
+  return 0;
+}
+
+}  // namespace
+
+Runner addLive(CLI::App& app) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("live", "type commands and watch the ray-traced runner obey them, in a web page");
+  cmd->add_option("script", args->script, "a command script to start from (it plays, then you type on)");
+  cmd->add_option("--port", args->server.port, "the HTTP port (0: any free one)")->capture_default_str()->check(CLI::Range(0, 65535));
+  cmd->add_option("--bind", args->server.bind, "the address to listen on (only this machine by default)")->capture_default_str();
+  cmd->add_option("--width", args->look.width, "view width in pixels")->capture_default_str();
+  cmd->add_option("--height", args->look.height, "view height in pixels")->capture_default_str();
+  cmd->add_option("--spp", args->look.movingSpp, "samples per pixel of a frame while the runner moves")->capture_default_str();
+  cmd->add_option("--still-spp", args->look.stillSpp, "what a still view is refined to")->capture_default_str();
+  cmd->add_option("--record", args->server.recordPath, "keep the session as a command script (written after every command)");
+  cmd->add_option("--models", args->models, "folder of fitted model files")->capture_default_str();
+  return [cmd, args] { return cmd->parsed() ? run(*args) : -1; };
+}
+
+}  // namespace hashire::tools
