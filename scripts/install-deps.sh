@@ -13,6 +13,8 @@ packages=(
   libcairo2-dev                         # report plots (PNG and SVG)
   ffmpeg                                # render --movie, and its test
   slurm-wlm munge                       # tests/slurm: a real single-node cluster
+  libcpp-httplib-dev                    # hashire live: the HTTP server
+  chromium python3-websocket            # tests/live: the live page in a real headless browser (DevTools protocol)
 )
 
 missing=()

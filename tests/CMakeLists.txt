@@ -60,6 +60,15 @@ add_executable(tools_tests tools/live_server_test.cpp)
 target_link_libraries(tools_tests PRIVATE hashire_cli GTest::gtest_main hashire_warnings)
 hashire_gtests(tools_tests)
 
+# The live page in a real browser (Debian's chromium, headless, through its DevTools protocol, with
+# Debian's python3 and python3-websocket); skipped (77) without them.
+find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DEBIAN_PYTHON3)
+  add_test(NAME live.browser COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/live/browser_test.py $<TARGET_FILE:hashire>
+                                     ${CMAKE_CURRENT_BINARY_DIR}/live/browser)
+  set_tests_properties(live.browser PROPERTIES SKIP_RETURN_CODE 77 LABELS browser TIMEOUT 180)
+endif()
+
 add_subdirectory(cli)
 # Unit tests of sequence/: frame selection, frame claims, sequence limits, frame patterns and the
 # resolved settings. The whole-program behaviour is tests/cli's; faults during a sequence below.

@@ -390,6 +390,14 @@ cli_error(bench.sequence_too_few_frames "hashire: error: --frames: the bench com
 cli_error(bench.sequence_bad_codec "hashire: error: exr-compression: unknown EXR codec 'lzma' (none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab)"
           bench --sequence ${stop} --exr-compression zips:1,lzma)
 
+# ---- live ------------------------------------------------------------------------------------------------
+cli_error(live.port_out_of_range "hashire: error: --port: Value 70000 not in range 0 to 65535" live --port 70000)
+cli_error(live.width_zero "hashire: error: width: must be in [1, 16384] (got 0)" live --width 0)
+cli_error(live.spp_above_still "hashire: error: --spp: must be from 1 to --still-spp (64) (got 100)" live --spp 100)
+cli_error(live.bind_not_an_address "hashire: error: --port: cannot listen on 999.1.1.1:0 (in use, or not an address of this machine)" live --bind 999.1.1.1 --port 0)
+cli_error(live.missing_script "hashire: error: nowhere.txt: cannot open file" live nowhere.txt)
+cli_error(live.record_under_a_file "hashire: error: bad/empty.json/session.txt: 'bad/empty.json' is a file, not a folder" live --record bad/empty.json/session.txt)
+
 # ---- sweep -----------------------------------------------------------------------------------------------
 set(sw sweep ${stop} -o @DIR@/sweep)
 cli_error(sweep.neither "hashire: error: sweep needs one of --speeds FIRST:LAST:STEP or --distances FIRST:LAST:STEP" ${sw})
