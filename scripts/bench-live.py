@@ -30,6 +30,13 @@ def stream_frames(port, on_frame, stop):
             buffer = buffer[head_end + 4 + size + 2:]
     conn.close()
 
+def get_state(port):
+    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+    conn.request("GET", "/state")
+    state = json.loads(conn.getresponse().read())
+    conn.close()
+    return state
+
 def post(port, path, body):
     conn = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
     conn.request("POST", path, body=body.encode("utf-8"), headers={"Content-Type": "text/plain; charset=utf-8"})
@@ -44,19 +51,20 @@ def main():
     parser.add_argument("--width", type=int, default=640)
     parser.add_argument("--height", type=int, default=360)
     parser.add_argument("--port", type=int, default=18765)
+    parser.add_argument("--script", help="start the session from this script (a long one shows the rebuild's cost)")
     args = parser.parse_args()
-    server = subprocess.Popen([args.hashire, "live", "--port", str(args.port), "--width", str(args.width), "--height", str(args.height)],
+    server = subprocess.Popen([args.hashire, "live", "--port", str(args.port), "--width", str(args.width), "--height", str(args.height)]
+                              + ([args.script] if args.script else []),
                               stdout=subprocess.PIPE, text=True)
     server.stdout.readline()  # "hashire live: open …" once it listens
     frames, stop = [], threading.Event()
     reader = threading.Thread(target=stream_frames, args=(args.port, lambda t, n, c: frames.append((t, n, c)), stop))
     reader.start()
-    post(args.port, "/command", "走れ")
+    commands = post(args.port, "/command", "走れ") and get_state(args.port)["commands"]
     time.sleep(2.0)  # running at speed
     # Frames per second while it moves, and latencies of commands typed meanwhile.
     start = time.monotonic()
     latencies = []
-    commands = 1
     for text in ["045左折", "加速", "090右折", "減速", "045左折", "加速", "跳躍", "045右折"]:
         if time.monotonic() - start > args.seconds:
             break

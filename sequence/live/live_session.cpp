@@ -42,11 +42,13 @@ void LiveSession::rebuild(std::unique_lock<std::mutex>& lock) {
   const double horizon = std::max(nowLocked(), last) + kLiveHorizonSeconds;
   script.settings.duration = horizon;
   const std::uint64_t version = version_;
+  const std::size_t commands = script.events.size();
   lock.unlock();
   auto built = std::make_shared<const motion::Timeline>(std::move(script), running_, jumping_);
   lock.lock();
   if (version != version_) return;  // the script changed meanwhile: that change rebuilds
   timeline_ = std::move(built);
+  timelineCommands_ = commands;
   horizon_ = horizon;
 }
 
@@ -118,12 +120,13 @@ std::vector<LiveEntry> LiveSession::recent(std::size_t count) const {
   return out;
 }
 
-std::shared_ptr<const motion::Timeline> LiveSession::timeline() {
+std::shared_ptr<const motion::Timeline> LiveSession::timeline(std::size_t* commands) {
   std::unique_lock lock(mutex_);
   if (nowLocked() > horizon_ - kLiveLookahead) {
     ++version_;  // the same script, further: nothing else may replace it meanwhile
     rebuild(lock);
   }
+  if (commands) *commands = timelineCommands_;
   return timeline_;
 }
 

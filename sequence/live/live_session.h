@@ -63,7 +63,10 @@ class LiveSession {
   // The last `count` commands, oldest first.
   std::vector<LiveEntry> recent(std::size_t count) const;
   // The timeline as of now: valid (equal to the recording's) up to at least now + kLiveLookahead.
-  std::shared_ptr<const motion::Timeline> timeline();
+  // `commands`, when given, is how many commands that timeline holds: a command is seen once the
+  // timeline that has it is built, which is what a frame reports (the count entered runs ahead while
+  // it builds).
+  std::shared_ptr<const motion::Timeline> timeline(std::size_t* commands = nullptr);
   // The session as a command script: the settings in force, duration = now, every command with
   // its time. `hashire render` of it renders the motion that was seen.
   std::string recording() const;
@@ -81,6 +84,7 @@ class LiveSession {
   motion::RunningModel running_;
   motion::JumpingModel jumping_;
   std::shared_ptr<const motion::Timeline> timeline_;
+  std::size_t timelineCommands_ = 0;
   std::uint64_t version_ = 0;  // bumped by every change of script_; a rebuild of an older one is dropped
   double horizon_ = 0.0;       // the duration timeline_ was built for
   // The session clock: sessionAt_ at wall time wallAt_, advancing at factor_ unless paused.

@@ -73,11 +73,13 @@ void runLiveView(const render::EmbreeDevice& device, LiveSession& session, const
   std::uint64_t number = 0;
   while (!stop.load()) {
     const auto started = std::chrono::steady_clock::now();
-    const LiveStatus status = session.status();
-    if (auto now = session.timeline(); now != timeline) {
+    LiveStatus status = session.status();
+    std::size_t seen = 0;  // the commands this frame shows: those of the timeline it is drawn from
+    if (auto now = session.timeline(&seen); now != timeline) {
       timeline = std::move(now);
       camera = std::make_unique<FrameCamera>(*timeline, static_cast<double>(look.width) / look.height);
     }
+    status.commands = seen;
     scene = frameScene(*timeline, *camera, status.time);
     const bool still = passes > 0 && samePicture(scene, shown);
     if (still && passes * look.movingSpp >= look.stillSpp) {  // refined as far as it goes: wait for a change
