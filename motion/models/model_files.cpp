@@ -161,7 +161,7 @@ RunningModelParameters runningModelFromJson(const std::string& text, const std::
     p.form = RunningForm::kFourier;
   else
     top.fail("form", "expected \"sine\" or \"fourier\"");
-  p.harmonics = static_cast<int>(top.integer("harmonics", 1, 16));
+  p.harmonics = static_cast<int>(top.integer("harmonics", 1, kMaxHarmonics));
   std::tie(p.minSpeedKmh, p.maxSpeedKmh) = range(top, "valid_speed_kmh");
   p.omega = linear(top, "omega");
   // Laws of speed: what they must give over the whole valid range (linear, so at its two ends).

@@ -9,6 +9,7 @@
 // validated once; sampling it is cheap and never fails (speeds are clamped by the caller, see
 // validSpeeds()).
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,11 @@ struct Linear {
 
 enum class RunningForm { kSine, kFourier };
 
+constexpr int kMaxHarmonics = 16;  // a Fourier form with more would fit the noise of one stride
+
 struct RunningModelParameters {
   RunningForm form = RunningForm::kSine;
-  int harmonics = 1;  // K; 1 for the sine form
+  int harmonics = 1;  // K, 1 to kMaxHarmonics; 1 for the sine form
   Linear omega;       // rad/s
   // Sine form: per angle amplitude (deg), phase (rad), offset (deg).
   std::array<Linear, kAngleCount> amplitude{}, phase{}, offset{};
