@@ -20,18 +20,18 @@ namespace {
 using nlohmann::json;
 
 // A session with a small, fast view, served until the fixture goes.
-class LiveServerTest : public ::testing::Test {
+class LiveServerFixture : public ::testing::Test {
  protected:
-  LiveServerTest()
+  explicit LiveServerFixture(double commandsPerSecond = 20.0)
       : session_(motion::Script{}, sequence::loadRunningModel(sequence::kDefaultModelDir, "default"),
                  sequence::loadJumpingModel(sequence::kDefaultModelDir)),
-        server_(session_, frames_, LiveServerOptions{"127.0.0.1", 0, {}, 20.0}) {
+        server_(session_, frames_, LiveServerOptions{"127.0.0.1", 0, {}, commandsPerSecond}) {
     port_ = server_.bind();
     look_.width = 64, look_.height = 36, look_.stillSpp = 4;
     view_ = std::thread([this] { sequence::runLiveView(device_, session_, look_, frames_, stop_); });
     http_ = std::thread([this] { server_.listen(); });
   }
-  ~LiveServerTest() override {
+  ~LiveServerFixture() override {
     stop_ = true;
     view_.join();
     server_.stop();
@@ -64,6 +64,15 @@ class LiveServerTest : public ::testing::Test {
   std::atomic<bool> stop_{false};
   std::thread view_, http_;
   int port_ = 0;
+};
+
+class LiveServerTest : public LiveServerFixture {};
+
+// One command every two seconds, a burst of one: counted, not timed (a command takes well under 2 s,
+// even in the sanitized build, so the second of two in a row is refused).
+class RateLimitedLiveServerTest : public LiveServerFixture {
+ protected:
+  RateLimitedLiveServerTest() : LiveServerFixture(0.5) {}
 };
 
 TEST_F(LiveServerTest, ThePageAndItsFilesAreServedFromTheBinary) {
@@ -162,15 +171,12 @@ TEST_F(LiveServerTest, ControlsPauseResumeSlowAndRestart) {
     EXPECT_EQ(post("/control", body, 400, "application/json")["ok"], false) << body;
 }
 
-TEST_F(LiveServerTest, TooManyCommandsASecondAreAnswered429) {
-  int refused = 0;
-  for (int i = 0; i < 60; ++i) {
-    auto res = client().Post("/command", "加速", "text/plain");
-    ASSERT_TRUE(res);
-    refused += res->status == 429 ? 1 : 0;
-  }
-  EXPECT_GT(refused, 0);
-  EXPECT_LT(state()["commands"].get<int>(), 60);
+TEST_F(RateLimitedLiveServerTest, TooManyCommandsASecondAreAnswered429) {
+  EXPECT_EQ(post("/command", "走れ", 200)["ok"], true);
+  const json refused = post("/command", "加速", 429);
+  EXPECT_EQ(refused["ok"], false);
+  EXPECT_NE(refused["error"].get<std::string>().find("more than 0.5 commands a second"), std::string::npos) << refused["error"];
+  EXPECT_EQ(state()["commands"], 1);  // the refused one was not entered
 }
 
 // The stream: multipart JPEG parts, each the newest frame; a client that leaves mid-stream costs the

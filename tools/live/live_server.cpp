@@ -58,7 +58,8 @@ struct LiveServer::RateLimit {
   std::mutex mutex;
   double tokens, capacity, perSecond;
   std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
-  explicit RateLimit(double rate) : tokens(2 * rate), capacity(2 * rate), perSecond(rate) {}
+  // Bursts of two seconds' worth, and at least one command.
+  explicit RateLimit(double rate) : tokens(std::max(1.0, 2 * rate)), capacity(std::max(1.0, 2 * rate)), perSecond(rate) {}
   bool take() {
     std::lock_guard lock(mutex);
     const auto now = std::chrono::steady_clock::now();
