@@ -53,6 +53,9 @@ void LiveSession::rebuild(std::unique_lock<std::mutex>& lock) {
 }
 
 double LiveSession::submit(std::string_view text) {
+  // What a pipe or a paste adds around a line: a byte order mark, the line's own ending.
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.remove_suffix(1);
   if (text.size() > kMaxLiveCommandBytes)
     throw UserError(SourceLocation{"command", 0, 0, {}}, fmt::format("longer than {} bytes (got {})", kMaxLiveCommandBytes, text.size()));
   // A script line holds one command: no line breaks, and # would start a comment in the recording.
@@ -63,13 +66,19 @@ double LiveSession::submit(std::string_view text) {
   event.input = std::string(text);
   event.commands = motion::parseCommandText(event.input, SourceLocation{"command", 0, 0, {}});
   std::unique_lock lock(mutex_);
-  if (nowLocked() > kMaxLiveSessionSeconds)
+  // At the time now, among a starting script's commands still to come (they still come); a
+  // millisecond after any command at the same moment (typed while paused), as a script's times
+  // must increase.
+  double time = nowLocked();
+  auto at = std::upper_bound(script_.events.begin(), script_.events.end(), time, [](double t, const ScriptEvent& e) { return t < e.time; });
+  if (at != script_.events.begin() && time < std::prev(at)->time + 0.001) time = std::prev(at)->time + 0.001;
+  while (at != script_.events.end() && at->time <= time) time = at->time + 0.001, ++at;
+  if (time > kMaxLiveSessionSeconds)
     throw UserError(SourceLocation{"command", 0, 0, {}}, "the session is an hour long, the longest script: restart it, or render the recording");
-  const double previous = script_.events.empty() ? -1.0 : script_.events.back().time;
-  event.time = std::max(nowLocked(), previous + 0.001);
-  event.line = static_cast<int>(script_.events.size()) + 1;
-  const double time = event.time;
-  script_.events.push_back(std::move(event));
+  event.time = time;
+  event.line = static_cast<int>(at - script_.events.begin()) + 1;
+  script_.events.insert(at, std::move(event));
+  for (std::size_t i = 0; i < script_.events.size(); ++i) script_.events[i].line = static_cast<int>(i) + 1;
   ++version_;
   rebuild(lock);
   return time;
@@ -142,9 +151,11 @@ std::string LiveSession::recording() const {
   if (s.camera == "fixed" && s.cameraTarget) out += fmt::format("camera_target = {}, {}\n", (*s.cameraTarget)[0], (*s.cameraTarget)[1]);
   if (s.camera != "fixed") out += fmt::format("camera_follow = {}\n", s.cameraFollow);
   out += fmt::format("seed = {}\n", s.seed);
-  // The film lasts as long as the session so far (and at least to its last command).
+  // The film lasts as long as the session so far (and at least to its last command), an hour at most.
   const double last = script_.events.empty() ? 0.0 : script_.events.back().time;
-  out += fmt::format("duration = {}\n", std::max({nowLocked(), last, 0.001}));
+  out += fmt::format("duration = {}\n", std::min(std::max({nowLocked(), last, 0.001}), kMaxLiveSessionSeconds));
+  // A script needs a command: a session in which nothing was typed is a figure standing.
+  if (script_.events.empty()) out += "0 停止  # nothing was typed\n";
   for (const ScriptEvent& e : script_.events) out += fmt::format("{} {}\n", e.time, e.input);
   return out;
 }

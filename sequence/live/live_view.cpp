@@ -70,6 +70,7 @@ void runLiveView(const render::EmbreeDevice& device, LiveSession& session, const
   render::Film sum(look.width, look.height), spare;
   int passes = 0;
   SceneDescription shown;
+  std::size_t shownCommands = 0;
   std::uint64_t number = 0;
   while (!stop.load()) {
     const auto started = std::chrono::steady_clock::now();
@@ -81,7 +82,9 @@ void runLiveView(const render::EmbreeDevice& device, LiveSession& session, const
     }
     status.commands = seen;
     scene = frameScene(*timeline, *camera, status.time);
-    const bool still = passes > 0 && samePicture(scene, shown);
+    // Still: the same picture from the same timeline (a command typed while paused is a new frame,
+    // so that its frame reports it, even before the clock moves on to show it).
+    const bool still = passes > 0 && samePicture(scene, shown) && seen == shownCommands;
     if (still && passes * look.movingSpp >= look.stillSpp) {  // refined as far as it goes: wait for a change
       std::this_thread::sleep_for(kMinFrameTime);
       continue;
@@ -101,6 +104,7 @@ void runLiveView(const render::EmbreeDevice& device, LiveSession& session, const
       }
     ++passes;
     shown = scene;
+    shownCommands = seen;
     spare = std::move(result.film);
     const motion::MotionState s = timeline->stateAt(status.time);
     LiveFrame frame;

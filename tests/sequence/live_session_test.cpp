@@ -85,6 +85,40 @@ TEST(LiveSession, AScriptPlaysFirstAndTheSessionGoesOnAfterIt) {
   EXPECT_EQ(live.status().commands, 2u);
 }
 
+TEST(LiveSession, ACommandTypedDuringTheStartingScriptTakesEffectThen) {
+  Clock clock;
+  LiveSession live = session(clock, "0 走れ\n6 右折\n9 跳躍\n");
+  clock.wall += 2.0;
+  EXPECT_NEAR(live.submit("停止"), 2.0, 1e-9);  // now, not after the script's last command
+  const motion::Script recorded = motion::parseScript(live.recording(), "session.txt");
+  ASSERT_EQ(recorded.events.size(), 4u);
+  EXPECT_EQ(recorded.events[1].input, "停止");  // in time order, the script's later commands still to come
+  EXPECT_EQ(recorded.events[2].input, "右折");
+}
+
+TEST(LiveSession, EveryRecordingIsAScriptThatRenders) {
+  Clock clock;
+  LiveSession idle = session(clock);
+  clock.wall += 3.0;
+  EXPECT_NO_THROW(motion::parseScript(idle.recording(), "idle.txt"));  // nothing typed: a figure standing
+  // Past the hour (a script's longest) at four times the speed: commands are refused, and the
+  // recording still ends at the hour.
+  LiveSession longer = session(clock);
+  longer.submit("走れ");
+  longer.setSpeedFactor(4.0);
+  clock.wall += 1000.0;
+  EXPECT_THROW(longer.submit("停止"), UserError);
+  const motion::Script recorded = motion::parseScript(longer.recording(), "long.txt");
+  EXPECT_EQ(*recorded.settings.duration, kMaxLiveSessionSeconds);
+  // A script ending just before the hour leaves no room: refused, not recorded past it.
+  Clock edge;
+  LiveSession late = session(edge, "0 走れ\n3599.999 停止\n");
+  edge.wall += 3600.0;
+  EXPECT_NO_THROW(late.submit("加速"));          // at the hour itself: the last moment a script may have
+  EXPECT_THROW(late.submit("加速"), UserError);  // a millisecond after it
+  EXPECT_NO_THROW(motion::parseScript(late.recording(), "late.txt"));
+}
+
 TEST(LiveSession, PauseSlowMotionAndCommandsTypedWhilePaused) {
   Clock clock;
   LiveSession live = session(clock);
@@ -120,6 +154,9 @@ TEST(LiveSession, RefusedInputChangesNothing) {
   EXPECT_EQ(errorOf("speed = 12"), "command: a command is one line of text, without control characters, # or =");
   EXPECT_EQ(errorOf("run\nstop"), "command: a command is one line of text, without control characters, # or =");
   EXPECT_EQ(errorOf(std::string(501, 'a')), "command: longer than 500 bytes (got 501)");
+  EXPECT_EQ(errorOf("\xEF\xBB\xBF走れ\n"), "(no error)");  // a pasted line's BOM and ending go
+  EXPECT_EQ(live.recent(1).front().input, "走れ");
+  live.restart();
   EXPECT_NE(errorOf("\xff走れ").find("invalid UTF-8"), std::string::npos);
   EXPECT_EQ(live.status().commands, 0u);
   EXPECT_EQ(live.recent(5).size(), 0u);

@@ -10,6 +10,7 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "base/user_error.h"
 #include "motion/script/script.h"
 #include "renderer/embree_device.h"
 #include "sequence/model_loading.h"
@@ -169,6 +170,45 @@ TEST_F(LiveServerTest, ControlsPauseResumeSlowAndRestart) {
   EXPECT_LT(r["time_s"].get<double>(), 0.5);
   for (const char* body : {"", "[]", R"({"action": 3})", R"({"action": "fly"})", R"({"action": "speed"})", R"({"action": "speed", "factor": 100})"})
     EXPECT_EQ(post("/control", body, 400, "application/json")["ok"], false) << body;
+}
+
+TEST_F(LiveServerTest, OtherSitesAndOtherPortsAreRefused) {
+  // A page of another site, or a DNS name rebound to 127.0.0.1, is not this server's client.
+  auto foreign = client().Post("/control", {{"Origin", "http://evil.example"}}, R"({"action": "pause"})", "text/plain");
+  ASSERT_TRUE(foreign);
+  EXPECT_EQ(foreign->status, 403);
+  auto rebound = client().Get("/state", {{"Host", "evil.example:80"}});
+  ASSERT_TRUE(rebound);
+  EXPECT_EQ(rebound->status, 403);
+  EXPECT_EQ(state()["paused"], false);
+  auto own = client().Post("/control", {{"Origin", "http://127.0.0.1:" + std::to_string(port_)}}, R"({"action": "pause"})", "text/plain");
+  ASSERT_TRUE(own);
+  EXPECT_EQ(own->status, 200);
+  // A second server cannot take the port (the library's SO_REUSEPORT would have let it).
+  sequence::LiveSession other(motion::Script{}, sequence::loadRunningModel(sequence::kDefaultModelDir, "default"),
+                              sequence::loadJumpingModel(sequence::kDefaultModelDir));
+  sequence::LatestFrame otherFrames;
+  LiveServer second(other, otherFrames, LiveServerOptions{"127.0.0.1", port_, {}, 10.0});
+  EXPECT_THROW(second.bind(), UserError);
+}
+
+TEST_F(LiveServerTest, WhatTheLibraryRefusesItselfAnswersJsonToo) {
+  auto options = client().Options("/command");
+  ASSERT_TRUE(options);
+  EXPECT_EQ(options->status, 405);
+  auto huge = client().Post("/command", std::string(5 << 20, 'x'), "text/plain");
+  ASSERT_TRUE(huge);
+  EXPECT_EQ(huge->status, 413);
+  EXPECT_EQ(json::parse(huge->body)["error"], "the request is larger than 4 MB");
+}
+
+TEST_F(LiveServerTest, ACommandTypedWhilePausedIsReportedByTheNextFrame) {
+  post("/control", R"({"action": "pause"})", 200, "application/json");
+  post("/command", "走れ", 200);
+  json s = state();
+  for (int i = 0; i < 200 && s["frame_commands"] != 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20)), s = state();
+  EXPECT_EQ(s["frame_commands"], 1);
+  EXPECT_EQ(s["paused"], true);
 }
 
 TEST_F(RateLimitedLiveServerTest, TooManyCommandsASecondAreAnswered429) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <mutex>
 
 #include <fmt/format.h>
@@ -20,6 +21,8 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kBoundary = "hashireframe";
+constexpr std::size_t kWorkers = 48;  // requests served at once (each open stream holds one)
+constexpr int kMaxStreams = 32;       // open streams at once; more are answered 503
 constexpr std::size_t kRecentCommands = 20;
 
 void reply(httplib::Response& res, int status, const json& body) {
@@ -79,6 +82,16 @@ LiveServer::LiveServer(sequence::LiveSession& session, sequence::LatestFrame& fr
       rate_(std::make_unique<RateLimit>(options_.commandsPerSecond)) {
   // A command is short; a megabyte is read (to be refused with a message), not cut off by the socket.
   server_->set_payload_max_length(4 << 20);
+  // Every open page holds a worker for its stream: more workers than the library's 8, and a client
+  // that stops sending mid-request is dropped after a few seconds instead of holding one.
+  server_->new_task_queue = [] { return new httplib::ThreadPool(kWorkers); };
+  server_->set_read_timeout(5, 0);
+  // Only SO_REUSEADDR: the library also sets SO_REUSEPORT, which let a second `hashire live` share a
+  // port with the first (each client then met one session or the other).
+  server_->set_socket_options([](socket_t socket) {
+    int yes = 1;
+    ::setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof(yes));
+  });
   routes();
 }
 
@@ -86,6 +99,24 @@ LiveServer::~LiveServer() = default;
 
 void LiveServer::routes() {
   httplib::Server& s = *server_;
+  // Another web page the user has open must not drive the session (a text/plain POST needs no
+  // preflight) nor read it through a rebound DNS name: the Host must be this server's, and an
+  // Origin, when a browser sends one, too.
+  s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    const auto ours = [this](const std::string& host) {
+      const std::string port = fmt::format(":{}", port_);
+      for (const std::string& name : {std::string("127.0.0.1"), std::string("localhost"), std::string("[::1]"), options_.bind})
+        if (host.size() == name.size() + port.size() && host.starts_with(name) && host.ends_with(port)) return true;
+      return options_.bind == "0.0.0.0" || options_.bind == "::";  // listening everywhere: any name reaches it
+    };
+    const std::string origin = req.get_header_value("Origin");
+    const std::string host = req.get_header_value("Host");
+    if (!ours(host) || (!origin.empty() && !(origin.starts_with("http://") && ours(origin.substr(7))))) {
+      refuse(res, 403, "this page belongs to another site (Host or Origin is not this server's)");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
   s.Get("/", [](const httplib::Request&, httplib::Response& res) { res.set_content(std::string(kLivePage), "text/html; charset=utf-8"); });
   s.Get("/live.js",
         [](const httplib::Request&, httplib::Response& res) { res.set_content(std::string(kLiveScript), "text/javascript; charset=utf-8"); });
@@ -115,10 +146,14 @@ void LiveServer::routes() {
   // The view: each part is the newest frame when it is sent, so a slow client skips frames
   // instead of falling behind. Its headers say which frame and which session time it shows.
   s.Get("/stream", [this](const httplib::Request&, httplib::Response& res) {
+    if (streams_->load() >= kMaxStreams) return refuse(res, 503, fmt::format("{} views are open already: close one", kMaxStreams));
     auto seen = std::make_shared<std::uint64_t>(0);
+    // Counted while the stream is open (the provider lives as long as the response).
+    ++*streams_;
+    auto open = std::shared_ptr<void>(nullptr, [streams = streams_](void*) { --*streams; });
     res.set_header("Cache-Control", "no-store");
     res.set_chunked_content_provider(
-        fmt::format("multipart/x-mixed-replace; boundary={}", kBoundary), [this, seen](std::size_t, httplib::DataSink& sink) {
+        fmt::format("multipart/x-mixed-replace; boundary={}", kBoundary), [this, seen, open](std::size_t, httplib::DataSink& sink) {
           const auto frame = frames_.waitNewer(*seen, std::chrono::milliseconds(1000));
           if (frames_.closed()) {
             sink.done();
@@ -150,6 +185,7 @@ void LiveServer::routes() {
       } else if (action == "resume") {
         session_.resume();
       } else if (action == "restart") {
+        keepTake();
         session_.restart();
         saveRecording();
       } else if (action == "speed") {
@@ -172,17 +208,24 @@ void LiveServer::routes() {
     };
   };
   for (const char* path : {"/", "/live.js", "/live.css", "/state", "/frame.jpg", "/stream", "/script"})
-    s.Post(path, wrongMethod("GET")), s.Put(path, wrongMethod("GET")), s.Delete(path, wrongMethod("GET"));
+    s.Post(path, wrongMethod("GET")), s.Put(path, wrongMethod("GET")), s.Patch(path, wrongMethod("GET")), s.Delete(path, wrongMethod("GET")),
+        s.Options(path, wrongMethod("GET"));
   for (const char* path : {"/command", "/control"})
-    s.Get(path, wrongMethod("POST")), s.Put(path, wrongMethod("POST")), s.Delete(path, wrongMethod("POST"));
+    s.Get(path, wrongMethod("POST")), s.Put(path, wrongMethod("POST")), s.Patch(path, wrongMethod("POST")), s.Delete(path, wrongMethod("POST")),
+        s.Options(path, wrongMethod("POST"));
+  // Whatever the library refuses itself (a body too large, a request it cannot read) answers JSON too.
   s.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
-    if (res.status == 404) refuse(res, 404, fmt::format("no such page: {}", req.path));
+    if (res.status == 404) return refuse(res, 404, fmt::format("no such page: {}", req.path));
+    if (!res.body.empty()) return;
+    const int status = res.status;
+    refuse(res, status, status == 413 ? "the request is larger than 4 MB" : fmt::format("the request could not be read (HTTP {})", status));
   });
 }
 
 int LiveServer::bind() {
   const int port =
       options_.port == 0 ? server_->bind_to_any_port(options_.bind) : (server_->bind_to_port(options_.bind, options_.port) ? options_.port : -1);
+  port_ = port;
   if (port < 0)
     throw UserError(SourceLocation{{}, 0, 0, "--port"},
                     fmt::format("cannot listen on {}:{} (in use, or not an address of this machine)", options_.bind, options_.port));
@@ -192,6 +235,19 @@ int LiveServer::bind() {
 void LiveServer::listen() { server_->listen_after_bind(); }
 
 void LiveServer::stop() { server_->stop(); }
+
+void LiveServer::keepTake() {
+  if (options_.recordPath.empty() || session_.recent(1).empty()) return;
+  // session.txt → session.take1.txt, take2, …: a restart does not lose what was recorded.
+  const std::filesystem::path path(options_.recordPath);
+  const std::string take = (path.parent_path() / fmt::format("{}.take{}{}", path.stem().string(), ++takes_, path.extension().string())).string();
+  try {
+    writeFileAtomically(take, session_.recording());
+    fmt::print(stderr, "hashire live: restarted; the take before is in {}\n", take);
+  } catch (const UserError& e) {
+    fmt::print(stderr, "hashire: warning: {}\n", e.what());
+  }
+}
 
 void LiveServer::saveRecording() const {
   if (options_.recordPath.empty()) return;

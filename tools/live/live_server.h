@@ -3,6 +3,7 @@
 // style, embedded in the binary; commands, state, controls and the recording as JSON and text; the
 // frames as a multipart JPEG stream. Every client shares the one session.
 
+#include <atomic>
 #include <memory>
 #include <string>
 
@@ -35,12 +36,16 @@ class LiveServer {
 
  private:
   void routes();
+  void keepTake();  // before a restart: the recording so far as FILE.takeN.EXT
   sequence::LiveSession& session_;
   sequence::LatestFrame& frames_;
   LiveServerOptions options_;
   std::unique_ptr<httplib::Server> server_;
   struct RateLimit;
   std::unique_ptr<RateLimit> rate_;
+  std::shared_ptr<std::atomic<int>> streams_ = std::make_shared<std::atomic<int>>(0);
+  int port_ = 0;
+  int takes_ = 0;  // restarts that kept a take
 };
 
 }  // namespace hashire::tools
