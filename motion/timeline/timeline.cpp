@@ -261,7 +261,10 @@ void Timeline::stepGait(MotionState& s) {
       glide_.to = s.position + forward * glm::dot(print.ground - s.position, forward);
       glide_.fromWeight = s.runWeight;
       glide_.gathered = false;
-      targetHeading_ = s.heading;
+      // The feet stop turning with the last steps: what is left of a turn is kept for the next 走れ,
+      // as a turn given while standing is (it used to be dropped, and the frozen yaw rate then
+      // turned the next start a few degrees the other way).
+      s.yawRate = 0.0;
       plant(s, side, &print);
       glide_.planted = openStep_[side];
       continue;

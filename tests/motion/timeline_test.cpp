@@ -234,6 +234,20 @@ TEST(Timeline, AGentleJumpIsTheShortestAndAForcefulOneTheLongest) {
   EXPECT_LE(m.slideMax, 0.05);
 }
 
+// A stop's last steps end a turn where the feet are; what is left of it waits for the next 走れ, as a
+// turn given while standing does, and never turns the other way.
+TEST(Timeline, ATurnCutShortByAStopIsFinishedByTheNextRun) {
+  const Motion r("duration = 12\n0 走れ\n2 右折\n2.001 停止\n6 走れ\n");
+  double previous = 0.0;
+  for (double t = 2.0; t <= 12.0; t += 0.05) {
+    const double heading = r.timeline.stateAt(t).heading;
+    EXPECT_LE(heading, previous + 1e-9) << t;  // only ever to the right
+    previous = heading;
+  }
+  EXPECT_GT(r.timeline.stateAt(5.0).heading, -std::numbers::pi / 2 + 0.1);     // standing part-way round
+  EXPECT_NEAR(r.timeline.stateAt(12.0).heading, -std::numbers::pi / 2, 1e-4);  // 0.006°
+}
+
 TEST(Timeline, RunningSpeedFollowsTheCommandsSmoothly) {
   const Motion r("speed = 12\n0 走れ\n3 加速\n");
   const Timeline& t = r.timeline;
