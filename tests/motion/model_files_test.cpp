@@ -41,15 +41,19 @@ TEST(ModelFiles, CommittedModelsRecordTheirClipsAndErrors) {
   EXPECT_NE(committed("jumping.json").find("105_41.bvh"), std::string::npos);
 }
 
+// What reading `text` with `read` says: its UserError, or "(no error)".
+template <typename Read>
+std::string errorOf(Read read, const std::string& text, const char* file) {
+  try {
+    read(text, file);
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 TEST(ModelFiles, MalformedFilesNameTheField) {
-  auto errorOf = [](const std::string& text) {
-    try {
-      runningModelFromJson(text, "m.json");
-    } catch (const UserError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
+  const auto errorOf = [](const std::string& text) { return motion::errorOf(runningModelFromJson, text, "m.json"); };
   EXPECT_EQ(errorOf(R"({"model": "jumping"})"), "m.json:1:11: model: expected \"running\"");
   EXPECT_EQ(errorOf(R"({"model": "running", "form": "cubic"})"), "m.json:1:30: form: expected \"sine\" or \"fourier\"");
   const std::string good = committed("running_sine.json");
@@ -69,14 +73,7 @@ TEST(ModelFiles, MalformedFilesNameTheField) {
 
 TEST(ModelFiles, InconsistentJumpingModelsAreUserErrors) {
   // Each of these would break a promise JumpingModel checks as a bug; the loader must catch it first.
-  auto errorOf = [](const std::string& text) {
-    try {
-      jumpingModelFromJson(text, "j.json");
-    } catch (const UserError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
+  const auto errorOf = [](const std::string& text) { return motion::errorOf(jumpingModelFromJson, text, "j.json"); };
   const std::string good = committed("jumping.json");
   EXPECT_EQ(errorOf(good), "(no error)");
   nlohmann::json j = nlohmann::json::parse(good);
