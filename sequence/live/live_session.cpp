@@ -52,7 +52,7 @@ void LiveSession::rebuild(std::unique_lock<std::mutex>& lock) {
   horizon_ = horizon;
 }
 
-double LiveSession::submit(std::string_view text) {
+double LiveSession::submit(std::string_view text, std::vector<std::string>* warnings) {
   // What a pipe or a paste adds around a line: a byte order mark, the line's own ending.
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.remove_suffix(1);
@@ -77,10 +77,17 @@ double LiveSession::submit(std::string_view text) {
     throw UserError(SourceLocation{"command", 0, 0, {}}, "the session is an hour long, the longest script: restart it, or render the recording");
   event.time = time;
   event.line = static_cast<int>(at - script_.events.begin()) + 1;
+  const auto index = at - script_.events.begin();
   script_.events.insert(at, std::move(event));
   for (std::size_t i = 0; i < script_.events.size(); ++i) script_.events[i].line = static_cast<int>(i) + 1;
   ++version_;
   rebuild(lock);
+  // The command's line in the timeline's script (best effort: a command entered meanwhile by another
+  // client may have moved it; then its warnings are another's, and none is better than those).
+  const int line = static_cast<int>(index) + 1;
+  if (warnings && timeline_ && timelineCommands_ == script_.events.size())
+    for (const motion::TimelineWarning& w : timeline_->warnings())
+      if (w.line == line) warnings->push_back(w.message);
   return time;
 }
 

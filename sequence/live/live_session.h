@@ -49,7 +49,9 @@ class LiveSession {
   // naming "command" as its place) and enters it at the session time now, or 1 ms after the
   // previous command if that is later (commands typed while paused), so that the recording's times
   // increase strictly as a script's must. Returns the time it took effect.
-  double submit(std::string_view text);
+  // `warnings`, when given, gets what the timeline says of the command (a jump clamped to the model's
+  // range, a turn kept for the next 走れ, …), as a script's line warnings.
+  double submit(std::string_view text, std::vector<std::string>* warnings = nullptr);
 
   void pause();
   void resume();

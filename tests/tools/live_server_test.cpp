@@ -118,6 +118,14 @@ TEST_F(LiveServerTest, ACommandTakesEffectAndShowsInTheState) {
   EXPECT_EQ(download->get_header_value("Content-Disposition"), "attachment; filename=\"session.txt\"");
 }
 
+TEST_F(LiveServerTest, ACommandDoneOtherwiseThanAskedSaysSo) {
+  // Standing, a 9.9 m jump is clamped to the jumping model's range, and 加速 does nothing: warnings.
+  const json jump = post("/command", "9.9跳躍", 200);
+  ASSERT_EQ(jump["warnings"].size(), 1u) << jump;
+  EXPECT_NE(jump["warnings"][0].get<std::string>().find("jump distance 9.9 m is outside the jumping model's valid range"), std::string::npos);
+  EXPECT_EQ(post("/command", "走れ", 200)["warnings"].size(), 0u);
+}
+
 TEST_F(LiveServerTest, BadCommandsAnswer400WithTheParsersMessageAndChangeNothing) {
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"", "command: empty command"},

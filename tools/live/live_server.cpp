@@ -125,9 +125,12 @@ void LiveServer::routes() {
   s.Post("/command", [this](const httplib::Request& req, httplib::Response& res) {
     if (!rate_->take()) return refuse(res, 429, fmt::format("more than {} commands a second: wait a moment", options_.commandsPerSecond));
     try {
-      const double time = session_.submit(req.body);
-      const auto entry = session_.recent(1).front();
-      reply(res, 200, {{"ok", true}, {"time_s", time}, {"input", entry.input}, {"canonical", entry.canonical}});
+      std::vector<std::string> warnings;
+      const double time = session_.submit(req.body, &warnings);
+      std::string input = req.body, canonical;
+      for (const auto& e : session_.recent(kRecentCommands))
+        if (e.time == time) input = e.input, canonical = e.canonical;
+      reply(res, 200, {{"ok", true}, {"time_s", time}, {"input", input}, {"canonical", canonical}, {"warnings", warnings}});
       saveRecording();
     } catch (const UserError& e) {
       refuse(res, 400, e.what());

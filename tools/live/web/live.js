@@ -31,9 +31,13 @@ form.addEventListener("submit", async (event) => {
   const answer = await fetch("/command", { method: "POST", headers: { "Content-Type": "text/plain; charset=utf-8" }, body: text });
   const reply = await answer.json();
   if (reply.ok) {
-    error.textContent = "";
+    // Read, and done, but not quite as asked (a jump clamped to what the model can, a turn kept
+    // for the next 走れ): said where errors are, as a warning.
+    error.textContent = reply.warnings.length ? "warning: " + reply.warnings.join("; ") : "";
+    error.className = reply.warnings.length ? "warning" : "";
     box.value = "";
   } else {
+    error.className = "";
     error.textContent = reply.error;
   }
 });
