@@ -26,6 +26,8 @@ add_library(hashire_motion
   timeline/timeline.cpp
   timeline/timeline_pose.cpp
   timeline/timeline_flights.cpp
+  timeline/timeline_resume.cpp
+  timeline/timeline_root_drop.cpp
   timeline/timeline_bvh.cpp
   timeline/timeline_frames.cpp
   models/jumping_model.cpp

@@ -99,6 +99,8 @@ add_executable(motion_tests
   motion/natural_language_test.cpp
   motion/paper_commands_test.cpp
   motion/script_test.cpp
+  motion/shared_series_test.cpp
+  motion/timeline_resume_test.cpp
   motion/timeline_test.cpp)
 target_link_libraries(motion_tests PRIVATE hashire_motion hashire_motion_fit GTest::gtest_main hashire_warnings)
 target_compile_definitions(motion_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

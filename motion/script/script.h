@@ -36,6 +36,7 @@ struct ScriptSettings {
   // so that the camera stays at the same side of them through every turn.
   std::string cameraFollow = "world";
   std::uint64_t seed = 0;
+  bool operator==(const ScriptSettings&) const = default;
 };
 
 struct ScriptEvent {
@@ -43,6 +44,7 @@ struct ScriptEvent {
   double time = 0.0;
   std::string input;              // the command text as written (after the time)
   std::vector<Command> commands;  // one input may hold several (natural language)
+  bool operator==(const ScriptEvent&) const = default;
 };
 
 struct Script {

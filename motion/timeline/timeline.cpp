@@ -88,18 +88,29 @@ Timeline::Timeline(Script script, RunningModel running, JumpingModel jumping)
       running_(std::move(running)),
       jumping_(std::move(jumping)),
       body_(BodyDimensions::fromHeight(script_.settings.bodyHeight)) {
+  begin();
+  simulate(nullptr);
+  measureSteps(0);
+  planRootDrop(0);
+  planFlights(0, 0);
+}
+
+void Timeline::begin() {
   stand_ = jumpingPose(jumping_, body_, std::clamp(script_.settings.jumpDistance, jumping_.minDistance(), jumping_.maxDistance()), 0.0);
-  targetSpeed_ = script_.settings.speedKmh;
-  if (targetSpeed_ < running_.minSpeed() || targetSpeed_ > running_.maxSpeed()) {
-    const double clamped = std::clamp(targetSpeed_, running_.minSpeed(), running_.maxSpeed());
+  carry_.targetSpeed = script_.settings.speedKmh;
+  if (carry_.targetSpeed < running_.minSpeed() || carry_.targetSpeed > running_.maxSpeed()) {
+    const double clamped = std::clamp(carry_.targetSpeed, running_.minSpeed(), running_.maxSpeed());
     const auto line = script_.settingLines.find("speed");
     warnings_.push_back({line != script_.settingLines.end() ? line->second : 0,
-                         fmt::format("speed = {} km/h is outside the running model's valid range [{}, {}]; using {}", targetSpeed_,
+                         fmt::format("speed = {} km/h is outside the running model's valid range [{}, {}]; using {}", carry_.targetSpeed,
                                      running_.minSpeed(), running_.maxSpeed(), clamped)});
-    targetSpeed_ = clamped;
+    carry_.targetSpeed = clamped;
   }
-  simulate();
-  planFlights(planRootDrop());
+}
+
+double Timeline::initialDuration(const Script& script) {
+  if (script.settings.duration) return *script.settings.duration;
+  return script.events.empty() ? 3.0 : script.events.back().time + 3.0;
 }
 
 int Timeline::frameCount() const { return static_cast<int>(std::floor(duration_ * script_.settings.fps + 1e-9)) + 1; }
@@ -126,37 +137,37 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
   for (const Command& c : event.commands) {
     switch (c.kind) {
       case CommandKind::kRun:
-        if (wantRunning_) warn("already running");
-        wantRunning_ = true;
-        brakingMs2_ = kMaxBrakingMs2;
+        if (carry_.wantRunning) warn("already running");
+        carry_.wantRunning = true;
+        carry_.brakingMs2 = kMaxBrakingMs2;
         break;
       case CommandKind::kStop:
-        if (!wantRunning_ && !s.stepping) warn("already standing");
-        wantRunning_ = false;
-        resumeAfterJump_ = false;
-        brakingMs2_ = c.manner == Manner::kGentle ? kGentleBrakingMs2 : kMaxBrakingMs2;
+        if (!carry_.wantRunning && !s.stepping) warn("already standing");
+        carry_.wantRunning = false;
+        carry_.resumeAfterJump = false;
+        carry_.brakingMs2 = c.manner == Manner::kGentle ? kGentleBrakingMs2 : kMaxBrakingMs2;
         break;
       case CommandKind::kTurn:
-        if (!wantRunning_ && !s.stepping)
+        if (!carry_.wantRunning && !s.stepping)
           warn(fmt::format("{} while standing turns at the next 走れ (the feet turn with the steps)", canonicalText(c)));
-        targetHeading_ += radians(c.degrees);
+        carry_.targetHeading += radians(c.degrees);
         break;
       case CommandKind::kSpeed:
-        if (!wantRunning_)
+        if (!carry_.wantRunning)
           warn(fmt::format("{} has no effect while standing", canonicalText(c)));
         else
-          targetSpeed_ = clampSpeed(targetSpeed_ + c.deltaKmh);
+          carry_.targetSpeed = clampSpeed(carry_.targetSpeed + c.deltaKmh);
         break;
-      case CommandKind::kSetSpeed: targetSpeed_ = clampSpeed(c.speedKmh); break;
+      case CommandKind::kSetSpeed: carry_.targetSpeed = clampSpeed(c.speedKmh); break;
       case CommandKind::kJump: {
         double d = c.distanceM > 0.0 ? c.distanceM : script_.settings.jumpDistance;
-        if (wantRunning_ && s.stepping && !glide_.active && s.speedKmh >= running_.minSpeed()) {
+        if (carry_.wantRunning && s.stepping && !carry_.glide.active && s.speedKmh >= running_.minSpeed()) {
           // Out of a run: a leap from the next foot that lands (its distance is checked then, against
           // what a flight at that speed can cover).
           // A gentle or forceful leap asks for the shortest or longest flight: beginLeap clamps to it.
-          pendingLeap_ = c.manner == Manner::kGentle ? 1e-3 : c.manner == Manner::kForceful ? 1e3 : d;
-          pendingLeapLine_ = event.line;
-          pendingLeapManner_ = c.manner;
+          carry_.pendingLeap = c.manner == Manner::kGentle ? 1e-3 : c.manner == Manner::kForceful ? 1e3 : d;
+          carry_.pendingLeapLine = event.line;
+          carry_.pendingLeapManner = c.manner;
           break;
         }
         if (c.manner == Manner::kGentle) d = jumping_.minDistance();
@@ -167,8 +178,8 @@ void Timeline::apply(const ScriptEvent& event, MotionState& s, int index) {
                            jumping_.maxDistance(), clamped));
         d = clamped;
         // Not running (yet, or any more): a standing jump, then running on if it was wanted.
-        if (wantRunning_) wantRunning_ = false, resumeAfterJump_ = true;
-        pendingJump_ = d;
+        if (carry_.wantRunning) carry_.wantRunning = false, carry_.resumeAfterJump = true;
+        carry_.pendingJump = d;
         break;
       }
     }
@@ -202,7 +213,7 @@ Footstep& Timeline::plant(const MotionState& s, int side, const Footprint* given
   }
   step.landCorrection = footOnPrint(step.print, a[kFoot], body_).ankle - leg.ankle;
   footsteps_.push_back(step);
-  openStep_[side] = static_cast<int>(footsteps_.size()) - 1;
+  carry_.openStep[side] = static_cast<int>(footsteps_.size()) - 1;
   return footsteps_.back();
 }
 
@@ -214,7 +225,7 @@ void Timeline::lift(const MotionState& s, Footstep& step) {
   double pitch = a[kFoot];
   step.liftCorrection = plantedFoot(step, model, &pitch).ankle - leg.ankle;
   step.liftPitchCorrection = pitch - a[kFoot];
-  openStep_[step.side] = -1;
+  carry_.openStep[step.side] = -1;
 }
 
 // The feet follow the stride phase: each touches down as the phase enters its stance (right at 0,
@@ -226,24 +237,24 @@ void Timeline::stepGait(MotionState& s) {
     double u = (s.phase - side * pi) / kTwoPi;
     u -= std::floor(u);
     const bool stance = u < duty;
-    const int open = openStep_[side];
-    const bool final = glide_.active && (open == glide_.planted || glide_.gathered);
+    const int open = carry_.openStep[side];
+    const bool final = carry_.glide.active && (open == carry_.glide.planted || carry_.glide.gathered);
     if (open >= 0 && !final && (!stance || outOfReach(footsteps_[static_cast<std::size_t>(open)], modelPose(s)))) {
       lift(s, footsteps_[static_cast<std::size_t>(open)]);
-      if (stance) liftedEarly_[side] = true;  // not planted again until its next stance
+      if (stance) carry_.liftedEarly[side] = true;  // not planted again until its next stance
     }
-    if (!stance) liftedEarly_[side] = false;
-    if (openStep_[side] >= 0 || !stance || liftedEarly_[side]) continue;
-    if (glide_.active) {
+    if (!stance) carry_.liftedEarly[side] = false;
+    if (carry_.openStep[side] >= 0 || !stance || carry_.liftedEarly[side]) continue;
+    if (carry_.glide.active) {
       // The other foot lands beside the one that planted first, and the steps end.
-      const Footstep& first = footsteps_[static_cast<std::size_t>(glide_.planted)];
-      const Footprint beside{glide_.to + rightOf(first.print.yaw) * (sideLateral(side) * body_.hipHalfWidth), first.print.yaw};
+      const Footstep& first = footsteps_[static_cast<std::size_t>(carry_.glide.planted)];
+      const Footprint beside{carry_.glide.to + rightOf(first.print.yaw) * (sideLateral(side) * body_.hipHalfWidth), first.print.yaw};
       plant(s, side, &beside);
-      glide_.gathered = true;
+      carry_.glide.gathered = true;
       s.stepping = false;
       continue;
     }
-    if (!wantRunning_ && s.speedKmh / 3.6 <= kGatherSpeedMs) {
+    if (!carry_.wantRunning && s.speedKmh / 3.6 <= kGatherSpeedMs) {
       // The stop's last steps: this foot lands where the model puts it (as every touch-down does, so
       // that the leg reaches it as the model's would), and the waist glides from its speed now to
       // rest level with it, over at least the time the other foot needs to land beside it.
@@ -252,25 +263,25 @@ void Timeline::stepGait(MotionState& s) {
       double toOther = (s.phase - (1 - side) * pi) / kTwoPi;
       toOther = (std::ceil(toOther) - toOther) * kTwoPi / running_.omega(modelSpeed(s.speedKmh));
       const Footprint print = modelFootprint(s, side, s.heading);
-      glide_.active = true;
-      glide_.start = s.time;
-      glide_.seconds = std::max(v0 / brakingMs2_, toOther + 0.25);
-      glide_.from = s.position;
-      glide_.velocity = forward * v0;
-      glide_.acceleration = forward * s.forwardAcceleration;
-      glide_.to = s.position + forward * glm::dot(print.ground - s.position, forward);
-      glide_.fromWeight = s.runWeight;
-      glide_.gathered = false;
+      carry_.glide.active = true;
+      carry_.glide.start = s.time;
+      carry_.glide.seconds = std::max(v0 / carry_.brakingMs2, toOther + 0.25);
+      carry_.glide.from = s.position;
+      carry_.glide.velocity = forward * v0;
+      carry_.glide.acceleration = forward * s.forwardAcceleration;
+      carry_.glide.to = s.position + forward * glm::dot(print.ground - s.position, forward);
+      carry_.glide.fromWeight = s.runWeight;
+      carry_.glide.gathered = false;
       // The feet stop turning with the last steps: what is left of a turn is kept for the next 走れ,
       // as a turn given while standing is (it used to be dropped, and the frozen yaw rate then
       // turned the next start a few degrees the other way).
       s.yawRate = 0.0;
       plant(s, side, &print);
-      glide_.planted = openStep_[side];
+      carry_.glide.planted = carry_.openStep[side];
       continue;
     }
     plant(s, side);
-    if (pendingLeap_ > 0.0 && s.leap < 0) beginLeap(s, side);
+    if (carry_.pendingLeap > 0.0 && s.leap < 0) beginLeap(s, side);
   }
   // A leap ends when its landing stance is over and the landing foot has lifted off, so that its
   // waist curve hands over to the run's in the air, where planFlights joins them.
@@ -324,17 +335,17 @@ void Timeline::beginLeap(MotionState& s, int side) {
   double longest = kMaxLeapFlightSeconds;
   while (longest > shortest && !launch(longest)) longest -= 0.005;
   longest = std::max(longest, shortest);
-  launch(std::clamp(pendingLeap_ / v, shortest, longest));
+  launch(std::clamp(carry_.pendingLeap / v, shortest, longest));
   // Landing fast and leaving at the run's speed, the waist may not end its landing stance at the
   // height it landed: the ground cannot pull (the next flight, planFlights, takes it back to the run).
   l.landingRise = nearestPushingRise(l.landingContact, l.vLand, l.vIn, 0.0);
-  if (pendingLeapManner_ == Manner::kPlain && std::abs(l.flight * v - pendingLeap_) > 1e-6)
-    warnings_.push_back({pendingLeapLine_, fmt::format("a running jump of {:.2f} m at {:.1f} km/h is outside what its flight can cover "
-                                                       "[{:.2f}, {:.2f}]; using {:.2f}",
-                                                       pendingLeap_, s.speedKmh, shortest * v, longest * v, l.flight * v)});
+  if (carry_.pendingLeapManner == Manner::kPlain && std::abs(l.flight * v - carry_.pendingLeap) > 1e-6)
+    warnings_.push_back({carry_.pendingLeapLine, fmt::format("a running jump of {:.2f} m at {:.1f} km/h is outside what its flight can cover "
+                                                             "[{:.2f}, {:.2f}]; using {:.2f}",
+                                                             carry_.pendingLeap, s.speedKmh, shortest * v, longest * v, l.flight * v)});
   leaps_.push_back(l);
   s.leap = static_cast<int>(leaps_.size()) - 1;
-  pendingLeap_ = -1.0;
+  carry_.pendingLeap = -1.0;
 }
 
 // The stride phase's rate during a leap: the stances slowed to their lengthened durations, the
@@ -349,9 +360,9 @@ double Timeline::leapPhaseRate(const MotionState& s, double runRate) const {
 }
 
 void Timeline::beginJump(MotionState& s) {
-  jumps_.push_back({s.time, pendingJump_, s.position, s.heading});
+  jumps_.push_back({s.time, carry_.pendingJump, s.position, s.heading});
   s.jump = static_cast<int>(jumps_.size()) - 1;
-  pendingJump_ = -1.0;
+  carry_.pendingJump = -1.0;
   s.state = Activity::kJumping;
 }
 
@@ -367,41 +378,51 @@ void Timeline::stepJump(MotionState& s) {
   const double takeOff = jumping_.takeOffSeconds(j.distance), landing = takeOff + jumping_.phaseSeconds(kFlight, j.distance);
   if (tj >= takeOff && tj < landing)
     for (int side = 0; side < 2; ++side)
-      if (openStep_[side] >= 0) lift(s, footsteps_[static_cast<std::size_t>(openStep_[side])]);
+      if (carry_.openStep[side] >= 0) lift(s, footsteps_[static_cast<std::size_t>(carry_.openStep[side])]);
   if (tj >= landing)
     for (int side = 0; side < 2; ++side)
-      if (openStep_[side] < 0) {
+      if (carry_.openStep[side] < 0) {
         const Footprint print = modelFootprint(s, side, j.heading);  // where the model lands it, facing the jump
         plant(s, side, &print);
       }
   if (tj >= length) {
     s.jump = -1;
-    if (resumeAfterJump_) wantRunning_ = true, resumeAfterJump_ = false;
+    if (carry_.resumeAfterJump) carry_.wantRunning = true, carry_.resumeAfterJump = false;
   }
 }
 
-void Timeline::simulate() {
+void Timeline::simulate(const Checkpoint* from) {
   const auto& events = script_.events;
   const double dt = 1.0 / kStepsPerSecond;
   const bool fixedEnd = script_.settings.duration.has_value();
-  duration_ = fixedEnd ? *script_.settings.duration : (events.empty() ? 3.0 : events.back().time + 3.0);
+  duration_ = initialDuration(script_);
   MotionState s;
-  s.position = glm::dvec3(0.0);
-  // Standing at the start: both feet flat where the standing pose has them.
-  for (int side = 0; side < 2; ++side) {
-    const Footprint print = modelFootprint(s, side, s.heading);
-    plant(s, side, &print);
-  }
   std::deque<int> waiting;  // events that arrived while busy
   std::size_t next = 0;
+  int first = 0;
+  if (from) {
+    s = from->state;
+    carry_ = from->carry;
+    waiting.assign(from->waiting.begin(), from->waiting.end());
+    next = from->nextEvent;
+    first = from->step;
+  } else {
+    // Standing at the start: both feet flat where the standing pose has them.
+    for (int side = 0; side < 2; ++side) {
+      const Footprint print = modelFootprint(s, side, s.heading);
+      plant(s, side, &print);
+    }
+  }
   // Step 0 applies the commands at t = 0 without moving anything; each later step integrates dt.
-  for (int i = 0;; ++i) {
+  for (int i = first;; ++i) {
+    if (i % kCheckpointSteps == 0) checkpoints_.push_back(checkpoint(i, s, next, waiting));
     const double t = i * dt;
     const double step = i == 0 ? 0.0 : dt;
     if (t > duration_ + 1e-9) {
       // Without a fixed end, a jump or stop under way at the end is allowed to finish.
-      const bool settled = s.jump < 0 && pendingJump_ < 0 && s.leap < 0 && pendingLeap_ < 0 && !glide_.active && !(s.stepping && !wantRunning_);
-      if (fixedEnd && (s.jump >= 0 || s.leap >= 0 || pendingJump_ > 0.0 || pendingLeap_ > 0.0)) {
+      const bool settled = s.jump < 0 && carry_.pendingJump < 0 && s.leap < 0 && carry_.pendingLeap < 0 && !carry_.glide.active &&
+                           !(s.stepping && !carry_.wantRunning);
+      if (fixedEnd && (s.jump >= 0 || s.leap >= 0 || carry_.pendingJump > 0.0 || carry_.pendingLeap > 0.0)) {
         // The film ends in the middle of a jump: say so, on the jump's line, with when it would land.
         double ends = t;
         if (s.jump >= 0)
@@ -424,7 +445,7 @@ void Timeline::simulate() {
     }
     s.time = t;
     // During a jump (or while stopping for one) and a stop's last steps, commands wait, in order.
-    auto busy = [&] { return s.jump >= 0 || pendingJump_ > 0.0 || glide_.active || s.leap >= 0 || pendingLeap_ > 0.0; };
+    auto busy = [&] { return s.jump >= 0 || carry_.pendingJump > 0.0 || carry_.glide.active || s.leap >= 0 || carry_.pendingLeap > 0.0; };
     while (!waiting.empty() && !busy()) {
       apply(events[static_cast<std::size_t>(waiting.front())], s, waiting.front());
       waiting.pop_front();
@@ -437,7 +458,7 @@ void Timeline::simulate() {
       ++next;
     }
 
-    if (s.jump < 0 && pendingJump_ > 0.0 && !s.stepping && !glide_.active) beginJump(s);
+    if (s.jump < 0 && carry_.pendingJump > 0.0 && !s.stepping && !carry_.glide.active) beginJump(s);
     if (s.jump >= 0) {
       stepJump(s);
       steps_.push_back(s);
@@ -446,34 +467,34 @@ void Timeline::simulate() {
 
     const double v = s.speedKmh / 3.6;
     const glm::dvec3 forward = headingForward(s.heading);
-    if (glide_.active) {
-      const double tg = t - glide_.start;
-      const Quintic path(glide_.from, glide_.velocity, glide_.acceleration, glide_.to, glide_.seconds);
+    if (carry_.glide.active) {
+      const double tg = t - carry_.glide.start;
+      const Quintic path(carry_.glide.from, carry_.glide.velocity, carry_.glide.acceleration, carry_.glide.to, carry_.glide.seconds);
       s.position = path.position(tg);
       s.speedKmh = glm::length(path.velocity(tg)) * 3.6;
       s.forwardAcceleration = glm::dot(path.acceleration(tg), forward);
-      s.runWeight = glide_.fromWeight * (1.0 - smoothstep(tg / glide_.seconds));
+      s.runWeight = carry_.glide.fromWeight * (1.0 - smoothstep(tg / carry_.glide.seconds));
       if (s.stepping) s.phase += running_.omega(modelSpeed(s.speedKmh)) * step;
-      if (tg >= glide_.seconds && !s.stepping) {
-        glide_ = Glide{};
+      if (tg >= carry_.glide.seconds && !s.stepping) {
+        carry_.glide = Glide{};
         s.speedKmh = 0.0, s.forwardAcceleration = 0.0, s.runWeight = 0.0;
       }
     } else {
-      if (!s.stepping && wantRunning_) {
+      if (!s.stepping && carry_.wantRunning) {
         // A start: the left foot steps off first, as its stance ends, while the right stays planted
         // until the left has landed (104_06 does the same).
         s.stepping = true;
         s.phase = kTwoPi * stanceFraction(s.speedKmh) - pi;
-        startedAt_ = t;
+        carry_.startedAt = t;
       }
       // Speed: towards the target with bounded acceleration and jerk. Stopping brakes to just below
       // the speed at which the last steps are planted.
       // With jerk J, bringing an acceleration a back to 0 changes the speed by a²/2J: so the
       // acceleration stays at its limit while more than that is left to go, and tapers after.
-      const double target = s.leap >= 0 ? v : wantRunning_ ? targetSpeed_ / 3.6 : (s.stepping ? 0.9 * kGatherSpeedMs : 0.0);
+      const double target = s.leap >= 0 ? v : carry_.wantRunning ? carry_.targetSpeed / 3.6 : (s.stepping ? 0.9 * kGatherSpeedMs : 0.0);
       const double error = target - v;
       const double wanted =
-          std::copysign(std::min(error > 0.0 ? kMaxAccelerationMs2 : brakingMs2_, std::sqrt(2.0 * kMaxJerkMs3 * std::abs(error))), error);
+          std::copysign(std::min(error > 0.0 ? kMaxAccelerationMs2 : carry_.brakingMs2, std::sqrt(2.0 * kMaxJerkMs3 * std::abs(error))), error);
       double& acceleration = s.forwardAcceleration;  // the controller's state is the state's
       acceleration = approach(acceleration, wanted, kMaxJerkMs3 * step);
       double nv = v + acceleration * step;
@@ -481,7 +502,7 @@ void Timeline::simulate() {
       s.speedKmh = nv * 3.6;
       if (s.stepping) {
         s.phase += leapPhaseRate(s, running_.omega(modelSpeed(s.speedKmh))) * step;
-        s.runWeight = smootherstep((t - startedAt_) / kStartBlendSeconds);
+        s.runWeight = smootherstep((t - carry_.startedAt) / kStartBlendSeconds);
       }
       s.position += forward * (nv * step);
     }
@@ -493,13 +514,13 @@ void Timeline::simulate() {
       // The lean, tan⁻¹(v·ψ̇/g), changes at about v·ψ̈/g: bounding ψ̈ bounds the roll rate.
       const double maxYawAcceleration = radians(kMaxRollDegPerS) * kGravity / std::max(vms, 0.5);
       // Turning waits while the feet do not step, through a stop's last steps and in a leap.
-      const double toGo = targetHeading_ - s.heading;
-      const double remaining = s.stepping && !glide_.active && s.leap < 0 ? toGo : 0.0;
+      const double toGo = carry_.targetHeading - s.heading;
+      const double remaining = s.stepping && !carry_.glide.active && s.leap < 0 ? toGo : 0.0;
       // A turn slows its yaw at no more than kTurnEasingRadPerS2, so that it ends gently and a small
       // turn never reaches the rate (and lean) of a large one.
       const double magnitude = std::min(maxRate, std::sqrt(2.0 * std::min(kTurnEasingRadPerS2, maxYawAcceleration) * std::abs(remaining)));
       s.yawRate = approach(s.yawRate, std::copysign(magnitude, remaining), maxYawAcceleration * step);
-      if (s.stepping && std::abs(toGo) < 1e-6 && std::abs(s.yawRate) < 1e-3) s.yawRate = 0.0, s.heading = targetHeading_;
+      if (s.stepping && std::abs(toGo) < 1e-6 && std::abs(s.yawRate) < 1e-3) s.yawRate = 0.0, s.heading = carry_.targetHeading;
       s.heading += s.yawRate * step;
       const double lean = std::atan(vms * s.yawRate / kGravity) * s.runWeight;
       s.lean = approach(s.lean, lean, radians(kMaxRollDegPerS) * step);
@@ -508,7 +529,7 @@ void Timeline::simulate() {
 
     if (s.leap >= 0)
       s.state = Activity::kJumping;
-    else if (glide_.active || (s.stepping && !wantRunning_))
+    else if (carry_.glide.active || (s.stepping && !carry_.wantRunning))
       s.state = Activity::kStopping;
     else if (!s.stepping)
       s.state = Activity::kStanding;

@@ -24,6 +24,8 @@
 // waist flies on a parabola (timeline_flights.cpp).
 // Conventions: heading 0 = +X, counter-clockwise seen from above; the body's right is +Z at heading 0.
 
+#include <array>
+#include <deque>
 #include <limits>
 #include <string>
 #include <vector>
@@ -31,6 +33,7 @@
 #include "motion/body/leg_ik.h"
 #include "motion/body/model_poses.h"
 #include "motion/script/script.h"
+#include "motion/timeline/shared_series.h"
 
 namespace hashire::motion {
 
@@ -147,6 +150,12 @@ class Timeline {
   // The timeline keeps its own copies of the script and the models (a few kilobytes): it never refers
   // to its caller's.
   Timeline(Script script, RunningModel running, JumpingModel jumping);
+  // The timeline of `script` with `earlier`'s models: bit for bit what the constructor above builds,
+  // but resuming `earlier`'s simulation from its last checkpoint before the two scripts part (the
+  // first command that differs, or the end of the shorter duration). The live session rebuilds its
+  // timeline this way at every command, so that a command typed an hour in costs the seconds after
+  // it, not the hour. A script whose settings (other than its duration) differ starts from 0.
+  Timeline(const Timeline& earlier, Script script);
 
   double duration() const { return duration_; }
   // Frames at the script's fps from 0 to the duration, both ends included.
@@ -160,6 +169,8 @@ class Timeline {
   const std::vector<Footstep>& footsteps() const { return footsteps_; }
   const std::vector<JumpInstance>& jumps() const { return jumps_; }  // standing jumps, in order
   const std::vector<LeapInstance>& leaps() const { return leaps_; }  // jumps out of a run, in order
+  // Where this timeline's simulation began (s): 0, or the checkpoint it resumed an earlier one's from.
+  double resumedFrom() const { return resumedFrom_; }
 
   // The state at time t (clamped to [0, duration]), interpolated between simulation steps.
   MotionState stateAt(double t) const;
@@ -169,15 +180,76 @@ class Timeline {
   BodyPose modelPoseAt(double t) const { return modelPose(stateAt(t)); }
 
  private:
-  void simulate();
+  // A stop's last steps: the waist glides from where it was when the first foot planted to rest
+  // above both feet.
+  struct Glide {
+    bool active = false;
+    double start = 0.0, seconds = 0.0, fromWeight = 0.0;
+    glm::dvec3 from{0.0}, to{0.0}, velocity{0.0}, acceleration{0.0};
+    int planted = -1;  // the footstep that planted first
+    bool gathered = false;
+  };
+  // What the simulation carries from one step to the next besides the MotionState: the targets the
+  // commands set, what waits for its moment, and the feet.
+  struct Carry {
+    double targetSpeed = 0.0, targetHeading = 0.0;
+    bool wantRunning = false, resumeAfterJump = false;
+    double pendingJump = -1.0;  // distance of a jump waiting for the stop to finish
+    double pendingLeap = -1.0;  // distance of a jump out of a run waiting for the next touch-down
+    int pendingLeapLine = 0;
+    Manner pendingLeapManner = Manner::kPlain;  // gentle/forceful: the shortest/longest leap, unwarned
+    double brakingMs2 = kMaxBrakingMs2;         // a gentle stop (そっと止まって) brakes at half the rate
+    double startedAt = 0.0;                     // when the current run began (its posture blend)
+    Glide glide;
+    std::array<int, 2> openStep{-1, -1};            // each foot's footstep while it is planted
+    std::array<bool, 2> liftedEarly{false, false};  // out of reach before its stance was over
+  };
+  // Everything the simulation had at the start of one step: resuming from it continues exactly as
+  // the first run did. The vectors it had are kept by their lengths (what is pushed is not changed
+  // after), except the planted feet's footsteps, which lift-off completes: those are copied.
+  struct Checkpoint {
+    int step = 0;
+    MotionState state;
+    Carry carry;
+    std::size_t nextEvent = 0;
+    std::vector<int> waiting;  // events that arrived while busy, in order
+    std::size_t footsteps = 0, jumps = 0, leaps = 0, warnings = 0;
+    std::array<Footstep, 2> open;
+  };
+  // One flight of the feet made ballistic (timeline_flights.cpp): steps a…b in the air, the parabola
+  // from the contact step before (at ta, height ha, rising at vUp), and the changes of speed its ends
+  // hand to the contacts over `before` and `after` seconds.
+  struct Flight {
+    std::size_t a = 0, b = 0;
+    double ta = 0.0, tb = 0.0, ha = 0.0, vUp = 0.0, dvOut = 0.0, dvIn = 0.0, before = 0.0, after = 0.0;
+  };
+
+  static constexpr int kCheckpointSteps = 240;  // a second: resuming costs at most a second more
+  // The duration before the simulation runs: the script's, or 3 s after its last command (then
+  // lengthened until the motion settles).
+  static double initialDuration(const Script& script);
+  void begin();  // the initial targets, and the warning for a speed setting out of the model's range
+  // From the start, or from `from` (its vectors' prefixes already copied into this timeline).
+  void simulate(const Checkpoint* from);
+  // The index of the checkpoint a timeline of `script` can resume from, or -1.
+  int checkpointFor(const Script& script) const;
+  Checkpoint checkpoint(int step, const MotionState& s, std::size_t next, const std::deque<int>& waiting) const;
   void apply(const ScriptEvent& event, MotionState& s, int index);
   void stepGait(MotionState& s);
   void beginJump(MotionState& s);
   void stepJump(MotionState& s);
-  // The waist's drop for reach, step by step; returns the model's waist height at each step (which
-  // planFlights then carries).
-  std::vector<double> planRootDrop();
-  void planFlights(const std::vector<double>& modelHeights);  // timeline_flights.cpp: every flight of the feet ballistic
+  // reachNeed_, modelHeight_ and contact_ for steps `from` on (those before are kept).
+  void measureSteps(std::size_t from);
+  // The waist's drop for reach, step by step, for the steps whose smoothing window reaches `from`
+  // (the first step whose reach need may differ from the one rootDrop_ was smoothed from).
+  void planRootDrop(std::size_t from);
+  static std::size_t rootDropKept(std::size_t sameNeed);  // how many steps' drops a change from step sameNeed on leaves
+  // timeline_flights.cpp: every flight of the feet ballistic. Contacts are as flights_ was planned
+  // from before step sameContact, and heights before sameHeight: the flights that depend on no
+  // later step are kept.
+  void planFlights(std::size_t sameContact, std::size_t sameHeight);
+  void applyFlight(const Flight& flight, std::size_t from);                             // its corrections at steps `from` on
+  double carriedHeight(std::size_t k) const { return modelHeight_[k] - rootDrop_[k]; }  // before planFlights
   BodyPose modelPose(const MotionState& s) const;
   Angles blendedAngles(const MotionState& s, int side) const;
   double modelSpeed(double speedKmh) const;
@@ -203,34 +275,24 @@ class Timeline {
   JumpingModel jumping_;
   BodyDimensions body_;
   BodyPose stand_;  // the jumping model's first instant (the capture's quiet stance)
-  double duration_ = 0.0;
-  std::vector<MotionState> steps_;
+  double duration_ = 0.0, resumedFrom_ = 0.0;
+  SharedSeries<MotionState> steps_;  // one per simulation step (shared with the timelines resumed from this one)
   std::vector<JumpInstance> jumps_;
   std::vector<LeapInstance> leaps_;
   std::vector<Footstep> footsteps_;
-  std::array<int, 2> openStep_{-1, -1};            // each foot's footstep while it is planted
-  std::array<bool, 2> liftedEarly_{false, false};  // out of reach before its stance was over
-  std::vector<double> flightCorrection_;           // per simulation step (m), added
-  std::vector<double> rootDrop_;                   // per simulation step (m), taken off
   std::vector<TimelineWarning> warnings_;
-  // Targets the commands set.
-  double targetSpeed_ = 0.0, targetHeading_ = 0.0;
-  bool wantRunning_ = false, resumeAfterJump_ = false;
-  double pendingJump_ = -1.0;  // distance of a jump waiting for the stop to finish
-  double pendingLeap_ = -1.0;  // distance of a jump out of a run waiting for the next touch-down
-  int pendingLeapLine_ = 0;
-  Manner pendingLeapManner_ = Manner::kPlain;  // gentle/forceful: the shortest/longest leap, unwarned
-  double brakingMs2_ = kMaxBrakingMs2;         // a gentle stop (そっと止まって) brakes at half the rate
-  double startedAt_ = 0.0;                     // when the current run began (its posture blend)
-  // A stop's last steps: the waist glides from where it was when the first foot planted to rest
-  // above both feet.
-  struct Glide {
-    bool active = false;
-    double start = 0.0, seconds = 0.0, fromWeight = 0.0;
-    glm::dvec3 from{0.0}, to{0.0}, velocity{0.0}, acceleration{0.0};
-    int planted = -1;  // the footstep that planted first
-    bool gathered = false;
-  } glide_;
+  Carry carry_;
+  // Every kCheckpointSteps, what the simulation carried into that step: a timeline of a script that
+  // differs only later resumes from one (Timeline(earlier, script)).
+  SharedSeries<Checkpoint, 64> checkpoints_;
+  // The post passes' per-step inputs that depend only on that step and the footsteps planted then
+  // (so a resumed timeline keeps them up to its checkpoint): what the planted feet need the waist
+  // lowered by, the model's waist height, and whether a foot is on the ground (2: a standing jump).
+  SharedSeries<double> reachNeed_, modelHeight_;
+  SharedSeries<char> contact_;
+  std::vector<Flight> flights_;            // planFlights' parabolas, in order
+  SharedSeries<double> flightCorrection_;  // per simulation step (m), added
+  SharedSeries<double> rootDrop_;          // per simulation step (m), taken off
 };
 
 }  // namespace hashire::motion

@@ -16,9 +16,6 @@ namespace hashire::motion {
 namespace {
 
 using std::numbers::pi;
-// The waist's drop (for reach) is widened by this much either side, then smoothed over it, so that
-// it is always at least what the feet need and its acceleration stays small.
-constexpr double kDropSmoothingSeconds = 0.08;
 // How long after lift-off the swing takes to hand the foot's pitch back to the model.
 constexpr double kPitchHandBackSeconds = 0.12;
 constexpr double kLiftHandBack = 0.5;    // of the swing
@@ -229,44 +226,6 @@ LegPose Timeline::swingingFoot(int side, double t, const BodyPose& model, const 
   return foot;
 }
 
-std::vector<double> Timeline::planRootDrop() {
-  // What each planted foot needs, step by step.
-  std::vector<double> need(steps_.size(), 0.0), heights(steps_.size(), 0.0);
-  std::size_t first = 0;  // footsteps before this one have lifted before the current step
-  for (std::size_t k = 0; k < steps_.size(); ++k) {
-    const double t = steps_[k].time;
-    const BodyPose model = modelPose(steps_[k]);
-    heights[k] = model.root.y;
-    const PelvisFrame pelvis = pelvisFrame(model);
-    while (first < footsteps_.size() && footsteps_[first].up < t && footsteps_[first].down < t - 5.0) ++first;
-    for (std::size_t f = first; f < footsteps_.size() && footsteps_[f].down <= t; ++f) {
-      const Footstep& step = footsteps_[f];
-      if (step.up <= t) continue;
-      const LegPose foot = plantedFoot(step, model);
-      need[k] = std::max(need[k], dropToReach(hipJoint(pelvis, body_, step.side), foot.ankle, body_));
-    }
-  }
-  // Widen, then smooth with a triangle no wider: the result is at least the need everywhere.
-  const int r = std::max(1, static_cast<int>(std::lround(kDropSmoothingSeconds * kStepsPerSecond)));
-  const int n = static_cast<int>(need.size());
-  std::vector<double> wide(need.size(), 0.0);
-  for (int k = 0; k < n; ++k)
-    for (int d = -r; d <= r; ++d)
-      if (k + d >= 0 && k + d < n)
-        wide[static_cast<std::size_t>(k)] = std::max(wide[static_cast<std::size_t>(k)], need[static_cast<std::size_t>(k + d)]);
-  rootDrop_.assign(need.size(), 0.0);
-  for (int k = 0; k < n; ++k) {
-    double sum = 0.0, weights = 0.0;
-    for (int d = -r; d <= r; ++d) {
-      const double w = 1.0 - std::abs(d) / (r + 1.0);
-      const int at = std::clamp(k + d, 0, n - 1);
-      sum += w * wide[static_cast<std::size_t>(at)], weights += w;
-    }
-    rootDrop_[static_cast<std::size_t>(k)] = sum / weights;
-  }
-  return heights;
-}
-
 bool Timeline::outOfReach(const Footstep& step, const BodyPose& model) const {
   double pitch = 0.0;
   const LegPose foot = plantedFoot(step, model, &pitch);
@@ -278,7 +237,7 @@ bool Timeline::outOfReach(const Footstep& step, const BodyPose& model) const {
 namespace {
 
 // A per-simulation-step series at time t, interpolated.
-double sampleAt(const std::vector<double>& series, double t, double duration) {
+double sampleAt(const SharedSeries<double>& series, double t, double duration) {
   if (series.empty()) return 0.0;
   const double x = std::clamp(t, 0.0, duration) * kStepsPerSecond;
   const std::size_t i = std::min(static_cast<std::size_t>(x), series.size() - 1);
