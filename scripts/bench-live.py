@@ -4,6 +4,7 @@ client of /stream while the runner moves, and the latency from POST /command to 
 whose headers show that command (X-Hashire-Commands). Not a test: it prints numbers.
 
     python3 scripts/bench-live.py [--hashire build/tools/hashire] [--seconds 10] [--width 640 --height 360]
+                                  [--script long.txt --at end]
 """
 import argparse, http.client, json, statistics, subprocess, sys, threading, time
 
@@ -51,10 +52,12 @@ def main():
     parser.add_argument("--width", type=int, default=640)
     parser.add_argument("--height", type=int, default=360)
     parser.add_argument("--port", type=int, default=18765)
-    parser.add_argument("--script", help="start the session from this script (a long one shows the rebuild's cost)")
+    parser.add_argument("--script", help="start the session from this script")
+    parser.add_argument("--at", help="start that far into --script (`end`: at its last command): a long script then shows what a "
+                                     "command costs late in a long session")
     args = parser.parse_args()
     server = subprocess.Popen([args.hashire, "live", "--port", str(args.port), "--width", str(args.width), "--height", str(args.height)]
-                              + ([args.script] if args.script else []),
+                              + ([args.script] if args.script else []) + (["--at", args.at] if args.at else []),
                               stdout=subprocess.PIPE, text=True)
     server.stdout.readline()  # "hashire live: open …" once it listens
     frames, stop = [], threading.Event()

@@ -14,6 +14,7 @@
 #include "renderer/render_frame.h"
 #include "renderer/traceable_scene.h"
 #include "sequence/sequence_benchmark.h"
+#include "sequence/timeline_benchmark.h"
 #include "tools/subcommands.h"
 
 namespace hashire::tools {
@@ -28,6 +29,7 @@ struct Args {
   int repeat = 3;
   int threads = 0;
   SequenceBenchArgs sequence;
+  TimelineBenchArgs timeline;
 };
 
 struct Measurement {
@@ -73,7 +75,28 @@ int printSequenceBench(const SequenceBenchArgs& a, bool json) {
   return 0;
 }
 
+// bench --timeline: a command late in a long session, built from the start and resumed.
+int printTimelineBench(const TimelineBenchArgs& a, bool json) {
+  const TimelineBenchResult r = benchTimeline(a);
+  if (json) {
+    const nlohmann::ordered_json out = {
+        {"script", a.script},          {"command", a.command},   {"at_s", r.at},      {"duration_s", r.duration}, {"resumed_from_s", r.resumedFrom},
+        {"from_start_s", r.fromStart}, {"resumed_s", r.resumed}, {"repeat", a.repeat}};
+    fmt::print("{}\n", out.dump(1));
+    return 0;
+  }
+  fmt::print("bench --timeline: {} with {} at {} s (a timeline of {:.1f} s), best of {}\n", a.script, a.command, r.at, r.duration, a.repeat);
+  fmt::print("  from the start {:.4f} s; resumed from {:.0f} s {:.4f} s ({:.0f}x less)\n", r.fromStart, r.resumedFrom, r.resumed,
+             r.fromStart / r.resumed);
+  return 0;
+}
+
 int run(const Args& args) {
+  if (!args.timeline.script.empty()) {
+    TimelineBenchArgs t = args.timeline;
+    t.repeat = args.repeat;
+    return printTimelineBench(t, args.json);
+  }
   if (!args.sequence.script.empty()) {
     SequenceBenchArgs s = args.sequence;
     s.repeat = args.repeat, s.threads = args.threads;
@@ -135,6 +158,11 @@ Runner addBench(CLI::App& app) {
   cmd->add_option("--repeat", args->repeat, "runs of each configuration; the best is kept")->capture_default_str()->check(CLI::Range(1, 100));
   cmd->add_option("--threads", args->threads, "worker threads, 0 = all cores")->capture_default_str()->check(CLI::Range(0, 1024));
   cmd->add_option("--sequence", args->sequence.script, "instead: the per-frame overhead of rendering this script (sequence/sequence_benchmark.h)");
+  cmd->add_option("--timeline", args->timeline.script,
+                  "instead: a command entered after this script, its timeline built from the start and resumed (sequence/timeline_benchmark.h)");
+  cmd->add_option("--command", args->timeline.command, "with --timeline: the command")->capture_default_str();
+  cmd->add_option("--at", args->timeline.at, "with --timeline: its time (s; default a second after the script's last command)");
+  cmd->add_option("--models", args->timeline.modelsDir, "with --timeline: folder of fitted model files")->capture_default_str();
   cmd->add_option("--frames", args->sequence.frames, "with --sequence: the frames, A-B")->capture_default_str();
   cmd->add_option("--shutter", args->sequence.shutterDeg, "with --sequence: shutter angle in degrees")->capture_default_str();
   cmd->add_flag("--png", args->sequence.png, "with --sequence: write PNG beside EXR");

@@ -1,8 +1,10 @@
-// hashire live [SCRIPT] [--port P] [--bind ADDR] [--width W --height H] [--spp N] [--record FILE]:
+// hashire live [SCRIPT [--at SECONDS|end]] [--port P] [--bind ADDR] [--width W --height H] [--spp N] [--record FILE]:
 // the paper's interactive screen as a local web page (docs/live.md). Ctrl-C stops it and keeps the
 // recording.
 
 #include <atomic>
+#include <charconv>
+#include <cmath>
 #include <thread>
 
 #include <fmt/format.h>
@@ -25,27 +27,53 @@ namespace {
 
 struct Args {
   std::string script;
+  std::string at;  // --at: seconds into the script, or "end"
   std::string models = sequence::kDefaultModelDir;
   LiveServerOptions server;
   sequence::LiveLook look;
 };
 
+// --at: a time in the script (seconds, 0 to its last command's), or `end` for its last command's.
+double startTime(const Args& a, const motion::Script& script) {
+  const double last = script.events.empty() ? 0.0 : script.events.back().time;
+  if (a.at.empty()) return 0.0;
+  if (a.at == "end") return last;
+  const SourceLocation where{{}, 0, 0, "--at"};
+  double seconds = 0.0;
+  const char* end = a.at.data() + a.at.size();
+  const auto [stop, error] = std::from_chars(a.at.data(), end, seconds);
+  if (error != std::errc() || stop != end || !std::isfinite(seconds))
+    throw UserError(where, fmt::format("expected seconds or `end` (got \"{}\")", a.at));
+  if (seconds < 0.0 || seconds > last)
+    throw UserError(where, fmt::format("must be from 0 to the script's last command, at {} s (got {})", last, a.at));
+  return seconds;
+}
+
 // The session's starting point: a script's settings and commands, or the defaults and none.
 sequence::LiveSession startSession(const Args& a) {
   if (a.script.empty()) {
+    if (!a.at.empty()) throw UserError(SourceLocation{{}, 0, 0, "--at"}, "needs a SCRIPT to start into");
     motion::Script empty;
     empty.file = "live";
     const std::string form = sequence::resolveRunningForm(a.models, empty.settings.model);
     return sequence::LiveSession(std::move(empty), sequence::loadRunningModel(a.models, form), sequence::loadJumpingModel(a.models));
   }
   sequence::LoadedScript loaded = sequence::loadScript(a.script, a.models);
-  return sequence::LiveSession(loaded.script(), loaded.timeline.runningModel(), loaded.timeline.jumpingModel());
+  const double at = startTime(a, loaded.script());
+  return sequence::LiveSession(loaded.script(), loaded.timeline.runningModel(), loaded.timeline.jumpingModel(), sequence::LiveSession::steadySeconds,
+                               at);
 }
 
 int run(const Args& a) {
   render::RenderSettings size;
   size.width = a.look.width, size.height = a.look.height, size.spp = a.look.stillSpp;
-  render::validate(size);
+  try {
+    render::validate(size);
+  } catch (const UserError& e) {
+    // Two options set samples here: name the one the limit is about.
+    if (e.where().field != "spp") throw;
+    throw UserError(SourceLocation{{}, 0, 0, "--still-spp"}, e.message());
+  }
   if (a.look.movingSpp < 1 || a.look.movingSpp > a.look.stillSpp)
     throw UserError(SourceLocation{{}, 0, 0, "--spp"}, fmt::format("must be from 1 to --still-spp ({}) (got {})", a.look.stillSpp, a.look.movingSpp));
   if (!a.server.recordPath.empty()) ensureOutputFolder(a.server.recordPath);
@@ -76,6 +104,7 @@ Runner addLive(CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("live", "type commands and watch the ray-traced runner obey them, in a web page");
   cmd->add_option("script", args->script, "a command script to start from (it plays, then you type on)");
+  cmd->add_option("--at", args->at, "start this many seconds into SCRIPT, as if it had played so far (`end`: at its last command)");
   cmd->add_option("--port", args->server.port, "the HTTP port (0: any free one)")->capture_default_str()->check(CLI::Range(0, 65535));
   cmd->add_option("--bind", args->server.bind, "the address to listen on (only this machine by default)")->capture_default_str();
   cmd->add_option("--width", args->look.width, "view width in pixels")->capture_default_str();

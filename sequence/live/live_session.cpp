@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "base/check.h"
 #include "base/user_error.h"
 #include "motion/commands/command_parser.h"
 
@@ -15,7 +16,7 @@ using motion::ScriptEvent;
 
 double LiveSession::steadySeconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-LiveSession::LiveSession(Script base, motion::RunningModel running, motion::JumpingModel jumping, Clock clock)
+LiveSession::LiveSession(Script base, motion::RunningModel running, motion::JumpingModel jumping, Clock clock, double startAt)
     : clock_(std::move(clock)),
       script_(std::move(base)),
       baseEvents_(script_.events.size()),
@@ -24,6 +25,8 @@ LiveSession::LiveSession(Script base, motion::RunningModel running, motion::Jump
   // The live timeline ends where this session says, not where the base script did.
   script_.settings.duration.reset();
   script_.settingLines.erase("duration");
+  HASHIRE_CHECK(startAt >= 0.0 && startAt <= kMaxLiveSessionSeconds, "a session starts within its hour (got {} s)", startAt);
+  sessionAt_ = startAt;
   wallAt_ = clock_();
   std::unique_lock lock(mutex_);
   rebuild(lock);
@@ -43,8 +46,12 @@ void LiveSession::rebuild(std::unique_lock<std::mutex>& lock) {
   script.settings.duration = horizon;
   const std::uint64_t version = version_;
   const std::size_t commands = script.events.size();
+  // The timeline so far agrees with the new one up to the command just entered (or to its end, when
+  // only extended): resuming it costs the seconds after that, however long the session has run.
+  const std::shared_ptr<const motion::Timeline> earlier = timeline_;
   lock.unlock();
-  auto built = std::make_shared<const motion::Timeline>(std::move(script), running_, jumping_);
+  auto built = earlier ? std::make_shared<const motion::Timeline>(*earlier, std::move(script))
+                       : std::make_shared<const motion::Timeline>(std::move(script), running_, jumping_);
   lock.lock();
   if (version != version_) return;  // the script changed meanwhile: that change rebuilds
   timeline_ = std::move(built);

@@ -41,9 +41,10 @@ class LiveSession {
  public:
   using Clock = std::function<double()>;  // seconds, steadily increasing (tests drive their own)
 
-  // Starts from `base`: its settings, and its commands, which play from session time 0. The models
-  // are the ones every rebuilt timeline uses.
-  LiveSession(motion::Script base, motion::RunningModel running, motion::JumpingModel jumping, Clock clock = steadySeconds);
+  // Starts from `base`: its settings, and its commands, which play from session time 0; the clock
+  // starts at `startAt` (as if that much had played: a director picks up a long take at its end).
+  // The models are the ones every rebuilt timeline uses.
+  LiveSession(motion::Script base, motion::RunningModel running, motion::JumpingModel jumping, Clock clock = steadySeconds, double startAt = 0.0);
 
   // Parses `text` as a script line's command would be (throws UserError with the parser's message,
   // naming "command" as its place) and enters it at the session time now, or 1 ms after the

@@ -389,6 +389,9 @@ cli_error(bench.sequence_too_few_frames "hashire: error: --frames: the bench com
           bench --sequence ${stop} --frames 0-2)
 cli_error(bench.sequence_bad_codec "hashire: error: exr-compression: unknown EXR codec 'lzma' (none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab)"
           bench --sequence ${stop} --exr-compression zips:1,lzma)
+cli_error(bench.timeline_before_the_end "hashire: error: --at: must be after the script's last command (3 s) and within the hour (got 2)"
+          bench --timeline ${stop} --at 2)
+cli_error(bench.timeline_bad_command "hashire: error: --command: unknown command '泳げ' (did you mean 走れ, 停止 or 右折?)" bench --timeline ${stop} --command 泳げ)
 
 # ---- live ------------------------------------------------------------------------------------------------
 cli_error(live.port_out_of_range "hashire: error: --port: Value 70000 not in range 0 to 65535" live --port 70000)
@@ -397,6 +400,10 @@ cli_error(live.spp_above_still "hashire: error: --spp: must be from 1 to --still
 cli_error(live.bind_not_an_address "hashire: error: --port: cannot listen on 999.1.1.1:0 (in use, or not an address of this machine)" live --bind 999.1.1.1 --port 0)
 cli_error(live.missing_script "hashire: error: nowhere.txt: cannot open file" live nowhere.txt)
 cli_error(live.record_under_a_file "hashire: error: bad/empty.json/session.txt: 'bad/empty.json' is a file, not a folder" live --record bad/empty.json/session.txt)
+cli_error(live.at_without_script "hashire: error: --at: needs a SCRIPT to start into" live --at 5)
+cli_error(live.at_not_seconds "hashire: error: --at: expected seconds or `end` (got \"2m\")" live ${stop} --at 2m)
+cli_error(live.at_past_the_script "hashire: error: --at: must be from 0 to the script's last command, at 3 s (got 9)" live ${stop} --at 9)
+cli_error(live.still_spp_too_many_samples "hashire: error: --still-spp: 3840x2160 at 65536 spp is 5.4e+11 samples per frame, about 22 hours on 2 cores; the limit is 1e+11" live --width 3840 --height 2160 --still-spp 65536)
 
 # ---- sweep -----------------------------------------------------------------------------------------------
 set(sw sweep ${stop} -o @DIR@/sweep)
