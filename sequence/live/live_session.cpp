@@ -41,8 +41,9 @@ double LiveSession::now() const {
 
 void LiveSession::rebuild(std::unique_lock<std::mutex>& lock) {
   Script script = script_;
-  const double last = script.events.empty() ? 0.0 : script.events.back().time;
-  const double horizon = std::max(nowLocked(), last) + kLiveHorizonSeconds;
+  // Only as far as the view needs: a starting script's later commands wait beyond the horizon (a
+  // command typed among them would otherwise cost the rest of the script).
+  const double horizon = nowLocked() + kLiveHorizonSeconds;
   script.settings.duration = horizon;
   const std::uint64_t version = version_;
   const std::size_t commands = script.events.size();
