@@ -86,7 +86,7 @@ int printTimelineBench(const TimelineBenchArgs& a, bool json) {
     return 0;
   }
   fmt::print("bench --timeline: {} with {} at {} s (a timeline of {:.1f} s), best of {}\n", a.script, a.command, r.at, r.duration, a.repeat);
-  fmt::print("  from the start {:.4f} s; resumed from {:.0f} s {:.4f} s ({:.0f}x less)\n", r.fromStart, r.resumedFrom, r.resumed,
+  fmt::print("  from the start {:.4f} s; resumed from {:.0f} s {:.4f} s ({:.1f} times faster)\n", r.fromStart, r.resumedFrom, r.resumed,
              r.fromStart / r.resumed);
   return 0;
 }
