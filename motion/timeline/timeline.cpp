@@ -447,7 +447,15 @@ void Timeline::simulate(const Checkpoint* from) {
     // During a jump (or while stopping for one) and a stop's last steps, commands wait, in order.
     auto busy = [&] { return s.jump >= 0 || carry_.pendingJump > 0.0 || carry_.glide.active || s.leap >= 0 || carry_.pendingLeap > 0.0; };
     while (!waiting.empty() && !busy()) {
-      apply(events[static_cast<std::size_t>(waiting.front())], s, waiting.front());
+      const ScriptEvent& e = events[static_cast<std::size_t>(waiting.front())];
+      // Later than asked, as a clamped jump is otherwise than asked: say so, and when.
+      if (t > e.time + kReportedWaitSeconds) {
+        const char* what = carry_.waitingFor == Wait::kJump   ? "the jump to land"
+                           : carry_.waitingFor == Wait::kLeap ? "the running jump to land"
+                                                              : "the stop's last steps";
+        warnings_.push_back({e.line, fmt::format("waited for {}: takes effect at {:.2f} s", what, t)});
+      }
+      apply(e, s, waiting.front());
       waiting.pop_front();
     }
     while (next < events.size() && events[next].time <= t + 1e-9) {
@@ -457,6 +465,8 @@ void Timeline::simulate(const Checkpoint* from) {
         apply(events[next], s, static_cast<int>(next));
       ++next;
     }
+    if (!waiting.empty())
+      carry_.waitingFor = s.jump >= 0 || carry_.pendingJump > 0.0 ? Wait::kJump : s.leap >= 0 || carry_.pendingLeap > 0.0 ? Wait::kLeap : Wait::kStop;
 
     if (s.jump < 0 && carry_.pendingJump > 0.0 && !s.stepping && !carry_.glide.active) beginJump(s);
     if (s.jump >= 0) {

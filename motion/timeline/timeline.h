@@ -81,6 +81,9 @@ constexpr double kForever = std::numeric_limits<double>::infinity();
 // leg cannot reach even so lifts off (the stance ends at full extension).
 constexpr double kDeepestPushOffDeg = -75.0;
 constexpr double kLiftReachFraction = 0.99;
+// A command that waits (for a jump to land, a stop's last steps) longer than this is warned of, with
+// the time it takes effect.
+constexpr double kReportedWaitSeconds = 0.05;
 
 struct TimelineWarning {
   int line = 0;
@@ -189,6 +192,7 @@ class Timeline {
     int planted = -1;  // the footstep that planted first
     bool gathered = false;
   };
+  enum class Wait : char { kJump, kLeap, kStop };
   // What the simulation carries from one step to the next besides the MotionState: the targets the
   // commands set, what waits for its moment, and the feet.
   struct Carry {
@@ -203,6 +207,7 @@ class Timeline {
     Glide glide;
     std::array<int, 2> openStep{-1, -1};            // each foot's footstep while it is planted
     std::array<bool, 2> liftedEarly{false, false};  // out of reach before its stance was over
+    Wait waitingFor = Wait::kJump;                  // what the commands waiting now wait for
   };
   // Everything the simulation had at the start of one step: resuming from it continues exactly as
   // the first run did. The vectors it had are kept by their lengths (what is pushed is not changed

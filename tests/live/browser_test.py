@@ -119,7 +119,8 @@ def main():
         wait_for(browser, "document.getElementById('status').dataset.state === 'standing'", "the runner comes to rest")
         # Refused input: an inline error with the parser's suggestions, and nothing entered.
         browser.type_and_enter("fly")
-        error = wait_for(browser, "document.getElementById('error').textContent", "an error for 'fly'")
+        error = wait_for(browser, "document.getElementById('error').textContent.includes('fly') && document.getElementById('error').textContent",
+                         "an error for 'fly'")
         if "unknown command 'fly'" not in error or "did you mean" not in error:
             fail(f"the error for 'fly' was {error!r}")
         if browser.evaluate("document.getElementById('status').dataset.commands") != "4":

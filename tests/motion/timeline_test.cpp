@@ -147,6 +147,26 @@ TEST(Timeline, CommandsDuringAJumpWaitForTheLanding) {
   EXPECT_EQ(r.timeline.stateAt(0.4).state, Activity::kJumping);
   EXPECT_EQ(r.timeline.stateAt(length - 0.05).speedKmh, 0.0);  // not yet
   EXPECT_GT(r.timeline.stateAt(length + 1.0).speedKmh, 3.0);   // after landing
+  // Later than asked, so said, with when: as the jump ends.
+  ASSERT_EQ(r.timeline.warnings().size(), 1u);
+  EXPECT_EQ(r.timeline.warnings()[0].line, 2);
+  const std::string& message = r.timeline.warnings()[0].message;
+  const std::string lead = "waited for the jump to land: takes effect at ";
+  ASSERT_EQ(message.rfind(lead, 0), 0u) << message;
+  EXPECT_NEAR(std::stod(message.substr(lead.size())), length, 0.01) << message;
+  // A stop's last steps hold commands too (from when the first of its last two footsteps plants).
+  const Motion reference("0 走れ\n3 停止\n");
+  const auto& feet = reference.timeline.footsteps();
+  ASSERT_GE(feet.size(), 2u);
+  ASSERT_EQ(feet.back().up, kForever);
+  const double glide = feet[feet.size() - 2].down;
+  const Motion stop(fmt::format("0 走れ\n3 停止\n{:.3f} 右折\n9 走れ\n", glide + 0.05));
+  std::vector<std::string> lines;
+  for (const auto& w : stop.timeline.warnings()) lines.push_back(std::to_string(w.line) + ": " + w.message);
+  // …and, taking effect once the runner stands, it turns at the next 走れ, as any turn given standing.
+  ASSERT_EQ(lines.size(), 2u) << ::testing::PrintToString(lines);
+  EXPECT_EQ(lines[0].rfind("3: waited for the stop's last steps: takes effect at ", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1], "3: 右折 while standing turns at the next 走れ (the feet turn with the steps)");
 }
 
 TEST(Timeline, ClampingAndNoOpsAreWarningsWithTheirLines) {

@@ -95,6 +95,7 @@ TEST_F(LiveServerTest, ACommandTakesEffectAndShowsInTheState) {
   const json ok = post("/command", "走れ", 200);
   EXPECT_EQ(ok["ok"], true);
   EXPECT_EQ(ok["canonical"], "走れ");
+  EXPECT_TRUE(ok["warnings"].empty()) << ok;  // done as asked
   const json nl = post("/command", "turn slightly left", 200);
   EXPECT_EQ(nl["canonical"], "045左折");
   EXPECT_GT(nl["time_s"].get<double>(), ok["time_s"].get<double>());
@@ -119,11 +120,14 @@ TEST_F(LiveServerTest, ACommandTakesEffectAndShowsInTheState) {
 }
 
 TEST_F(LiveServerTest, ACommandDoneOtherwiseThanAskedSaysSo) {
-  // Standing, a 9.9 m jump is clamped to the jumping model's range, and 加速 does nothing: warnings.
+  // Standing, a 9.9 m jump is clamped to the jumping model's range, and 走れ during it waits for it
+  // to land: warnings, the second with the time it takes effect.
   const json jump = post("/command", "9.9跳躍", 200);
   ASSERT_EQ(jump["warnings"].size(), 1u) << jump;
   EXPECT_NE(jump["warnings"][0].get<std::string>().find("jump distance 9.9 m is outside the jumping model's valid range"), std::string::npos);
-  EXPECT_EQ(post("/command", "走れ", 200)["warnings"].size(), 0u);
+  const json run = post("/command", "走れ", 200);
+  ASSERT_EQ(run["warnings"].size(), 1u) << run;
+  EXPECT_NE(run["warnings"][0].get<std::string>().find("waited for the jump to land: takes effect at "), std::string::npos) << run;
 }
 
 TEST_F(LiveServerTest, BadCommandsAnswer400WithTheParsersMessageAndChangeNothing) {
