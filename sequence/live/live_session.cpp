@@ -1,6 +1,7 @@
 #include "sequence/live/live_session.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -13,6 +14,27 @@ namespace hashire::sequence {
 
 using motion::Script;
 using motion::ScriptEvent;
+
+namespace {
+
+// A script line pasted whole ("3.5 走れ"): the time is the session's to give, so say that rather
+// than that the line is no command.
+void refusePastedScriptLine(const std::string& text) {
+  std::size_t digits = 0;
+  while (digits < text.size() && (std::isdigit(static_cast<unsigned char>(text[digits])) || text[digits] == '.')) ++digits;
+  std::size_t rest = digits;
+  while (rest < text.size() && text[rest] == ' ') ++rest;
+  if (digits == 0 || rest == digits || rest == text.size()) return;
+  try {
+    motion::parseCommandText(text.substr(rest), SourceLocation{"command", 0, 0, {}});
+  } catch (const UserError&) {
+    return;  // not a command after a time either: the parser's own message says more
+  }
+  throw UserError(SourceLocation{"command", 0, 0, {}},
+                  fmt::format("the session gives the time (a command takes effect when it is entered): type '{}' alone", text.substr(rest)));
+}
+
+}  // namespace
 
 double LiveSession::steadySeconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
@@ -72,7 +94,12 @@ double LiveSession::submit(std::string_view text, std::vector<std::string>* warn
       throw UserError(SourceLocation{"command", 0, 0, {}}, "a command is one line of text, without control characters, # or =");
   ScriptEvent event;
   event.input = std::string(text);
-  event.commands = motion::parseCommandText(event.input, SourceLocation{"command", 0, 0, {}});
+  try {
+    event.commands = motion::parseCommandText(event.input, SourceLocation{"command", 0, 0, {}});
+  } catch (const UserError&) {
+    refusePastedScriptLine(event.input);
+    throw;
+  }
   std::unique_lock lock(mutex_);
   // At the time now, among a starting script's commands still to come (they still come); a
   // millisecond after any command at the same moment (typed while paused), as a script's times

@@ -86,6 +86,13 @@ def wait_for(browser, expression, what, seconds=10.0):
     status = browser.evaluate("document.getElementById('status').textContent")
     fail(f"{what} (status line: {status!r})")
 
+def post_control(port, body):
+    request = urllib.request.Request(f"http://127.0.0.1:{port}/control", data=json.dumps(body).encode(), method="POST",
+                                     headers={"Content-Type": "application/json"})
+    reply = json.load(urllib.request.urlopen(request, timeout=5))
+    if not reply.get("ok"):
+        fail(f"/control {body} answered {reply}")
+
 def main():
     hashire, out = sys.argv[1], sys.argv[2]
     os.makedirs(out, exist_ok=True)
@@ -126,6 +133,10 @@ def main():
         if browser.evaluate("document.getElementById('status').dataset.commands") != "4":
             fail("a refused command was entered")
         browser.screenshot(os.path.join(out, "5-error.png"))
+        # Another client slows the session down: this page's menu follows, a value it lacks included.
+        for value in ("0.5", "0.05"):
+            post_control(port, {"action": "speed", "factor": float(value)})
+            wait_for(browser, f"document.getElementById('factor').value === '{value}'", f"the speed menu shows {value}")
     finally:
         browser.close()
         shutil.rmtree(profile, ignore_errors=True)

@@ -137,6 +137,9 @@ TEST_F(LiveServerTest, BadCommandsAnswer400WithTheParsersMessageAndChangeNothing
       {"\xff\xfe", "invalid UTF-8"},
       {"fly", "command: unknown command 'fly' (did you mean"},
       {"1000右折", "'1000右折': the angle before 右折 must be three digits"},
+      // A script line pasted whole: the time is the session's.
+      {"3.5 走れ", "command: the session gives the time (a command takes effect when it is entered): type '走れ' alone"},
+      {"12 turn slightly left", "type 'turn slightly left' alone"},
       {"run\nstop", "one line of text"},
   };
   for (const auto& [body, message] : bad) {

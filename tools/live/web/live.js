@@ -7,6 +7,7 @@ const error = document.getElementById("error");
 const history = document.getElementById("history");
 const status = document.getElementById("status");
 const pause = document.getElementById("pause");
+const factor = document.getElementById("factor");
 
 // The last commands of the session (every client's), newest last.
 let shownHistory = "";
@@ -50,7 +51,16 @@ async function control(body) {
 }
 pause.addEventListener("click", () => control({ action: pause.textContent === "pause" ? "pause" : "resume" }));
 document.getElementById("restart").addEventListener("click", () => control({ action: "restart" }));
-document.getElementById("factor").addEventListener("change", (event) => control({ action: "speed", factor: Number(event.target.value) }));
+factor.addEventListener("change", (event) => control({ action: "speed", factor: Number(event.target.value) }));
+
+// The session's speed factor, as another client (or a script of /control) may have set it; not while
+// this one is choosing.
+function showFactor(value) {
+  if (document.activeElement === factor) return;
+  const key = String(value);
+  if (![...factor.options].some((o) => o.value === key)) factor.add(new Option(key + "×", key));
+  factor.value = key;
+}
 
 async function poll() {
   try {
@@ -61,6 +71,7 @@ async function poll() {
     status.dataset.state = s.state;
     status.dataset.commands = s.commands;
     pause.textContent = s.paused ? "resume" : "pause";
+    showFactor(s.speed_factor);
     showHistory(s.history);
   } catch (e) {
     status.textContent = "hashire live is not answering";
