@@ -90,6 +90,10 @@ int run(const Args& a) {
   fmt::print("hashire live: open http://{}:{}/  (Ctrl-C to stop)\n", a.server.bind == "0.0.0.0" ? "127.0.0.1" : a.server.bind, port);
   std::fflush(stdout);
   while (!interruption.raised()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  // The session ends at the signal: the clock stops and the recording is kept before anything that
+  // may take a moment (a second Ctrl-C then loses nothing).
+  session.pause();
+  server.saveRecording();
   view.join();  // the view closes the frames, which ends every stream
   server.stop();
   http.join();

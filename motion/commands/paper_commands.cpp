@@ -152,7 +152,8 @@ std::optional<Command> parsePaperCommand(std::u32string_view input, const Source
   if (turnWord) {
     if (!digitsOnly || sub.size() != 3) fail(where, input, fmt::format("the angle before {} must be three digits, 000 to 999", toUtf8(word->text)));
     const int degrees = (static_cast<int>(sub[0] - U'0') * 100) + (static_cast<int>(sub[1] - U'0') * 10) + static_cast<int>(sub[2] - U'0');
-    c.degrees = c.degrees > 0 ? degrees : -degrees;
+    // As a double, so that 000右折 is −0°: a right turn, as canonicalText writes it back.
+    c.degrees = c.degrees > 0 ? static_cast<double>(degrees) : -static_cast<double>(degrees);
     return c;
   }
   if (c.kind == CommandKind::kJump) {

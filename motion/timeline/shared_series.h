@@ -46,7 +46,9 @@ class SharedSeries {
  private:
   std::vector<T>& owned(std::size_t chunk) {
     std::shared_ptr<std::vector<T>>& c = chunks_[chunk];
-    // Only this series holds it when the count is 1: nobody else can then take a share of it.
+    // Only this series holds it when the count is 1: nobody else can then take a share of it. (The
+    // count is read relaxed: a copy released on another thread meanwhile must not be one whose
+    // reads this write could overtake. The timelines resumed from keep their copies until built.)
     if (c.use_count() > 1) {
       auto copy = std::make_shared<std::vector<T>>();
       copy->reserve(kChunk);

@@ -88,6 +88,10 @@ Timeline::Timeline(Script script, RunningModel running, JumpingModel jumping)
       running_(std::move(running)),
       jumping_(std::move(jumping)),
       body_(BodyDimensions::fromHeight(script_.settings.bodyHeight)) {
+  buildFromStart();
+}
+
+void Timeline::buildFromStart() {
   begin();
   simulate(nullptr);
   measureSteps(0);

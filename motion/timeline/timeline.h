@@ -157,7 +157,8 @@ class Timeline {
   // but resuming `earlier`'s simulation from its last checkpoint before the two scripts part (the
   // first command that differs, or the end of the shorter duration). The live session rebuilds its
   // timeline this way at every command, so that a command typed an hour in costs the seconds after
-  // it, not the hour. A script whose settings (other than its duration) differ starts from 0.
+  // it, not the hour. A script whose settings (other than its duration) differ, or whose commands
+  // stand on other lines from the first (a `duration` line added above them), starts from 0.
   Timeline(const Timeline& earlier, Script script);
 
   double duration() const { return duration_; }
@@ -233,7 +234,8 @@ class Timeline {
   // The duration before the simulation runs: the script's, or 3 s after its last command (then
   // lengthened until the motion settles).
   static double initialDuration(const Script& script);
-  void begin();  // the initial targets, and the warning for a speed setting out of the model's range
+  void buildFromStart();  // the simulation and its post passes, from step 0
+  void begin();           // the initial targets, and the warning for a speed setting out of the model's range
   // From the start, or from `from` (its vectors' prefixes already copied into this timeline).
   void simulate(const Checkpoint* from);
   // The index of the checkpoint a timeline of `script` can resume from, or -1.

@@ -3,7 +3,7 @@
 // commands given by then. So a timeline keeps what the simulation carried at each checkpoint, and a
 // later script's timeline starts from the last checkpoint before the scripts part, with copies of
 // everything before it. The post passes (root drop, flights) look a little ahead and behind; they
-// keep what no later step can change and redo the rest (timeline_pose.cpp, timeline_flights.cpp).
+// keep what no later step can change and redo the rest (timeline_root_drop.cpp, timeline_flights.cpp).
 
 #include <algorithm>
 
@@ -37,7 +37,9 @@ int Timeline::checkpointFor(const Script& script) const {
   // The settings shape every step (the body, the starting speed, its warning's line).
   ScriptSettings mine = script_.settings, theirs = script.settings;
   mine.duration.reset(), theirs.duration.reset();
-  if (mine != theirs || script.file != script_.file || script.settingLines != script_.settingLines) return -1;
+  auto myLines = script_.settingLines, theirLines = script.settingLines;
+  myLines.erase("duration"), theirLines.erase("duration");
+  if (mine != theirs || script.file != script_.file || myLines != theirLines) return -1;
   std::size_t common = 0;
   while (common < script.events.size() && common < script_.events.size() && script.events[common] == script_.events[common]) ++common;
   const double dt = 1.0 / kStepsPerSecond, end = initialDuration(script);
@@ -62,11 +64,7 @@ Timeline::Timeline(const Timeline& earlier, Script script)
       body_(BodyDimensions::fromHeight(script_.settings.bodyHeight)) {
   const int index = earlier.checkpointFor(script_);
   if (index < 0) {
-    begin();
-    simulate(nullptr);
-    measureSteps(0);
-    planRootDrop(0);
-    planFlights(0, 0);
+    buildFromStart();
     return;
   }
   const Checkpoint* from = &earlier.checkpoints_[static_cast<std::size_t>(index)];

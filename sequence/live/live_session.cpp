@@ -9,6 +9,7 @@
 #include "base/check.h"
 #include "base/user_error.h"
 #include "motion/commands/command_parser.h"
+#include "motion/commands/text_input.h"
 
 namespace hashire::sequence {
 
@@ -17,9 +18,16 @@ using motion::ScriptEvent;
 
 namespace {
 
-// A script line pasted whole ("3.5 走れ"): the time is the session's to give, so say that rather
-// than that the line is no command.
-void refusePastedScriptLine(const std::string& text) {
+// A script line pasted whole ("3.5 走れ", or typed with an input method's full-width digits and
+// space): the time is the session's to give, so say that rather than that the line is no command.
+void refusePastedScriptLine(const std::string& typed) {
+  std::string text;
+  try {
+    text = motion::toUtf8(motion::normaliseInput(typed));
+  } catch (const UserError&) {
+    return;
+  }
+  if (!text.empty() && text[0] == '+') text.erase(0, 1);
   std::size_t digits = 0;
   while (digits < text.size() && (std::isdigit(static_cast<unsigned char>(text[digits])) || text[digits] == '.')) ++digits;
   std::size_t rest = digits;
@@ -54,7 +62,9 @@ LiveSession::LiveSession(Script base, motion::RunningModel running, motion::Jump
   rebuild(lock);
 }
 
-double LiveSession::nowLocked() const { return paused_ ? sessionAt_ : sessionAt_ + (clock_() - wallAt_) * factor_; }
+double LiveSession::nowLocked() const {
+  return std::min(paused_ ? sessionAt_ : sessionAt_ + (clock_() - wallAt_) * factor_, kMaxLiveSessionSeconds);
+}
 
 double LiveSession::now() const {
   std::lock_guard lock(mutex_);
@@ -82,7 +92,7 @@ void LiveSession::rebuild(std::unique_lock<std::mutex>& lock) {
   horizon_ = horizon;
 }
 
-double LiveSession::submit(std::string_view text, std::vector<std::string>* warnings) {
+LiveEntry LiveSession::submit(std::string_view text, std::vector<std::string>* warnings) {
   // What a pipe or a paste adds around a line: a byte order mark, the line's own ending.
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.remove_suffix(1);
@@ -112,6 +122,9 @@ double LiveSession::submit(std::string_view text, std::vector<std::string>* warn
     throw UserError(SourceLocation{"command", 0, 0, {}}, "the session is an hour long, the longest script: restart it, or render the recording");
   event.time = time;
   event.line = static_cast<int>(at - script_.events.begin()) + 1;
+  const LiveEntry entered{time, event.input, motion::canonicalText(event.commands)};
+  lastTyped_ = time;
+  ++typed_;
   const auto index = at - script_.events.begin();
   script_.events.insert(at, std::move(event));
   for (std::size_t i = 0; i < script_.events.size(); ++i) script_.events[i].line = static_cast<int>(i) + 1;
@@ -123,7 +136,7 @@ double LiveSession::submit(std::string_view text, std::vector<std::string>* warn
   if (warnings && timeline_ && timelineCommands_ == script_.events.size())
     for (const motion::TimelineWarning& w : timeline_->warnings())
       if (w.line == line) warnings->push_back(w.message);
-  return time;
+  return entered;
 }
 
 void LiveSession::pause() {
@@ -143,6 +156,7 @@ void LiveSession::resume() {
 void LiveSession::restart() {
   std::unique_lock lock(mutex_);
   script_.events.resize(baseEvents_);
+  lastTyped_ = 0.0, typed_ = 0;
   sessionAt_ = 0.0;
   wallAt_ = clock_();
   ++version_;
@@ -160,15 +174,24 @@ void LiveSession::setSpeedFactor(double factor) {
 
 LiveStatus LiveSession::status() const {
   std::lock_guard lock(mutex_);
-  return {nowLocked(), paused_, factor_, script_.events.size(), script_.events.size() > baseEvents_ ? script_.events.back().input : std::string()};
+  const std::vector<LiveEntry> last = recentLocked(1);
+  return {nowLocked(), paused_, factor_, script_.events.size(), typed_, last.empty() ? std::string() : last.back().input};
+}
+
+std::vector<LiveEntry> LiveSession::recentLocked(std::size_t count) const {
+  // Come by now: every event up to the session time, or to the last typed command (typed while
+  // paused, a millisecond apart, they may stand just after it). Events are in time order.
+  const double by = std::max(nowLocked(), lastTyped_);
+  const auto end = std::upper_bound(script_.events.begin(), script_.events.end(), by, [](double t, const ScriptEvent& e) { return t < e.time; });
+  const auto begin = end - std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(count), end - script_.events.begin());
+  std::vector<LiveEntry> out;
+  for (auto e = begin; e != end; ++e) out.push_back({e->time, e->input, motion::canonicalText(e->commands)});
+  return out;
 }
 
 std::vector<LiveEntry> LiveSession::recent(std::size_t count) const {
   std::lock_guard lock(mutex_);
-  std::vector<LiveEntry> out;
-  for (std::size_t i = script_.events.size() > count ? script_.events.size() - count : 0; i < script_.events.size(); ++i)
-    out.push_back({script_.events[i].time, script_.events[i].input, motion::canonicalText(script_.events[i].commands)});
-  return out;
+  return recentLocked(count);
 }
 
 std::shared_ptr<const motion::Timeline> LiveSession::timeline(std::size_t* commands) {
@@ -193,12 +216,15 @@ std::string LiveSession::recording() const {
   if (s.camera == "fixed" && s.cameraTarget) out += fmt::format("camera_target = {}, {}\n", (*s.cameraTarget)[0], (*s.cameraTarget)[1]);
   if (s.camera != "fixed") out += fmt::format("camera_follow = {}\n", s.cameraFollow);
   out += fmt::format("seed = {}\n", s.seed);
-  // The film lasts as long as the session so far (and at least to its last command), an hour at most.
-  const double last = script_.events.empty() ? 0.0 : script_.events.back().time;
-  out += fmt::format("duration = {}\n", std::min(std::max({nowLocked(), last, 0.001}), kMaxLiveSessionSeconds));
-  // A script needs a command: a session in which nothing was typed is a figure standing.
-  if (script_.events.empty()) out += "0 停止  # nothing was typed\n";
-  for (const ScriptEvent& e : script_.events) out += fmt::format("{} {}\n", e.time, e.input);
+  // The film lasts as long as the session so far (and at least to its last typed command), an hour at
+  // most, and holds the commands that came by then.
+  const double end = std::max({nowLocked(), lastTyped_, 0.001});
+  out += fmt::format("duration = {}\n", std::min(end, kMaxLiveSessionSeconds));
+  std::size_t written = 0;
+  for (const ScriptEvent& e : script_.events)
+    if (e.time <= end) out += fmt::format("{} {}\n", e.time, e.input), ++written;
+  // A script needs a command: a session in which nothing came is a figure standing.
+  if (written == 0) out += "0 停止  # nothing was typed\n";
   return out;
 }
 

@@ -28,7 +28,8 @@ struct LiveStatus {
   bool paused = false;
   double speedFactor = 1.0;
   std::size_t commands = 0;  // commands entered so far (the base script's included)
-  std::string lastInput;     // as typed; empty before the first
+  std::size_t typed = 0;     // of those, typed in this session (since the last restart)
+  std::string lastInput;     // the latest command that has come (played or typed), as written; empty before the first
 };
 
 struct LiveEntry {
@@ -49,29 +50,32 @@ class LiveSession {
   // Parses `text` as a script line's command would be (throws UserError with the parser's message,
   // naming "command" as its place) and enters it at the session time now, or 1 ms after the
   // previous command if that is later (commands typed while paused), so that the recording's times
-  // increase strictly as a script's must. Returns the time it took effect.
+  // increase strictly as a script's must. Returns it as entered: its time, and what it was read as.
   // `warnings`, when given, gets what the timeline says of the command (a jump clamped to the model's
   // range, a turn kept for the next 走れ, …), as a script's line warnings.
-  double submit(std::string_view text, std::vector<std::string>* warnings = nullptr);
+  LiveEntry submit(std::string_view text, std::vector<std::string>* warnings = nullptr);
 
   void pause();
   void resume();
   // Back to time 0 with only the base script's commands; the typed ones are forgotten.
   void restart();
-  // Slow motion: the session clock runs at `factor` (0.05 to 4) times the wall clock.
+  // Slow motion: the session clock runs at `factor` (0.05 to 4) times the wall clock. It stops at the
+  // hour (kMaxLiveSessionSeconds), the longest script.
   void setSpeedFactor(double factor);
 
   double now() const;
   LiveStatus status() const;
-  // The last `count` commands, oldest first.
+  // The last `count` commands that have come, oldest first: a starting script's up to now, and every
+  // typed one (a starting script's later commands are still to come).
   std::vector<LiveEntry> recent(std::size_t count) const;
   // The timeline as of now: valid (equal to the recording's) up to at least now + kLiveLookahead.
   // `commands`, when given, is how many commands that timeline holds: a command is seen once the
   // timeline that has it is built, which is what a frame reports (the count entered runs ahead while
   // it builds).
   std::shared_ptr<const motion::Timeline> timeline(std::size_t* commands = nullptr);
-  // The session as a command script: the settings in force, duration = now, every command with
-  // its time. `hashire render` of it renders the motion that was seen.
+  // The session as a command script: the settings in force, duration = now (or the last typed
+  // command, typed while paused), and every command that has come by then, with its time (a starting
+  // script's later ones were not seen). `hashire render` of it renders the motion that was seen.
   std::string recording() const;
 
   static double steadySeconds();
@@ -79,11 +83,14 @@ class LiveSession {
  private:
   void rebuild(std::unique_lock<std::mutex>& lock);  // with the lock held; releases it while building
   double nowLocked() const;
+  std::vector<LiveEntry> recentLocked(std::size_t count) const;
 
   mutable std::mutex mutex_;
   Clock clock_;
   motion::Script script_;  // the base script's settings and events, then the typed ones
   std::size_t baseEvents_ = 0;
+  double lastTyped_ = 0.0;  // the latest time a typed command was entered at (0 before the first)
+  std::size_t typed_ = 0;   // commands typed since the start or the last restart
   motion::RunningModel running_;
   motion::JumpingModel jumping_;
   std::shared_ptr<const motion::Timeline> timeline_;

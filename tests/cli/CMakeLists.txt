@@ -397,7 +397,7 @@ cli_error(bench.timeline_bad_command "hashire: error: --command: unknown command
 cli_error(live.port_out_of_range "hashire: error: --port: Value 70000 not in range 0 to 65535" live --port 70000)
 cli_error(live.width_zero "hashire: error: width: must be in [1, 16384] (got 0)" live --width 0)
 cli_error(live.spp_above_still "hashire: error: --spp: must be from 1 to --still-spp (64) (got 100)" live --spp 100)
-cli_error(live.bind_not_an_address "hashire: error: --port: cannot listen on 999.1.1.1:0 (in use, or not an address of this machine)" live --bind 999.1.1.1 --port 0)
+cli_error(live.bind_not_an_address "hashire: error: --bind: '999.1.1.1' is no address or host name this machine can resolve" live --bind 999.1.1.1 --port 0)
 cli_error(live.missing_script "hashire: error: nowhere.txt: cannot open file" live nowhere.txt)
 cli_error(live.record_under_a_file "hashire: error: bad/empty.json/session.txt: 'bad/empty.json' is a file, not a folder" live --record bad/empty.json/session.txt)
 cli_error(live.at_without_script "hashire: error: --at: needs a SCRIPT to start into" live --at 5)

@@ -39,6 +39,8 @@ TEST(PaperCommands, SubcommandsAsInTheTable) {
   EXPECT_EQ(parseCommandText("小さく減速").at(0).deltaKmh, -0.5);
   EXPECT_EQ(parseCommandText("045右折").at(0).degrees, -45.0);
   EXPECT_EQ(parseCommandText("000左折").at(0).degrees, 0.0);
+  EXPECT_EQ(canonicalText(parseCommandText("000右折")), "000右折");  // a right turn of nothing is still one
+  EXPECT_EQ(canonicalText(parseCommandText("000左折")), "000左折");
   EXPECT_EQ(parseCommandText("999左折").at(0).degrees, 999.0);  // more than one turn
   EXPECT_EQ(parseCommandText("1.5跳躍").at(0).distanceM, 1.5);  // hashire's extension
   EXPECT_EQ(parseCommandText(".75跳躍").at(0).distanceM, 0.75);

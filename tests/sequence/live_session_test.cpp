@@ -49,7 +49,7 @@ TEST(LiveSession, TheRecordingRendersTheMotionThatWasSeen) {
   std::vector<double> times;
   for (const auto& [at, text] : typed) {
     clock.wall = 100.0 + at;
-    times.push_back(live.submit(text));
+    times.push_back(live.submit(text).time);
     EXPECT_NEAR(times.back(), at, 1e-9);
   }
   clock.wall = 100.0 + 16.0;  // watched for a while after
@@ -89,11 +89,25 @@ TEST(LiveSession, ACommandTypedDuringTheStartingScriptTakesEffectThen) {
   Clock clock;
   LiveSession live = session(clock, "0 走れ\n6 右折\n9 跳躍\n");
   clock.wall += 2.0;
-  EXPECT_NEAR(live.submit("停止"), 2.0, 1e-9);  // now, not after the script's last command
-  const motion::Script recorded = motion::parseScript(live.recording(), "session.txt");
+  const LiveEntry entered = live.submit("停止");
+  EXPECT_NEAR(entered.time, 2.0, 1e-9);  // now, not after the script's last command
+  EXPECT_EQ(entered.canonical, "停止");
+  // What has come so far, in the history and the recording: the script's later commands were not seen.
+  ASSERT_EQ(live.recent(20).size(), 2u);
+  EXPECT_EQ(live.recent(20)[1].input, "停止");
+  EXPECT_EQ(live.status().lastInput, "停止");
+  EXPECT_EQ(live.status().typed, 1u);
+  motion::Script recorded = motion::parseScript(live.recording(), "session.txt");
+  ASSERT_EQ(recorded.events.size(), 2u);
+  EXPECT_EQ(recorded.events[1].input, "停止");
+  EXPECT_NEAR(*recorded.settings.duration, 2.0, 1e-9);
+  // Once they have come, they are there too, in time order.
+  clock.wall += 8.0;
+  recorded = motion::parseScript(live.recording(), "session.txt");
   ASSERT_EQ(recorded.events.size(), 4u);
-  EXPECT_EQ(recorded.events[1].input, "停止");  // in time order, the script's later commands still to come
   EXPECT_EQ(recorded.events[2].input, "右折");
+  EXPECT_EQ(live.status().lastInput, "跳躍");
+  EXPECT_EQ(live.recent(2)[0].input, "右折");
 }
 
 TEST(LiveSession, EveryRecordingIsAScriptThatRenders) {
@@ -101,13 +115,13 @@ TEST(LiveSession, EveryRecordingIsAScriptThatRenders) {
   LiveSession idle = session(clock);
   clock.wall += 3.0;
   EXPECT_NO_THROW(motion::parseScript(idle.recording(), "idle.txt"));  // nothing typed: a figure standing
-  // Past the hour (a script's longest) at four times the speed: commands are refused, and the
-  // recording still ends at the hour.
+  // Past the hour (a script's longest) at four times the speed: the clock stops at the hour, and the
+  // recording ends there.
   LiveSession longer = session(clock);
   longer.submit("走れ");
   longer.setSpeedFactor(4.0);
   clock.wall += 1000.0;
-  EXPECT_THROW(longer.submit("停止"), UserError);
+  EXPECT_EQ(longer.now(), kMaxLiveSessionSeconds);
   const motion::Script recorded = motion::parseScript(longer.recording(), "long.txt");
   EXPECT_EQ(*recorded.settings.duration, kMaxLiveSessionSeconds);
   // A script ending just before the hour leaves no room: refused, not recorded past it.
@@ -126,8 +140,8 @@ TEST(LiveSession, PauseSlowMotionAndCommandsTypedWhilePaused) {
   live.pause();
   clock.wall += 10.0;
   EXPECT_EQ(live.now(), 1.0);  // the clock stands still
-  EXPECT_EQ(live.submit("走れ"), 1.0);
-  EXPECT_EQ(live.submit("跳躍"), 1.001);  // still paused: a millisecond later, as a script's times must increase
+  EXPECT_EQ(live.submit("走れ").time, 1.0);
+  EXPECT_EQ(live.submit("跳躍").time, 1.001);  // still paused: a millisecond later, as a script's times must increase
   live.resume();
   live.setSpeedFactor(0.25);
   clock.wall += 4.0;

@@ -140,6 +140,7 @@ TEST_F(LiveServerTest, BadCommandsAnswer400WithTheParsersMessageAndChangeNothing
       // A script line pasted whole: the time is the session's.
       {"3.5 走れ", "command: the session gives the time (a command takes effect when it is entered): type '走れ' alone"},
       {"12 turn slightly left", "type 'turn slightly left' alone"},
+      {"３．５\u3000走れ", "type '走れ' alone"},  // as a Japanese input method types it
       {"run\nstop", "one line of text"},
   };
   for (const auto& [body, message] : bad) {

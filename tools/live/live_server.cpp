@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <mutex>
 
+#include <netdb.h>
+
 #include <fmt/format.h>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -24,6 +26,19 @@ constexpr const char* kBoundary = "hashireframe";
 constexpr std::size_t kWorkers = 48;  // requests served at once (each open stream holds one)
 constexpr int kMaxStreams = 32;       // open streams at once; more are answered 503
 constexpr std::size_t kRecentCommands = 20;
+constexpr int kStreamSendBufferBytes = 64 << 10;  // about two frames of 640×360 JPEG
+
+// Whether `host` is an address or a name getaddrinfo knows (what the library binds to).
+bool resolves(const std::string& host) {
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  hints.ai_flags = AI_PASSIVE;
+  addrinfo* found = nullptr;
+  const int error = ::getaddrinfo(host.c_str(), nullptr, &hints, &found);
+  if (found) ::freeaddrinfo(found);
+  return error == 0;
+}
 
 void reply(httplib::Response& res, int status, const json& body) {
   res.status = status;
@@ -86,11 +101,17 @@ LiveServer::LiveServer(sequence::LiveSession& session, sequence::LatestFrame& fr
   // that stops sending mid-request is dropped after a few seconds instead of holding one.
   server_->new_task_queue = [] { return new httplib::ThreadPool(kWorkers); };
   server_->set_read_timeout(5, 0);
+  // An idle keep-alive connection (a page between polls) holds its worker this long, and so delays
+  // the server's stop by at most this: the page polls every 200 ms, so a second is plenty.
+  server_->set_keep_alive_timeout(1);
   // Only SO_REUSEADDR: the library also sets SO_REUSEPORT, which let a second `hashire live` share a
   // port with the first (each client then met one session or the other).
+  // A small send buffer: a slow viewer's stream blocks after a frame or two in flight, and then gets
+  // the newest frame, instead of the kernel queueing seconds of old ones for it.
   server_->set_socket_options([](socket_t socket) {
-    int yes = 1;
+    int yes = 1, sendBuffer = kStreamSendBufferBytes;
     ::setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof(yes));
+    ::setsockopt(socket, SOL_SOCKET, SO_SNDBUF, reinterpret_cast<const void*>(&sendBuffer), sizeof(sendBuffer));
   });
   routes();
 }
@@ -126,11 +147,8 @@ void LiveServer::routes() {
     if (!rate_->take()) return refuse(res, 429, fmt::format("more than {} commands a second: wait a moment", options_.commandsPerSecond));
     try {
       std::vector<std::string> warnings;
-      const double time = session_.submit(req.body, &warnings);
-      std::string input = req.body, canonical;
-      for (const auto& e : session_.recent(kRecentCommands))
-        if (e.time == time) input = e.input, canonical = e.canonical;
-      reply(res, 200, {{"ok", true}, {"time_s", time}, {"input", input}, {"canonical", canonical}, {"warnings", warnings}});
+      const sequence::LiveEntry entered = session_.submit(req.body, &warnings);
+      reply(res, 200, {{"ok", true}, {"time_s", entered.time}, {"input", entered.input}, {"canonical", entered.canonical}, {"warnings", warnings}});
       saveRecording();
     } catch (const UserError& e) {
       refuse(res, 400, e.what());
@@ -229,6 +247,8 @@ int LiveServer::bind() {
   const int port =
       options_.port == 0 ? server_->bind_to_any_port(options_.bind) : (server_->bind_to_port(options_.bind, options_.port) ? options_.port : -1);
   port_ = port;
+  if (port < 0 && !resolves(options_.bind))
+    throw UserError(SourceLocation{{}, 0, 0, "--bind"}, fmt::format("'{}' is no address or host name this machine can resolve", options_.bind));
   if (port < 0)
     throw UserError(SourceLocation{{}, 0, 0, "--port"},
                     fmt::format("cannot listen on {}:{} (in use, or not an address of this machine)", options_.bind, options_.port));
@@ -240,7 +260,7 @@ void LiveServer::listen() { server_->listen_after_bind(); }
 void LiveServer::stop() { server_->stop(); }
 
 void LiveServer::keepTake() {
-  if (options_.recordPath.empty() || session_.recent(1).empty()) return;
+  if (options_.recordPath.empty() || session_.status().typed == 0) return;
   // session.txt → session.take1.txt, take2, …: a restart does not lose what was recorded.
   const std::filesystem::path path(options_.recordPath);
   const std::string take = (path.parent_path() / fmt::format("{}.take{}{}", path.stem().string(), ++takes_, path.extension().string())).string();
