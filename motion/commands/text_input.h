@@ -8,7 +8,8 @@
 
 namespace hashire::motion {
 
-// Code points after NFKC normalisation, trimmed of white space at both ends, inner runs of white
+// Code points after NFKC normalisation without what cannot be seen (default-ignorable code points
+// such as U+200B, and control characters), trimmed of white space at both ends, inner runs of white
 // space folded to one U+0020. Throws UserError "invalid UTF-8 (byte 0xNN)" at `file`, `line` and
 // the byte's 1-based column in `text`.
 std::u32string normaliseInput(std::string_view text, const std::string& file = {}, int line = 0);

@@ -57,6 +57,10 @@ TEST(PaperCommands, InputAsPeopleTypeIt) {
   EXPECT_EQ(parsed("  走れ\r\n"), "走れ");        // spaces and CRLF
   EXPECT_EQ(parsed("\u3000停止\u3000"), "停止");  // ideographic spaces
   EXPECT_EQ(parsed("１．５跳躍"), "1.5跳躍");
+  // What cannot be seen is not read: a zero-width space pasted from a web page, a soft hyphen, U+0085.
+  EXPECT_EQ(parsed("走れ\u200B"), "走れ");
+  EXPECT_EQ(parsed("停\u00AD止"), "停止");
+  EXPECT_EQ(parsed("\u0085走れ"), "走れ");
 }
 
 TEST(PaperCommands, StrictWhereThePapersRuleWouldMisread) {
