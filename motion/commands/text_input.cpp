@@ -26,11 +26,12 @@ std::u32string normaliseInput(std::string_view text, const std::string& file, in
     i += static_cast<std::size_t>(n);
   }
   utf8proc_uint8_t* out = nullptr;
-  const auto length = utf8proc_map(reinterpret_cast<const utf8proc_uint8_t*>(text.data()), static_cast<utf8proc_ssize_t>(text.size()), &out,
-                                   // IGNORE and STRIPCC: what cannot be seen is not read (a zero-width space
-                                   // pasted from a web page, U+0085), so 走れ\u200B is 走れ, not an unknown
-                                   // command that looks exactly like it.
-                                   static_cast<utf8proc_option_t>(UTF8PROC_STABLE | UTF8PROC_COMPOSE | UTF8PROC_COMPAT | UTF8PROC_IGNORE | UTF8PROC_STRIPCC));
+  const auto length =
+      utf8proc_map(reinterpret_cast<const utf8proc_uint8_t*>(text.data()), static_cast<utf8proc_ssize_t>(text.size()), &out,
+                   // IGNORE and STRIPCC: what cannot be seen is not read (a zero-width space
+                   // pasted from a web page, U+0085), so 走れ\u200B is 走れ, not an unknown
+                   // command that looks exactly like it.
+                   static_cast<utf8proc_option_t>(UTF8PROC_STABLE | UTF8PROC_COMPOSE | UTF8PROC_COMPAT | UTF8PROC_IGNORE | UTF8PROC_STRIPCC));
   if (length < 0) throw UserError(SourceLocation{file, line, 0, {}}, std::string("cannot normalise: ") + utf8proc_errmsg(length));
   const std::unique_ptr<utf8proc_uint8_t, decltype(&std::free)> owned(out, &std::free);
   std::u32string cps;

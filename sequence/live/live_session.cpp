@@ -62,9 +62,7 @@ LiveSession::LiveSession(Script base, motion::RunningModel running, motion::Jump
   rebuild(lock);
 }
 
-double LiveSession::nowLocked() const {
-  return std::min(paused_ ? sessionAt_ : sessionAt_ + (clock_() - wallAt_) * factor_, kMaxLiveSessionSeconds);
-}
+double LiveSession::nowLocked() const { return std::min(paused_ ? sessionAt_ : sessionAt_ + (clock_() - wallAt_) * factor_, kMaxLiveSessionSeconds); }
 
 double LiveSession::now() const {
   std::lock_guard lock(mutex_);
