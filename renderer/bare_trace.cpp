@@ -11,7 +11,25 @@
 
 namespace hashire::render {
 
-FloorResult traceFloor(const EmbreeDevice& device, const SceneDescription& desc, const RenderSettings& settings) {
+namespace {
+
+// Random numbers from a hash of (pixel, frame, seed) and (sample, pair of dimensions): one mix per
+// 2D sample, no stratification.
+class HashSampler {
+ public:
+  HashSampler(std::uint32_t px, std::uint32_t py, std::uint32_t frame, std::uint64_t seed, int /*spp*/, int /*bounces*/)
+      : key_(hashKey(hashKey(seed, frame), (std::uint64_t{py} << 32) | px)) {}
+  glm::vec2 get2D(std::uint32_t sampleIndex, std::uint32_t pair) const {
+    const std::uint64_t h = mix64(key_ + ((std::uint64_t{sampleIndex} << 8) | pair) * 0x9e3779b97f4a7c15ULL);
+    return {toUnitFloat(static_cast<std::uint32_t>(h)), toUnitFloat(static_cast<std::uint32_t>(h >> 32))};
+  }
+
+ private:
+  std::uint64_t key_;
+};
+
+template <typename Sampler>
+FloorResult traceWith(const EmbreeDevice& device, const SceneDescription& desc, const RenderSettings& settings) {
   validate(settings);
   const TraceableScene scene(device, desc, TraceOptions{.analyticGround = false, .cullByBounds = false});
   const OrthographicCamera camera = makeCamera(desc.camera, settings.width, settings.height, scene.bodyBounds());
@@ -25,8 +43,8 @@ FloorResult traceFloor(const EmbreeDevice& device, const SceneDescription& desc,
       RayCounts local;
       for (int py = tile.rows().begin(); py < tile.rows().end(); ++py)
         for (int px = tile.cols().begin(); px < tile.cols().end(); ++px) {
-          const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed, settings.spp,
-                                     settings.bounces);
+          const Sampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed, settings.spp,
+                                settings.bounces);
           for (int s = 0; s < settings.spp; ++s) {
             const auto index = static_cast<std::uint32_t>(s);
             const glm::vec2 film = pixelCentre(px, py) + sampleFilterOffset(sampler.get2D(index, dims::kPixel));
@@ -56,6 +74,12 @@ FloorResult traceFloor(const EmbreeDevice& device, const SceneDescription& desc,
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.rays = RayCounts{camera_rays.load(), shadow_rays.load(), bounce_rays.load()};
   return result;
+}
+
+}  // namespace
+
+FloorResult traceFloor(const EmbreeDevice& device, const SceneDescription& desc, const RenderSettings& settings, FloorRandom random) {
+  return random == FloorRandom::kHash ? traceWith<HashSampler>(device, desc, settings) : traceWith<PixelSampler>(device, desc, settings);
 }
 
 }  // namespace hashire::render

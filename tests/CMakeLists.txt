@@ -32,6 +32,7 @@ hashire_gtests(geometry_tests)
 
 add_executable(renderer_tests
   renderer/burn_in_test.cpp
+  renderer/bare_trace_test.cpp
   renderer/camera_test.cpp
   renderer/determinism_test.cpp
   renderer/embree_device_test.cpp

@@ -112,22 +112,33 @@ int run(const Args& args) {
   const render::TraceableScene embreeGround(device, scene, {.analyticGround = false, .cullByBounds = false});
   const render::TraceableScene analyticGround(device, scene, {.analyticGround = true, .cullByBounds = false});
   const render::TraceableScene full(device, scene, {.analyticGround = true, .cullByBounds = true});
-  std::vector<Measurement> m = {
-      {"floor", 1e30, {}}, {"frame", 1e30, {}}, {"frame, ground as Embree quad", 1e30, {}}, {"frame, no box culling", 1e30, {}}};
+  // The floor is the bare one (hashed random numbers); beside it, the same with the renderer's
+  // sampler, whose difference is the sampler's share.
+  std::vector<Measurement> m = {{"floor (hashed random numbers)", 1e30, {}},
+                                {"floor, the renderer's sampler", 1e30, {}},
+                                {"frame", 1e30, {}},
+                                {"frame, ground as Embree quad", 1e30, {}},
+                                {"frame, no box culling", 1e30, {}}};
+  auto keep = [](Measurement& into, double seconds, const render::RayCounts& rays) {
+    if (seconds < into.seconds) into.seconds = seconds, into.rays = rays;
+  };
   for (int r = 0; r < args.repeat; ++r) {
-    const auto floor = render::traceFloor(device, scene, settings);
-    if (floor.seconds < m[0].seconds) m[0].seconds = floor.seconds, m[0].rays = floor.rays;
+    for (int f = 0; f < 2; ++f) {
+      const auto floor = render::traceFloor(device, scene, settings, f == 0 ? render::FloorRandom::kHash : render::FloorRandom::kRendererSampler);
+      keep(m[f], floor.seconds, floor.rays);
+    }
     const render::TraceableScene* variants[] = {&full, &embreeGround, &analyticGround};
     for (int v = 0; v < 3; ++v) {
       const auto frame = render::renderFrame(*variants[v], scene, settings);
-      if (frame.seconds < m[1 + v].seconds) m[1 + v].seconds = frame.seconds, m[1 + v].rays = frame.rays;
+      keep(m[2 + v], frame.seconds, frame.rays);
     }
   }
-  const double ratio = m[1].seconds / m[0].seconds;
+  const double ratio = m[2].seconds / m[0].seconds, samplerSeconds = m[1].seconds - m[0].seconds;
   const unsigned threads = args.threads > 0 ? static_cast<unsigned>(args.threads) : std::thread::hardware_concurrency();
   if (args.json) {
-    nlohmann::json out = {{"scene", args.scene},         {"width", settings.width}, {"height", settings.height}, {"spp", settings.spp},
-                          {"bounces", settings.bounces}, {"threads", threads},      {"repeat", args.repeat},     {"ratio_frame_over_floor", ratio}};
+    nlohmann::json out = {{"scene", args.scene},   {"width", settings.width},         {"height", settings.height},
+                          {"spp", settings.spp},   {"bounces", settings.bounces},     {"threads", threads},
+                          {"repeat", args.repeat}, {"ratio_frame_over_floor", ratio}, {"sampler_seconds", samplerSeconds}};
     for (const auto& x : m)
       out["runs"].push_back({{"name", x.name},
                              {"seconds", x.seconds},
@@ -144,7 +155,7 @@ int run(const Args& args) {
     fmt::print("  {:<30} {:7.3f} s  {:6.2f} M rays (camera {:.2f}, shadow {:.2f}, bounce {:.2f})  {:6.1f} Mrays/s\n", x.name, x.seconds,
                render::millions(x.rays.total()), render::millions(x.rays.camera), render::millions(x.rays.shadow), render::millions(x.rays.bounce),
                x.mrays());
-  fmt::print("  ratio frame/floor: {:.3f}\n", ratio);
+  fmt::print("  ratio frame/floor: {:.3f}; the renderer's sampler costs the floor {:+.3f} s\n", ratio, samplerSeconds);
   return 0;
 }
 
