@@ -22,30 +22,40 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
 
 constexpr std::uint64_t hashKey(std::uint64_t a, std::uint64_t b) { return mix64(a ^ mix64(b + 0x9e3779b97f4a7c15ULL)); }
 
+// The bits within each byte reversed, then the bytes swapped (one instruction).
 constexpr std::uint32_t reverseBits(std::uint32_t x) {
   x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
   x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
   x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
-  x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
-  return (x >> 16) | (x << 16);
+  return __builtin_bswap32(x);
 }
 
-// Nested uniform (Owen) scrambling of a 32-bit fixed-point value: the Laine–Karras permutation acts
-// on reversed bits so that every bit is flipped depending only on the bits above it.
-constexpr std::uint32_t owenScramble(std::uint32_t x, std::uint32_t seed) {
-  x = reverseBits(x);
+// The Laine–Karras permutation: every bit is flipped depending only on the bits below it.
+constexpr std::uint32_t laineKarras(std::uint32_t x, std::uint32_t seed) {
   x ^= x * 0x3d20adeau;
   x += seed;
   x *= (seed >> 16) | 1u;
   x ^= x * 0x05526c56u;
   x ^= x * 0x53a22864u;
-  return reverseBits(x);
+  return x;
 }
+
+// Nested uniform (Owen) scrambling of a 32-bit fixed-point value: Laine–Karras on the reversed bits,
+// so that every bit is flipped depending only on the bits above it.
+constexpr std::uint32_t owenScramble(std::uint32_t x, std::uint32_t seed) { return reverseBits(laineKarras(reverseBits(x), seed)); }
 
 // Second Sobol' dimension (the first is the van der Corput sequence, reverseBits(i)).
 constexpr std::uint32_t sobolDimension1(std::uint32_t i) {
   std::uint32_t r = 0;
   for (std::uint32_t v = 1u << 31; i != 0; i >>= 1, v ^= v >> 1)
+    if (i & 1u) r ^= v;
+  return r;
+}
+
+// reverseBits(sobolDimension1(i)), made directly: the generator's columns reversed.
+constexpr std::uint32_t reversedSobolDimension1(std::uint32_t i) {
+  std::uint32_t r = 0;
+  for (std::uint32_t v = 1u; i != 0; i >>= 1, v ^= v << 1)
     if (i & 1u) r ^= v;
   return r;
 }
@@ -81,10 +91,14 @@ class PixelSampler {
     indexMask_ = block - 1;
   }
 
+  // The shuffled index i = owenScramble(sampleIndex, shuffle), then the point (owenScramble(
+  // reverseBits(i), x), owenScramble(sobolDimension1(i), y)): written with laineKarras so that the
+  // reversals that cancel are not made (4 reversals a pair instead of 7; the same bits,
+  // Sampler.TheFastFormIsTheTextbookOne).
   glm::vec2 get2D(std::uint32_t sampleIndex, std::uint32_t pair) const {
     const Seeds& s = seeds_[pair];
-    const std::uint32_t i = owenScramble(sampleIndex, s.shuffle) & indexMask_;
-    return {toUnitFloat(owenScramble(reverseBits(i), s.x)), toUnitFloat(owenScramble(sobolDimension1(i), s.y))};
+    const std::uint32_t i = reverseBits(laineKarras(reverseBits(sampleIndex), s.shuffle)) & indexMask_;
+    return {toUnitFloat(reverseBits(laineKarras(i, s.x))), toUnitFloat(reverseBits(laineKarras(reversedSobolDimension1(i), s.y)))};
   }
 
  private:

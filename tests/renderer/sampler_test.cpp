@@ -34,6 +34,47 @@ TEST(Sampler, SixteenSamplesStratifyEveryElementaryInterval) {
     }
 }
 
+// get2D as Burley's paper writes it, every reversal made.
+glm::vec2 textbook2D(std::uint32_t sampleIndex, std::uint32_t shuffle, std::uint32_t sx, std::uint32_t sy, std::uint32_t mask) {
+  auto reverse = [](std::uint32_t x) {
+    std::uint32_t r = 0;
+    for (int b = 0; b < 32; ++b) r |= ((x >> b) & 1u) << (31 - b);
+    return r;
+  };
+  auto owen = [&](std::uint32_t x, std::uint32_t seed) {
+    x = reverse(x);
+    x ^= x * 0x3d20adeau;
+    x += seed;
+    x *= (seed >> 16) | 1u;
+    x ^= x * 0x05526c56u;
+    x ^= x * 0x53a22864u;
+    return reverse(x);
+  };
+  const std::uint32_t i = owen(sampleIndex, shuffle) & mask;
+  return {toUnitFloat(owen(reverse(i), sx)), toUnitFloat(owen(sobolDimension1(i), sy))};
+}
+
+TEST(Sampler, TheFastFormIsTheTextbookOne) {
+  for (std::uint32_t px = 0; px < 64; ++px)
+    for (int spp : {1, 16, 100, 1024}) {
+      const PixelSampler sampler(px, 7 * px, px % 3, px * 977u, spp, 2);
+      // The seeds as the sampler hashes them (its constructor), for the textbook form.
+      const std::uint64_t key = hashKey(hashKey(px * 977u, px % 3), (std::uint64_t{7 * px} << 32) | px);
+      std::uint32_t block = 1;
+      while (block < static_cast<std::uint32_t>(spp)) block <<= 1;
+      for (std::uint32_t pair = 0; pair < dims::count(2); ++pair) {
+        const std::uint64_t h = hashKey(key, pair);
+        for (std::uint32_t index = 0; index < static_cast<std::uint32_t>(spp); index += 1 + index / 7) {
+          const glm::vec2 fast = sampler.get2D(index, pair);
+          const glm::vec2 slow = textbook2D(index, static_cast<std::uint32_t>(h), static_cast<std::uint32_t>(h >> 32),
+                                            static_cast<std::uint32_t>(mix64(h) >> 32), block - 1);
+          ASSERT_EQ(fast, slow) << "pixel " << px << " spp " << spp << " pair " << pair << " index " << index;
+        }
+      }
+    }
+  for (std::uint32_t x : {0u, 1u, 0x80000000u, 0x12345678u, 0xffffffffu}) EXPECT_EQ(reverseBits(sobolDimension1(x)), reversedSobolDimension1(x));
+}
+
 TEST(Sampler, PixelsAndPairsAreDecorrelated) {
   const PixelSampler a(0, 0, 0, 0, 16, 1), b(1, 0, 0, 0, 16, 1), c(0, 0, 1, 0, 16, 1);
   EXPECT_NE(a.get2D(0, 0), b.get2D(0, 0));
