@@ -34,11 +34,25 @@ struct Frame {
   glm::vec3 toWorld(glm::vec3 v) const { return t * v.x + b * v.y + n * v.z; }
 };
 
+// std::nearbyint and std::floor without a libm call (the x86-64 baseline has no SSE4.1 round): adding
+// and taking away 1.5·2^23 rounds to the nearest integer, ties to even, as nearbyint does in the
+// default rounding mode. Exact for every float: those beyond 2^22 are whole or halves, and go to libm.
+// (A zero comes out +0 where nearbyint keeps −0: every caller here casts it or subtracts it.)
+inline float roundToNearest(float x) {
+  if (!(std::abs(x) < 0x1p22f)) return std::nearbyint(x);
+  constexpr float kMagic = 0x1.8p23f;  // IEEE arithmetic: the compiler may not fold (x + m) − m to x
+  return (x + kMagic) - kMagic;
+}
+inline float floorExact(float x) {
+  const float r = roundToNearest(x);
+  return r > x ? r - 1.0f : r;
+}
+
 // sin(2πu) and cos(2πu) for any finite u, without a libm call (every angle the sampler makes is a
 // fraction of a turn). Reduced to an eighth of a turn, then Taylor to degree 9/8: error below 4e-7.
 inline glm::vec2 sinCosTurn(float u) {
-  const float x = u - std::nearbyint(u);                // [-1/2, 1/2] turn
-  const float quadrant = std::nearbyint(4.0f * x);      // -2..2
+  const float x = u - roundToNearest(u);                // [-1/2, 1/2] turn
+  const float quadrant = roundToNearest(4.0f * x);      // -2..2
   const float a = 2.0f * kPi * (x - 0.25f * quadrant);  // [-π/4, π/4]
   const float a2 = a * a;
   const float sn = a * (1.0f + a2 * (-1.0f / 6 + a2 * (1.0f / 120 + a2 * (-1.0f / 5040 + a2 * (1.0f / 362880)))));
@@ -106,8 +120,8 @@ class SurfaceAlbedo {
 
   glm::vec3 at(int object, glm::vec3 p) const {
     if (object != kGroundId) return objects_[static_cast<std::size_t>(object - 1)];
-    const auto cx = static_cast<long>(std::floor(p.x * invChecker_));
-    const auto cz = static_cast<long>(std::floor(p.z * invChecker_));
+    const auto cx = static_cast<long>(floorExact(p.x * invChecker_));
+    const auto cz = static_cast<long>(floorExact(p.z * invChecker_));
     return ((cx + cz) & 1) ? checker_ : ground_;
   }
 

@@ -4,6 +4,8 @@
 // Embree entirely (the body covers a small part of the frame; the ground covers all of it).
 // Every Embree call of the renderer lives in this class and in EmbreeDevice.
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -92,5 +94,49 @@ class TraceableScene {
   Bounds bounds_;
   bool ground_ = true;
 };
+
+// The per-ray tests, here so that the integrator's loop inlines them (they run for every ray; the
+// Embree calls behind them for one in eight).
+inline bool Bounds::mayHit(const Ray& ray) const {
+  // Slab test without branches on the direction: a zero component becomes a tiny one of the same
+  // sign, whose huge reciprocal puts that slab's interval at ±infinity exactly as the limit does.
+  float tmin = ray.tnear, tmax = ray.tfar;
+  for (int a = 0; a < 3; ++a) {
+    const float d = std::abs(ray.direction[a]) < 1e-30f ? std::copysign(1e-30f, ray.direction[a]) : ray.direction[a];
+    const float inv = 1.0f / d;
+    const float t0 = (lo[a] - ray.origin[a]) * inv, t1 = (hi[a] - ray.origin[a]) * inv;
+    tmin = std::max(tmin, std::min(t0, t1));
+    tmax = std::min(tmax, std::max(t0, t1));
+  }
+  return !(tmax < tmin);  // NaN compares false: keep the ray
+}
+
+inline bool TraceableScene::intersectGround(const Ray& ray, float tfar, SurfaceHit& hit) const {
+  if (!ground_ || ray.direction.y == 0.0f) return false;
+  const float t = -ray.origin.y / ray.direction.y;
+  if (!(t > ray.tnear && t < tfar)) return false;
+  hit.t = t;
+  hit.position = ray.origin + ray.direction * t;
+  hit.position.y = 0.0f;  // exactly on the plane, whatever the rounding
+  hit.normal = glm::vec3(0.0f, ray.direction.y < 0.0f ? 1.0f : -1.0f, 0.0f);
+  hit.object = kGroundId;
+  return true;
+}
+
+inline bool TraceableScene::intersect(const Ray& ray, SurfaceHit& hit) const {
+  if (!options_.analyticGround) return intersectEmbree(ray, hit);
+  const bool body = (!options_.cullByBounds || bounds_.mayHit(ray)) && intersectEmbree(ray, hit);
+  return intersectGround(ray, body ? hit.t : ray.tfar, hit) || body;
+}
+
+inline bool TraceableScene::occluded(const Ray& ray) const {
+  if (!options_.analyticGround) return occludedEmbree(ray);
+  if (ground_ && ray.direction.y != 0.0f) {
+    const float t = -ray.origin.y / ray.direction.y;
+    if (t > ray.tnear && t < ray.tfar) return true;
+  }
+  if (options_.cullByBounds && !bounds_.mayHit(ray)) return false;
+  return occludedEmbree(ray);
+}
 
 }  // namespace hashire::render

@@ -1,8 +1,10 @@
 #include "renderer/sampler.h"
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +83,22 @@ TEST(Sampler, PixelsAndPairsAreDecorrelated) {
   EXPECT_NE(a.get2D(0, 0), a.get2D(0, 1));
   EXPECT_NE(a.get2D(0, 0), c.get2D(0, 0));                                // another frame
   EXPECT_EQ(a.get2D(5, 2), PixelSampler(0, 0, 0, 0, 16, 1).get2D(5, 2));  // and nothing else matters
+}
+
+// The libm-free rounding gives nearbyint's and floor's values (a zero may lose its sign: == ignores it).
+TEST(Sampler, RoundingWithoutLibmIsExact) {
+  std::vector<float> values = {0.0f,        -0.0f,   0.5f,     -0.5f,          1.5f,           2.5f,  -2.5f,
+                               0.49999997f, 0x1p22f, -0x1p22f, 0x1p22f - 0.5f, 0x1p23f + 2.0f, 1e30f, -1e30f};
+  for (int i = -100000; i <= 100000; ++i) values.push_back(static_cast<float>(i) * 0.0137f);
+  for (std::uint32_t bits = 0; bits < 0xff000000u; bits += 0x00f1234u) {  // across every exponent, both signs
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    if (std::isfinite(f)) values.push_back(f);
+  }
+  for (float f : values) {
+    ASSERT_EQ(roundToNearest(f), std::nearbyint(f)) << f;
+    ASSERT_EQ(floorExact(f), std::floor(f)) << f;
+  }
 }
 
 TEST(Sampler, SinCosTurnIsAccurate) {
