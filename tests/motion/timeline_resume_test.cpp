@@ -146,6 +146,14 @@ void expectSameTimeline(const Timeline& resumed, const Timeline& fresh) {
   }
 }
 
+// `later`'s timeline resumed from `earlier`'s, checked against `later`'s built from the start.
+Timeline resumedAndChecked(const Script& earlier, const Script& later) {
+  const Timeline first(earlier, models().running, models().jumping);
+  Timeline resumed(first, later);
+  expectSameTimeline(resumed, Timeline(later, models().running, models().jumping));
+  return resumed;
+}
+
 class TimelineResume : public ::testing::TestWithParam<unsigned> {};
 
 // As the live box does it: a command entered at a moment the timeline already reaches past, with the
@@ -205,46 +213,34 @@ TEST(TimelineResumeChain, EachCommandResumesThePreviousTimeline) {
 // Lengthened (the live horizon moving on): the same commands, further.
 TEST(TimelineResumeChain, ALongerDurationResumesNearTheOldEnd) {
   const std::vector<TimedCommand> commands{{0.0, "走れ"}, {2.0, "045右折"}, {5.5, "跳躍"}, {9.0, "停止"}};
-  const Timeline earlier(scriptOf(commands, 20.0), models().running, models().jumping);
-  const Script later = scriptOf(commands, 45.0);
-  const Timeline resumed(earlier, later);
+  const Timeline resumed = resumedAndChecked(scriptOf(commands, 20.0), scriptOf(commands, 45.0));
   EXPECT_GE(resumed.resumedFrom(), 19.0);
-  expectSameTimeline(resumed, Timeline(later, models().running, models().jumping));
 }
 
 // Cut back (a restart keeps the starting script only) and shortened: still exactly the fresh one.
 TEST(TimelineResumeChain, FewerCommandsAndAShorterDuration) {
   const std::vector<TimedCommand> commands{{0.0, "走れ"}, {3.0, "右折"}, {6.0, "大きく加速"}, {8.5, "跳躍"}};
-  const Timeline earlier(scriptOf(commands, 30.0), models().running, models().jumping);
-  const Script later = scriptOf({commands.begin(), commands.begin() + 2}, 10.0);
-  const Timeline resumed(earlier, later);
+  const Timeline resumed = resumedAndChecked(scriptOf(commands, 30.0), scriptOf({commands.begin(), commands.begin() + 2}, 10.0));
   EXPECT_GE(resumed.resumedFrom(), 5.0);
   EXPECT_LE(resumed.resumedFrom(), 6.0);
-  expectSameTimeline(resumed, Timeline(later, models().running, models().jumping));
 }
 
 // The feet planted at the checkpoint are finished by lift-off: the earlier timeline lifted them
 // (it ran on), the new one never does (it stays standing).
 TEST(TimelineResumeChain, FeetPlantedAtTheCheckpointThatNeverLift) {
   const std::vector<TimedCommand> commands{{0.0, "走れ"}, {2.0, "停止"}, {8.0, "走れ"}, {9.0, "右折"}};
-  const Timeline earlier(scriptOf(commands, 14.0), models().running, models().jumping);
-  const Script later = scriptOf({commands.begin(), commands.begin() + 2}, 14.0);
-  const Timeline resumed(earlier, later);
+  const Timeline resumed = resumedAndChecked(scriptOf(commands, 14.0), scriptOf({commands.begin(), commands.begin() + 2}, 14.0));
   EXPECT_GE(resumed.resumedFrom(), 7.0);
   ASSERT_FALSE(resumed.footsteps().empty());
   EXPECT_EQ(resumed.footsteps().back().up, kForever);
-  expectSameTimeline(resumed, Timeline(later, models().running, models().jumping));
 }
 
 // Other settings shape every step: such a script is simulated from the start.
 TEST(TimelineResumeChain, DifferentSettingsStartFromZero) {
   const std::vector<TimedCommand> commands{{0.0, "走れ"}, {3.0, "右折"}, {6.0, "停止"}};
-  const Timeline earlier(scriptOf(commands, 10.0), models().running, models().jumping);
   Script later = scriptOf(commands, 10.0);
   later.settings.bodyHeight = 1.55;
-  const Timeline resumed(earlier, later);
-  EXPECT_EQ(resumed.resumedFrom(), 0.0);
-  expectSameTimeline(resumed, Timeline(later, models().running, models().jumping));
+  EXPECT_EQ(resumedAndChecked(scriptOf(commands, 10.0), later).resumedFrom(), 0.0);
 }
 
 }  // namespace
