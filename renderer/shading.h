@@ -4,7 +4,9 @@
 // from the description so that the per-sample code does no lookups by name.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -57,12 +59,13 @@ inline glm::vec2 sinCosTurn(float u) {
   const float a2 = a * a;
   const float sn = a * (1.0f + a2 * (-1.0f / 6 + a2 * (1.0f / 120 + a2 * (-1.0f / 5040 + a2 * (1.0f / 362880)))));
   const float cs = 1.0f + a2 * (-0.5f + a2 * (1.0f / 24 + a2 * (-1.0f / 720 + a2 * (1.0f / 40320))));
-  switch (static_cast<int>(quadrant) & 3) {
-    case 0: return {sn, cs};
-    case 1: return {cs, -sn};
-    case 2: return {-sn, -cs};
-    default: return {-cs, sn};
-  }
+  // The quadrant picks, without a branch (it is as random as u, so a branch would mispredict three
+  // times in four): quadrants 1 and 3 swap sine and cosine; the sine is negative in 2 and 3, the
+  // cosine in 1 and 2. Sign flips by xor, so the values are exactly those of {±sn, ±cs}.
+  const auto q = static_cast<std::uint32_t>(static_cast<int>(quadrant)) & 3u;
+  const float s = (q & 1u) ? cs : sn, c = (q & 1u) ? sn : cs;
+  const std::uint32_t sinSign = (q >> 1) << 31, cosSign = ((q ^ (q >> 1)) & 1u) << 31;
+  return {std::bit_cast<float>(std::bit_cast<std::uint32_t>(s) ^ sinSign), std::bit_cast<float>(std::bit_cast<std::uint32_t>(c) ^ cosSign)};
 }
 
 // Cosine-weighted direction about n; with this pdf the diffuse throughput is exactly the albedo.
