@@ -47,11 +47,7 @@ void refusePastedScriptLine(const std::string& typed) {
 double LiveSession::steadySeconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 LiveSession::LiveSession(Script base, motion::RunningModel running, motion::JumpingModel jumping, Clock clock, double startAt)
-    : clock_(std::move(clock)),
-      script_(std::move(base)),
-      baseEvents_(script_.events.size()),
-      running_(std::move(running)),
-      jumping_(std::move(jumping)) {
+    : clock_(std::move(clock)), script_(std::move(base)), baseEvents_(script_.events), running_(std::move(running)), jumping_(std::move(jumping)) {
   // The live timeline ends where this session says, not where the base script did.
   script_.settings.duration.reset();
   script_.settingLines.erase("duration");
@@ -153,7 +149,8 @@ void LiveSession::resume() {
 
 void LiveSession::restart() {
   std::unique_lock lock(mutex_);
-  script_.events.resize(baseEvents_);
+  // The starting script's commands as they were (typed ones stand among them, so not a prefix).
+  script_.events = baseEvents_;
   lastTyped_ = 0.0, typed_ = 0;
   sessionAt_ = 0.0;
   wallAt_ = clock_();

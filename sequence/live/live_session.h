@@ -87,10 +87,10 @@ class LiveSession {
 
   mutable std::mutex mutex_;
   Clock clock_;
-  motion::Script script_;  // the base script's settings and events, then the typed ones
-  std::size_t baseEvents_ = 0;
-  double lastTyped_ = 0.0;  // the latest time a typed command was entered at (0 before the first)
-  std::size_t typed_ = 0;   // commands typed since the start or the last restart
+  motion::Script script_;                        // the base script's settings and events, then the typed ones
+  std::vector<motion::ScriptEvent> baseEvents_;  // the starting script's, as given
+  double lastTyped_ = 0.0;                       // the latest time a typed command was entered at (0 before the first)
+  std::size_t typed_ = 0;                        // commands typed since the start or the last restart
   motion::RunningModel running_;
   motion::JumpingModel jumping_;
   std::shared_ptr<const motion::Timeline> timeline_;

@@ -108,6 +108,14 @@ TEST(LiveSession, ACommandTypedDuringTheStartingScriptTakesEffectThen) {
   EXPECT_EQ(recorded.events[2].input, "右折");
   EXPECT_EQ(live.status().lastInput, "跳躍");
   EXPECT_EQ(live.recent(2)[0].input, "右折");
+  // Restart gives back the script's commands, all of them, and not the one typed among them.
+  live.restart();
+  clock.wall += 10.0;
+  recorded = motion::parseScript(live.recording(), "session.txt");
+  ASSERT_EQ(recorded.events.size(), 3u);
+  EXPECT_EQ(recorded.events[1].input, "右折");
+  EXPECT_EQ(recorded.events[2].input, "跳躍");
+  EXPECT_EQ(live.status().typed, 0u);
 }
 
 TEST(LiveSession, EveryRecordingIsAScriptThatRenders) {
