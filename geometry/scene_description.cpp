@@ -1,5 +1,6 @@
 #include "geometry/scene_description.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -17,6 +18,16 @@ std::map<std::string, Material> defaultMaterials() {
       {"skin", {{0.61, 0.45, 0.36}}}, {"shirt", {{0.20, 0.33, 0.60}}}, {"shorts", {{0.10, 0.10, 0.12}}},
       {"shoe", {{0.75, 0.75, 0.75}}}, {"hair", {{0.05, 0.04, 0.03}}},  {"white", {{1.0, 1.0, 1.0}}},  // for furnace-style checks
   };
+}
+
+std::vector<std::string> SceneDescription::groups() const {
+  std::vector<std::string> names;
+  const auto add = [&](const std::string& g) {
+    if (std::find(names.begin(), names.end(), g) == names.end()) names.push_back(g);
+  };
+  for (const auto& c : capsules) add(c.group);
+  for (const auto& s : spheres) add(s.group);
+  return names;
 }
 
 std::vector<std::string> SceneDescription::objectNames() const {

@@ -18,6 +18,7 @@ struct Capsule {
   glm::dvec3 b{0.0};
   double radius = 0.05;
   std::string material = "body";
+  std::string group;  // see SceneDescription::groups()
 };
 
 struct Sphere {
@@ -25,6 +26,7 @@ struct Sphere {
   glm::dvec3 center{0.0};
   double radius = 0.1;
   std::string material = "body";
+  std::string group;
 };
 
 // The paper's view: orthographic, from obliquely above. The direction from the target towards the camera
@@ -85,6 +87,10 @@ struct SceneDescription {
 
   // Names of all objects in id order (capsules first, then spheres); id 0 is the ground.
   std::vector<std::string> objectNames() const;
+  // The distinct groups of the capsules and spheres, in order of first appearance (capsules first).
+  // A group is one body among several (a race's runner): the renderer traces each as an instance of
+  // its own. Objects without a group are one group, "".
+  std::vector<std::string> groups() const;
 };
 
 // Checks the values that no JSON parser can (finite, positive radii, known materials, ...).

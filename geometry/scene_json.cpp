@@ -28,6 +28,7 @@ Capsule readCapsule(const JsonDocument& doc, const Json& j, const std::string& a
   c.b = vec3(doc, o.required("b"), o.field("b"));
   c.radius = o.number("radius");
   o.read("material", c.material);
+  o.read("group", c.group);
   o.finish();
   return c;
 }
@@ -39,6 +40,7 @@ Sphere readSphere(const JsonDocument& doc, const Json& j, const std::string& at)
   s.center = vec3(doc, o.required("center"), o.field("center"));
   s.radius = o.number("radius");
   o.read("material", s.material);
+  o.read("group", s.group);
   o.finish();
   return s;
 }
@@ -136,11 +138,16 @@ std::string sceneToJson(const SceneDescription& scene) {
   doc["units"] = "m";
   doc["up"] = "+Y";
   doc["capsules"] = Json::array();
-  for (const auto& c : scene.capsules)
+  // A group is written only when there is one, so that a one-body scene reads as it always did.
+  for (const auto& c : scene.capsules) {
     doc["capsules"].push_back({{"name", c.name}, {"a", write(c.a)}, {"b", write(c.b)}, {"radius", c.radius}, {"material", c.material}});
+    if (!c.group.empty()) doc["capsules"].back()["group"] = c.group;
+  }
   doc["spheres"] = Json::array();
-  for (const auto& s : scene.spheres)
+  for (const auto& s : scene.spheres) {
     doc["spheres"].push_back({{"name", s.name}, {"center", write(s.center)}, {"radius", s.radius}, {"material", s.material}});
+    if (!s.group.empty()) doc["spheres"].back()["group"] = s.group;
+  }
   const auto& cam = scene.camera;
   doc["camera"] = {{"projection", "oblique_orthographic"},
                    {"target", write(cam.target)},

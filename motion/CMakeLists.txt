@@ -22,6 +22,7 @@ add_library(hashire_motion
   commands/natural_language.cpp
   commands/paper_commands.cpp
   commands/text_input.cpp
+  race/race.cpp
   script/script.cpp
   timeline/timeline.cpp
   timeline/timeline_pose.cpp

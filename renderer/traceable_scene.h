@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -52,6 +53,10 @@ struct TraceOptions {
 // Motion blur: a scene may be given at several instants spread evenly over the shutter (Embree's
 // multi-segment motion blur); rays carry a time in [0, 1]. Every instant must hold the same capsules
 // and spheres (names and materials come from the first).
+// Several bodies (SceneDescription::groups(), a race's runners): each group is an Embree scene of
+// its own, instanced into a top-level one, so that a ray's traversal culls whole bodies by their
+// boxes (logarithmic in the number of bodies) and a frame rebuilds each body's small BVH apart. One
+// group is traced as it always was, with no instance level.
 class TraceableScene {
  public:
   TraceableScene(const EmbreeDevice& device, const SceneDescription& scene, TraceOptions options = {});
@@ -73,20 +78,34 @@ class TraceableScene {
   bool intersectEmbree(const Ray& ray, SurfaceHit& hit) const;
   bool occludedEmbree(const Ray& ray) const;
 
+  // Every body's box together.
   const Bounds& bodyBounds() const { return bounds_; }
   bool groundEnabled() const { return ground_; }
+  std::size_t groupCount() const { return bodies_.size(); }
 
  private:
+  // One group's geometry: its capsules (and their end spheres) and spheres, in `scene` (the top
+  // level for a single group, else its own), with the object ids of each.
+  struct Body {
+    RTCScene scene = nullptr;
+    RTCGeometry capsules = nullptr;
+    RTCGeometry spheres = nullptr;
+    RTCGeometry capsuleEnds = nullptr;                       // a sphere at each capsule end (see build())
+    RTCGeometry instance = nullptr;                          // in the top-level scene, when there are several bodies
+    std::vector<std::size_t> capsuleSources, sphereSources;  // indices into the description's
+    std::vector<int> capsuleIds, sphereIds;                  // the id channel's
+  };
   void build(const std::vector<SceneDescription>& instants);
+  void buildBody(Body& body);
   void writeBuffers(const std::vector<SceneDescription>& instants);
-  void writeStep(const SceneDescription& scene, unsigned step);
+  void writeStep(Body& body, const SceneDescription& scene, unsigned step);
   bool intersectGround(const Ray& ray, float tfar, SurfaceHit& hit) const;
+  void release();
 
   const EmbreeDevice& device_;
   RTCScene scene_ = nullptr;
-  RTCGeometry capsules_ = nullptr;
-  RTCGeometry spheres_ = nullptr;
-  RTCGeometry capsuleEnds_ = nullptr;  // a sphere at each capsule end (see build())
+  std::vector<Body> bodies_;
+  std::vector<std::string> groups_;  // the groups the bodies were built for
   TraceOptions options_;
   unsigned timeSteps_ = 1;
   std::size_t capsuleCount_ = 0;

@@ -2,6 +2,8 @@
 // The geometry a script's timeline gives at an instant: what `render` traces and `export --geometry`
 // writes (so that render-geometry reproduces a rendered frame).
 
+#include <span>
+#include <string>
 #include <vector>
 
 #include "geometry/scene_description.h"
@@ -19,24 +21,39 @@ constexpr int kShutterInstants = 3;
 //  - fixed: looks at camera_target, or by default at the middle of the whole path, and unless
 //    camera_view_height is given, frames the path (the runner's full height at every point of it)
 //    with a margin, for images of the given aspect (width / height).
-// Built once per film: a fixed camera measures the path once.
+// A race (several runners, docs/races.md): the tracking camera follows camera_runner, or frames all
+// the runners at every instant (looking at the middle of their ground points, and widening from
+// camera_view_height as far as they spread); a fixed one frames all their paths.
+// Built once per film: a fixed camera measures the paths once. The runners must outlive it.
 class FrameCamera {
  public:
-  FrameCamera(const motion::Timeline& timeline, double aspect);
+  FrameCamera(std::span<const motion::Timeline> runners, double aspect);
+  FrameCamera(const motion::Timeline& timeline, double aspect) : FrameCamera(std::span(&timeline, 1), aspect) {}
   ObliqueOrthographicCamera at(double t) const;
 
  private:
-  const motion::Timeline& timeline_;
-  ObliqueOrthographicCamera fixed_;  // camera = fixed: the whole film's
+  std::span<const motion::Timeline> runners_;
+  double aspect_;
+  const motion::Timeline* followed_ = nullptr;  // tracking one runner (the only one, or camera_runner)
+  ObliqueOrthographicCamera fixed_;             // camera = fixed: the whole film's
 };
 
 // The aspect `export --geometry` frames for, having no image: the renderer's default 16:9.
 constexpr double kDefaultAspect = 16.0 / 9.0;
 
-// The body's capsules and the camera at time t.
-SceneDescription frameScene(const motion::Timeline& timeline, const FrameCamera& camera, double t);
+// The bodies' capsules and the camera at time t. In a race each runner's objects are named
+// `NAME/part` and grouped by the runner's name (one instance each in the renderer), and a runner's
+// suit is the material `NAME/suit` when they wear a colour of their own (motion::raceColour).
+SceneDescription frameScene(std::span<const motion::Timeline> runners, const FrameCamera& camera, double t);
+inline SceneDescription frameScene(const motion::Timeline& timeline, const FrameCamera& camera, double t) {
+  return frameScene(std::span(&timeline, 1), camera, t);
+}
 
 // The instants of a shutter centred on t (one when shutterSeconds is 0), all with t's camera.
-std::vector<SceneDescription> shutterScenes(const motion::Timeline& timeline, const FrameCamera& camera, double t, double shutterSeconds);
+std::vector<SceneDescription> shutterScenes(std::span<const motion::Timeline> runners, const FrameCamera& camera, double t, double shutterSeconds);
+
+// Which runner an object of a frame's scene belongs to, as the EXR metadata names them
+// ("taro:1-19,hanako:20-38": each runner's range of ids in the id channel); empty for one runner.
+std::string runnerIdRanges(const SceneDescription& scene);
 
 }  // namespace hashire::sequence

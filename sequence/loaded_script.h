@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "motion/timeline/timeline.h"
+#include "motion/race/race.h"
 
 namespace hashire::sequence {
 
@@ -16,9 +16,15 @@ struct LoadedScript {
   std::string modelsDir;
   std::string runningForm;                         // what the script's `model` resolved to: "sine" or "fourier"
   std::string runningModelHash, jumpingModelHash;  // FNV-1a 64 of each model file's bytes
-  motion::Timeline timeline;
+  motion::Race race;                               // one runner, or a race script's several
 
-  const motion::Script& script() const { return timeline.script(); }
+  // The script as read, with the film's settings (and a one-runner script's commands).
+  const motion::Script& script() const { return race.film(); }
+  const motion::RunningModel& runningModel() const { return race[0].runningModel(); }
+  const motion::JumpingModel& jumpingModel() const { return race[0].jumpingModel(); }
+  // The one runner a command that takes one (live, analyze, export --bvh) works on: the only one, or
+  // in a race the one `name` names. Throws UserError naming the script (and `option`) otherwise.
+  const motion::Timeline& runner(const std::string& name, const std::string& option) const;
 };
 
 // Reads and parses the script at `path` and loads the models it asks for from `modelsDir`. Throws

@@ -43,20 +43,40 @@ double compassDegrees(double radians) {
 
 namespace {
 
+// What runner r is doing at t, as the metadata and the burn-in name it.
+struct RunnerNow {
+  motion::MotionState state;
+  std::string command;  // the command in force, as typed
+};
+RunnerNow runnerNow(const motion::Timeline& r, double t) {
+  const motion::MotionState s = r.stateAt(t);
+  const auto& events = r.script().events;
+  return {s, s.event >= 0 ? events[static_cast<std::size_t>(s.event)].input : ""};
+}
+
 render::ImageMetadata frameMetadata(const SequenceJob& job, const render::RenderSettings& settings, const SceneDescription& scene,
                                     const render::OrthographicCamera& camera, int f, double t) {
-  const motion::Timeline& timeline = *job.timeline;
   render::ImageMetadata meta = describeRender(settings, scene, camera, job.scriptPath);
-  const motion::MotionState s = timeline.stateAt(t);
-  const auto& events = timeline.script().events;
   meta.strings.push_back({kSettingsHashAttribute, job.settingsHash});
-  meta.strings.push_back({"hashire:state", motion::englishName(s.state)});
-  meta.strings.push_back({"hashire:command", s.event >= 0 ? events[static_cast<std::size_t>(s.event)].input : ""});
   meta.ints.push_back({"hashire:frame_number", f});
   meta.floats.push_back({"hashire:shutter_deg", static_cast<float>(job.shutterDeg)});
   meta.floats.push_back({"hashire:time_s", static_cast<float>(t)});
-  meta.floats.push_back({"hashire:speed_kmh", static_cast<float>(s.speedKmh)});
-  meta.floats.push_back({"hashire:heading_deg", static_cast<float>(compassDegrees(s.heading))});
+  const bool race = job.runners.size() > 1 || !job.runners.front().script().runner.empty();
+  std::string names;
+  for (const auto& r : job.runners) {
+    const RunnerNow now = runnerNow(r, t);
+    // One runner's are hashire:state…; a race's hashire:runner:NAME:state… for each.
+    const std::string prefix = race ? "hashire:runner:" + r.script().runner + ":" : "hashire:";
+    meta.strings.push_back({prefix + "state", motion::englishName(now.state.state)});
+    meta.strings.push_back({prefix + "command", now.command});
+    meta.floats.push_back({prefix + "speed_kmh", static_cast<float>(now.state.speedKmh)});
+    meta.floats.push_back({prefix + "heading_deg", static_cast<float>(compassDegrees(now.state.heading))});
+    names += (names.empty() ? "" : ",") + r.script().runner;
+  }
+  if (race) {
+    meta.strings.push_back({"hashire:runners", names});
+    meta.strings.push_back({"hashire:runner_ids", runnerIdRanges(scene)});  // each runner's ids in the id channel
+  }
   return meta;
 }
 
@@ -72,18 +92,25 @@ struct PendingWrite {
 
 }  // namespace
 
-std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t) {
-  const motion::MotionState s = timeline.stateAt(t);
-  const auto& events = timeline.script().events;
-  const std::string command = s.event >= 0 ? events[static_cast<std::size_t>(s.event)].input : "";
-  const double heading = compassDegrees(s.heading);
-  return {fmt::format("コマンド: {}", command), fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", motion::japaneseName(s.state), s.speedKmh, heading)};
+std::vector<std::string> burnInLines(std::span<const motion::Timeline> runners, double t) {
+  if (runners.size() == 1 && runners.front().script().runner.empty()) {
+    const RunnerNow now = runnerNow(runners.front(), t);
+    return {fmt::format("コマンド: {}", now.command), fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", motion::japaneseName(now.state.state),
+                                                                  now.state.speedKmh, compassDegrees(now.state.heading))};
+  }
+  std::vector<std::string> lines;
+  for (const auto& r : runners) {
+    const RunnerNow now = runnerNow(r, t);
+    lines.push_back(fmt::format("{}  {}  {:.1f} km/h  方位 {:.0f}°  {}", r.script().runner, motion::japaneseName(now.state.state), now.state.speedKmh,
+                                compassDegrees(now.state.heading), now.command));
+  }
+  return lines;
 }
 
 SequenceJob filmJob(const LoadedScript& script, std::vector<std::string> patterns, FrameRange frames, const FilmLook& look, ExistingFrames existing,
                     const render::BurnIn* burnIn) {
   SequenceJob job;
-  job.timeline = &script.timeline;
+  job.runners = script.race.runners();
   job.scriptPath = script.path;
   job.patterns = std::move(patterns);
   job.frames = frames;
@@ -104,14 +131,14 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
                               SequenceObserver* observer) {
   SequenceObserver silent;
   SequenceObserver& watch = observer ? *observer : silent;
-  const motion::Timeline& timeline = *job.timeline;
-  const double fps = timeline.script().settings.fps;
+  const std::span<const motion::Timeline> runners = job.runners;
+  const double fps = runners.front().script().settings.fps;
   const double shutterSeconds = job.shutterDeg / 360.0 / fps;
   SequenceReport report;
   const auto start = Clock::now();
   render::RenderSettings settings = job.settings;
-  const FrameCamera camera(timeline, static_cast<double>(job.settings.width) / job.settings.height);
-  std::vector<SceneDescription> instants = shutterScenes(timeline, camera, job.frames.first / fps, shutterSeconds);
+  const FrameCamera camera(runners, static_cast<double>(job.settings.width) / job.settings.height);
+  std::vector<SceneDescription> instants = shutterScenes(runners, camera, job.frames.first / fps, shutterSeconds);
   render::TraceableScene traceable(device, instants);
   render::encodeImagesOnTheWritingThread();  // the writer runs beside the tracing threads (below)
   // Frame f is written while frame f+1 traces: writing is single-threaded and would leave a core
@@ -148,7 +175,7 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
       continue;
     }
     const double t = f / fps;
-    instants = shutterScenes(timeline, camera, t, shutterSeconds);
+    instants = shutterScenes(runners, camera, t, shutterSeconds);
     traceable.update(instants);
     settings.frame = static_cast<std::uint32_t>(f);
     const SceneDescription& scene = instants[instants.size() / 2];
@@ -170,7 +197,7 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
     traced.previousWroteFiles = wroteFiles;
     lastHandOff = handOff;
     pending.emplace(PendingWrite{f, std::move(paths), std::move(result.film), frameMetadata(job, settings, scene, result.camera, f, t),
-                                 job.burnIn ? burnInLines(timeline, t) : std::vector<std::string>{}, std::move(placeholder)});
+                                 job.burnIn ? burnInLines(runners, t) : std::vector<std::string>{}, std::move(placeholder)});
     writing = std::async(std::launch::async, write);
     watch.frameTraced(traced);
   }

@@ -8,6 +8,7 @@
 // only what decides the film.
 
 #include <atomic>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -50,9 +51,9 @@ class SequenceObserver {
 };
 
 struct SequenceJob {
-  const motion::Timeline* timeline = nullptr;
-  std::string scriptPath;             // stamped on every frame
-  std::vector<std::string> patterns;  // each frame is written to every one (EXR and/or PNG)
+  std::span<const motion::Timeline> runners;  // one, or a race's (docs/races.md)
+  std::string scriptPath;                     // stamped on every frame
+  std::vector<std::string> patterns;          // each frame is written to every one (EXR and/or PNG)
   FrameRange frames;
   double shutterDeg = 180.0;
   render::RenderSettings settings;  // seed from the script; frame set per frame
@@ -89,7 +90,9 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
 // [0, 360), counter-clockwise from the start direction seen from above.
 double compassDegrees(double radians);
 
-// The burn-in's lines for time t: the command in force as typed, and the state, speed and heading.
-std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t);
+// The burn-in's lines for time t: the command in force as typed, and the state, speed and heading;
+// in a race one line of them for each runner, by name.
+std::vector<std::string> burnInLines(std::span<const motion::Timeline> runners, double t);
+inline std::vector<std::string> burnInLines(const motion::Timeline& timeline, double t) { return burnInLines(std::span(&timeline, 1), t); }
 
 }  // namespace hashire::sequence

@@ -28,8 +28,45 @@ ResolvedSettings resolveSettings(const LoadedScript& script, const FilmLook& loo
   r.exrCompression = look.output.exrCompression;
   r.burnInFont = look.burnInFont;
   if (look.burnInFont) r.burnInFontHash = fnv1a(readTextFile(*look.burnInFont));
+  if (!script.race.solo())
+    for (const auto& runner : script.race.runners()) r.runners.push_back({runner.script().runner, runner.script().settings});
   return r;
 }
+
+namespace {
+
+// What a race's runner has of their own (the film's settings are every runner's).
+nlohmann::ordered_json runnerJson(const ResolvedSettings::Runner& runner) {
+  const auto& s = runner.settings;
+  return {{"name", runner.name},
+          {"speed_kmh", s.speedKmh},
+          {"body_height_m", s.bodyHeight},
+          {"jump_distance_m", s.jumpDistance},
+          {"start_xz", {s.start[0], s.start[1]}},
+          {"start_heading_deg", s.startHeadingDeg},
+          {"colour", s.colour ? nlohmann::ordered_json{(*s.colour)[0], (*s.colour)[1], (*s.colour)[2]} : nlohmann::ordered_json(nullptr)}};
+}
+
+ResolvedSettings::Runner runnerFromJson(const JsonDocument& doc, const Json& j, const std::string& at, const motion::ScriptSettings& film) {
+  JsonObject o(doc, j, at);
+  ResolvedSettings::Runner r{o.string("name"), film};
+  auto& s = r.settings;
+  s.speedKmh = o.number("speed_kmh");
+  s.bodyHeight = o.number("body_height_m");
+  s.jumpDistance = o.number("jump_distance_m");
+  const Json& start = o.required("start_xz");
+  doc.array(start, at + ".start_xz", 2);
+  s.start = {doc.number(start[0], at + ".start_xz[0]"), doc.number(start[1], at + ".start_xz[1]")};
+  s.startHeadingDeg = o.number("start_heading_deg");
+  if (const Json& c = o.required("colour"); !c.is_null()) {
+    doc.array(c, at + ".colour", 3);
+    s.colour = std::array<double, 3>{doc.number(c[0], at + ".colour[0]"), doc.number(c[1], at + ".colour[1]"), doc.number(c[2], at + ".colour[2]")};
+  }
+  o.finish();
+  return r;
+}
+
+}  // namespace
 
 std::string toJson(const ResolvedSettings& r) {
   const auto& s = r.settings;
@@ -65,6 +102,10 @@ std::string toJson(const ResolvedSettings& r) {
       {"burn_in", r.burnInFont ? nlohmann::ordered_json{{"font", *r.burnInFont}, {"fnv1a", r.burnInFontHash}} : nlohmann::ordered_json(false)},
       {"software", r.software},
   };
+  if (!r.runners.empty()) {
+    j["runners"] = nlohmann::ordered_json::array();
+    for (const auto& runner : r.runners) j["runners"].push_back(runnerJson(runner));
+  }
   return j.dump(1) + "\n";
 }
 
@@ -122,6 +163,10 @@ ResolvedSettings resolvedSettingsFromJson(const std::string& text, const std::st
     f.fail("burn_in", "is true: give the font and its hash, or false");
   }
   r.software = f.string("software");
+  if (const Json* runners = f.optional("runners")) {
+    if (!runners->is_array()) f.fail("runners", "expected an array of each runner's settings");
+    for (std::size_t i = 0; i < runners->size(); ++i) r.runners.push_back(runnerFromJson(doc, (*runners)[i], JsonDocument::index("runners", i), s));
+  }
   f.finish();
   return r;
 }

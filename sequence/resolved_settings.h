@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "motion/script/script.h"
 #include "renderer/image_output.h"
@@ -41,6 +42,14 @@ struct ResolvedSettings {
   std::optional<std::string> burnInFont;
   std::string burnInFontHash;  // of the font's bytes, when burnt in
   std::string software = "hashire " HASHIRE_VERSION;
+  // A race: each runner's name and own settings (a sweep's race sets them apart from the script's
+  // text); empty for one runner, whose settings are `settings`.
+  struct Runner {
+    std::string name;
+    motion::ScriptSettings settings;
+    bool operator==(const Runner&) const = default;
+  };
+  std::vector<Runner> runners;
 };
 
 // The settings of a film of `script` with `look` (reads the burn-in font to hash it).

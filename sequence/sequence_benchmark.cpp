@@ -61,9 +61,9 @@ SequenceBenchResult benchSequence(const SequenceBenchArgs& a) {
   namespace fs = std::filesystem;
   const LoadedScript loaded = loadScript(a.script, kDefaultModelDir);
   SequenceJob job;
-  job.timeline = &loaded.timeline;
+  job.runners = loaded.race.runners();
   job.scriptPath = a.script;
-  job.frames = parseFrameRange(a.frames, loaded.timeline.frameCount() - 1);
+  job.frames = parseFrameRange(a.frames, loaded.race.frameCount() - 1);
   // Each pass needs a period after a frame with files and one after a frame without, whichever the
   // parity of its first frame.
   if (job.frames.count() < 4)

@@ -22,7 +22,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 TimelineBenchResult benchTimeline(const TimelineBenchArgs& args) {
   const LoadedScript loaded = loadScript(args.script, args.modelsDir);
-  const motion::Script& base = loaded.script();
+  const motion::Timeline& timeline = loaded.runner({}, "--timeline");  // the live session's: one runner
+  const motion::Script& base = timeline.script();
   const double last = base.events.empty() ? 0.0 : base.events.back().time;
   TimelineBenchResult result;
   result.at = args.at < 0.0 ? last + 1.0 : args.at;
@@ -41,10 +42,10 @@ TimelineBenchResult benchTimeline(const TimelineBenchArgs& args) {
   result.fromStart = result.resumed = 1e30;
   for (int r = 0; r < args.repeat; ++r) {
     auto start = std::chrono::steady_clock::now();
-    const motion::Timeline fresh(later, loaded.timeline.runningModel(), loaded.timeline.jumpingModel());
+    const motion::Timeline fresh(later, loaded.runningModel(), loaded.jumpingModel());
     result.fromStart = std::min(result.fromStart, secondsSince(start));
     start = std::chrono::steady_clock::now();
-    const motion::Timeline resumed(loaded.timeline, later);
+    const motion::Timeline resumed(timeline, later);
     result.resumed = std::min(result.resumed, secondsSince(start));
     result.duration = resumed.duration();
     result.resumedFrom = resumed.resumedFrom();

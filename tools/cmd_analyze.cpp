@@ -14,6 +14,7 @@
 #include "motion/analysis/motion_analysis.h"
 #include "motion/fit/clip_manifest.h"
 #include "motion/timeline/timeline_frames.h"
+#include "sequence/loaded_script.h"
 #include "sequence/model_loading.h"
 #include "sequence/report/analysis_report.h"
 #include "tools/subcommands.h"
@@ -28,6 +29,7 @@ using namespace hashire::motion;
 
 struct Args {
   std::string input, plot, models = kDefaultModelDir;
+  std::string runner;  // a race script's
   bool json = false;
   double fps = 120.0, metresPerUnit = 1.0, frameTime = 0.0;
   int skipFrames = 0;
@@ -59,11 +61,8 @@ MotionFrames captureFrames(const Args& a) {
 }
 
 MotionFrames scriptFrames(const Args& a) {
-  const Script script = loadScript(a.input);
-  const RunningModel running = loadRunningModel(a.models, script.settings.model);
-  const JumpingModel jumping = loadJumpingModel(a.models);
-  const Timeline timeline(script, running, jumping);
-  return framesFromTimeline(timeline, a.fps);
+  const sequence::LoadedScript loaded = sequence::loadScript(a.input, a.models);
+  return framesFromTimeline(loaded.runner(a.runner, "--runner"), a.fps);  // a race's runner by name
 }
 
 int run(const Args& a) {
@@ -76,6 +75,7 @@ int run(const Args& a) {
   if (!a.plot.empty() && std::filesystem::exists(a.plot) && !std::filesystem::is_directory(a.plot))
     throw UserError(SourceLocation{a.plot, 0, 0, "--plot"}, "is a file, not a folder");
   const bool bvh = isBvh(a.input);
+  if (bvh && !a.runner.empty()) throw UserError(SourceLocation{{}, 0, 0, "--runner"}, "applies only to a script (a BVH file holds one skeleton)");
   if (!bvh && (a.unitsGiven || a.skipGiven || a.frameTimeGiven))
     throw UserError(SourceLocation{{},
                                    0,
@@ -99,6 +99,7 @@ Runner addAnalyze(CLI::App& app) {
   cmd->add_option("input", args->input, "a .bvh file, or a command script")->required();
   cmd->add_flag("--json", args->json, "print exactly one JSON object");
   cmd->add_option("--plot", args->plot, "folder to write analysis.png into");
+  cmd->add_option("--runner", args->runner, "the runner of a race script to analyze (by name)");
   cmd->add_option("--fps", args->fps, "rate a script is sampled at")->capture_default_str();
   cmd->add_option("--models", args->models, "folder of fitted model files (scripts)")->capture_default_str();
   auto* units = cmd->add_option("--metres-per-unit", args->metresPerUnit, "BVH length unit in metres (default: clips.json beside the file, else 1)");

@@ -59,9 +59,11 @@ sequence::LiveSession startSession(const Args& a) {
     return sequence::LiveSession(std::move(empty), sequence::loadRunningModel(a.models, form), sequence::loadJumpingModel(a.models));
   }
   sequence::LoadedScript loaded = sequence::loadScript(a.script, a.models);
+  if (!loaded.race.solo())  // the page drives one runner
+    throw UserError(SourceLocation{a.script, loaded.race[0].script().runnerLine, 1, {}},
+                    fmt::format("live drives one runner, and this is a race of {}: start it from one runner's script", loaded.race.size()));
   const double at = startTime(a, loaded.script());
-  return sequence::LiveSession(loaded.script(), loaded.timeline.runningModel(), loaded.timeline.jumpingModel(), sequence::LiveSession::steadySeconds,
-                               at);
+  return sequence::LiveSession(loaded.script(), loaded.runningModel(), loaded.jumpingModel(), sequence::LiveSession::steadySeconds, at);
 }
 
 int run(const Args& a) {

@@ -67,54 +67,95 @@ int planCommand(const Args& a) {
   return 0;
 }
 
+// One runner's events, warnings and frames as JSON members (without braces), the frames streamed
+// as they are made (an hour at 240 fps is 864 000 of them), not gathered into one document first.
+void printRunnerJson(const Timeline& timeline, ordered_json head) {
+  const Script& script = timeline.script();
+  const double fps = script.settings.fps;
+  head["events"] = ordered_json::array();
+  for (const auto& e : script.events)
+    for (const auto& c : e.commands) head["events"].push_back(eventJson(e.line, e.time, e.input, c));
+  head["warnings"] = ordered_json::array();
+  for (const auto& w : timeline.warnings()) head["warnings"].push_back({{"line", w.line}, {"message", w.message}});
+  std::string text = head.dump();
+  text.pop_back();  // the closing brace: the frames come before it
+  fmt::print("{},\"frames\":[", text);
+  for (int f = 0; f < timeline.frameCount(); ++f) {
+    const double t = f / fps;
+    const MotionState s = timeline.stateAt(t);
+    const BodyPose pose = timeline.poseAt(t);
+    ordered_json angles = ordered_json::object();
+    for (int i = 0; i < kAngleCount; ++i) angles[std::string(kAngleNames[i])] = rounded(pose.right[i], 3);
+    const ordered_json frame = {{"frame", f},
+                                {"time_s", t},
+                                {"state", motion::englishName(s.state)},
+                                {"speed_kmh", rounded(s.speedKmh, 3)},
+                                {"heading_deg", rounded(s.heading * 180.0 / std::numbers::pi, 3)},
+                                {"root", {rounded(pose.root.x, 4), rounded(pose.root.y, 4), rounded(pose.root.z, 4)}},
+                                {"angles_deg", angles}};
+    fmt::print("{}{}", f > 0 ? "," : "", frame.dump());
+  }
+  fmt::print("]}}");
+}
+
+void printRunnerText(const Timeline& timeline, const char* indent) {
+  const Script& script = timeline.script();
+  for (const auto& e : script.events)
+    fmt::print("{}  line {:>3}  {:7.2f} s  {}  →  {}\n", indent, e.line, e.time, e.input, canonicalText(e.commands));
+  for (const auto& w : timeline.warnings()) fmt::print("{}  warning (line {}): {}\n", indent, w.line, w.message);
+  fmt::print("{}  {:>7} {:>9} {:>8} {:>8} {:>8} {:>8}\n", indent, "time", "state", "km/h", "heading", "x", "z");
+  for (double t = 0.0; t <= timeline.duration() + 1e-9; t += 0.5) {
+    const MotionState s = timeline.stateAt(t);
+    fmt::print("{}  {:7.2f} {:>9} {:8.2f} {:8.1f} {:8.2f} {:8.2f}\n", indent, t, motion::englishName(s.state), s.speedKmh,
+               s.heading * 180.0 / std::numbers::pi, s.position.x, s.position.z);
+  }
+}
+
 int planScript(const Args& a) {
   const LoadedScript loaded = loadScript(a.script, a.models);
   const Script& script = loaded.script();
-  const Timeline& timeline = loaded.timeline;
+  const motion::Race& race = loaded.race;
   const double fps = script.settings.fps;
-  const int frames = timeline.frameCount();
+  const int frames = race.frameCount();
 
   if (a.json) {
-    // One JSON object, streamed: the frames are printed as they are made (an hour at 240 fps is
-    // 864 000 of them), not gathered into one document first.
+    // One JSON object: a race's runners each as one runner's script is.
     ordered_json head;
     head["fps"] = fps;
-    head["duration_s"] = timeline.duration();
-    head["events"] = ordered_json::array();
-    for (const auto& e : script.events)
-      for (const auto& c : e.commands) head["events"].push_back(eventJson(e.line, e.time, e.input, c));
-    head["warnings"] = ordered_json::array();
-    for (const auto& w : timeline.warnings()) head["warnings"].push_back({{"line", w.line}, {"message", w.message}});
-    std::string text = head.dump();
-    text.pop_back();  // the closing brace: the frames come before it
-    fmt::print("{},\"frames\":[", text);
-    for (int f = 0; f < frames; ++f) {
-      const double t = f / fps;
-      const MotionState s = timeline.stateAt(t);
-      const BodyPose pose = timeline.poseAt(t);
-      ordered_json angles = ordered_json::object();
-      for (int i = 0; i < kAngleCount; ++i) angles[std::string(kAngleNames[i])] = rounded(pose.right[i], 3);
-      const ordered_json frame = {{"frame", f},
-                                  {"time_s", t},
-                                  {"state", motion::englishName(s.state)},
-                                  {"speed_kmh", rounded(s.speedKmh, 3)},
-                                  {"heading_deg", rounded(s.heading * 180.0 / std::numbers::pi, 3)},
-                                  {"root", {rounded(pose.root.x, 4), rounded(pose.root.y, 4), rounded(pose.root.z, 4)}},
-                                  {"angles_deg", angles}};
-      fmt::print("{}{}", f > 0 ? "," : "", frame.dump());
+    head["duration_s"] = race.duration();
+    if (race.solo()) {
+      printRunnerJson(race[0], head);
+    } else {
+      fmt::print("{},\"runners\":[", head.dump().substr(0, head.dump().size() - 1));
+      for (std::size_t i = 0; i < race.size(); ++i) {
+        if (i > 0) fmt::print(",");
+        const Script& own = race[i].script();
+        printRunnerJson(race[i], ordered_json{{"name", own.runner},
+                                              {"line", own.runnerLine},
+                                              {"speed_kmh", own.settings.speedKmh},
+                                              {"body_height_m", own.settings.bodyHeight},
+                                              {"start_xz", {own.settings.start[0], own.settings.start[1]}},
+                                              {"start_heading_deg", own.settings.startHeadingDeg}});
+      }
+      fmt::print("]}}");
     }
-    fmt::print("]}}\n");
+    fmt::print("\n");
     return 0;
   }
-  fmt::print("{}: {} events, {:.2f} s at {} fps ({} frames), model {}\n", a.script, script.events.size(), timeline.duration(), fps, frames,
+  if (race.solo()) {
+    fmt::print("{}: {} events, {:.2f} s at {} fps ({} frames), model {}\n", a.script, script.events.size(), race.duration(), fps, frames,
+               script.settings.model);
+    printRunnerText(race[0], "");
+    return 0;
+  }
+  fmt::print("{}: a race of {} runners, {:.2f} s at {} fps ({} frames), model {}\n", a.script, race.size(), race.duration(), fps, frames,
              script.settings.model);
-  for (const auto& e : script.events) fmt::print("  line {:>3}  {:7.2f} s  {}  →  {}\n", e.line, e.time, e.input, canonicalText(e.commands));
-  for (const auto& w : timeline.warnings()) fmt::print("  warning (line {}): {}\n", w.line, w.message);
-  fmt::print("  {:>7} {:>9} {:>8} {:>8} {:>8} {:>8}\n", "time", "state", "km/h", "heading", "x", "z");
-  for (double t = 0.0; t <= timeline.duration() + 1e-9; t += 0.5) {
-    const MotionState s = timeline.stateAt(t);
-    fmt::print("  {:7.2f} {:>9} {:8.2f} {:8.1f} {:8.2f} {:8.2f}\n", t, motion::englishName(s.state), s.speedKmh, s.heading * 180.0 / std::numbers::pi,
-               s.position.x, s.position.z);
+  for (std::size_t i = 0; i < race.size(); ++i) {
+    const Script& own = race[i].script();
+    fmt::print("runner {} (line {}): {} events, {} km/h, {:.2f} m tall, starts at ({:.2f}, {:.2f}) facing {:.0f}°\n", own.runner, own.runnerLine,
+               own.events.size(), own.settings.speedKmh, own.settings.bodyHeight, own.settings.start[0], own.settings.start[1],
+               own.settings.startHeadingDeg);
+    printRunnerText(race[i], "  ");
   }
   return 0;
 }

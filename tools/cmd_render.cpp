@@ -84,10 +84,12 @@ int run(const Args& a) {
   }
 
   const LoadedScript loaded = loadScript(a.script, a.models);
-  const Timeline& timeline = loaded.timeline;
-  for (const auto& w : timeline.warnings()) fmt::print(stderr, "hashire: warning: {}:{}: {}\n", a.script, w.line, w.message);
+  for (const auto& runner : loaded.race.runners())
+    for (const auto& w : runner.warnings())
+      fmt::print(stderr, "hashire: warning: {}:{}: {}{}\n", a.script, w.line, runner.script().runner.empty() ? "" : runner.script().runner + ": ",
+                 w.message);
 
-  const FrameRange frames = chunkOf(parseFrameRange(a.frames, timeline.frameCount() - 1), chunk);
+  const FrameRange frames = chunkOf(parseFrameRange(a.frames, loaded.race.frameCount() - 1), chunk);
   if (const std::string warning = checkSequenceLimits(a.render.settings, frames.count(), patterns); !warning.empty())
     fmt::print(stderr, "hashire: warning: {}\n", warning);
   FilmLook look{a.render.settings, a.render.output, a.shutterDeg, std::nullopt};

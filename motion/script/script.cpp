@@ -1,9 +1,12 @@
 #include "motion/script/script.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <functional>
 #include <map>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -85,6 +88,49 @@ std::optional<double> parseNumber(std::string_view s) {
   return v;
 }
 
+// `count` numbers separated by commas, blanks around each allowed.
+std::optional<std::vector<double>> numberList(std::string_view v, std::size_t count) {
+  std::vector<double> values;
+  for (std::size_t from = 0;;) {
+    const std::size_t comma = std::min(v.find(',', from), v.size());
+    std::string_view item = v.substr(from, comma - from);
+    while (!item.empty() && isBlank(item.front())) item.remove_prefix(1);
+    while (!item.empty() && isBlank(item.back())) item.remove_suffix(1);
+    const auto x = parseNumber(item);
+    if (!x) return std::nullopt;
+    values.push_back(*x);
+    if (comma == v.size()) break;
+    from = comma + 1;
+  }
+  if (values.size() != count) return std::nullopt;
+  return values;
+}
+
+// #RRGGBB as a designer picks it (sRGB), as the linear albedo the renderer takes.
+std::optional<std::array<double, 3>> hexColour(std::string_view v) {
+  if (v.size() != 7 || v[0] != '#') return std::nullopt;
+  std::array<double, 3> rgb{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    unsigned byte = 0;
+    const auto [ptr, ec] = std::from_chars(v.data() + 1 + 2 * c, v.data() + 3 + 2 * c, byte, 16);
+    if (ec != std::errc() || ptr != v.data() + 3 + 2 * c) return std::nullopt;
+    const double e = byte / 255.0;
+    rgb[c] = e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
+  }
+  return rgb;
+}
+
+// A runner's name stands in file names, EXR metadata and object names (`NAME/r_thigh`).
+constexpr const char* kRunnerNameRule = "a runner's name is letters, digits, '_', '-' or '.' (no blanks), at most 32 bytes";
+bool isRunnerName(std::string_view v) {
+  if (v.empty() || v.size() > 32) return false;
+  for (char c : v) {
+    const auto u = static_cast<unsigned char>(c);
+    if (!(std::isalnum(u) || c == '_' || c == '-' || c == '.' || u >= 0x80)) return false;  // any non-ASCII letter (太郎)
+  }
+  return true;
+}
+
 // name → how to read its value into the settings (throws a message on a bad value).
 using SettingReader = std::function<void(ScriptSettings&, std::string_view)>;
 
@@ -128,20 +174,39 @@ const std::map<std::string, SettingReader, std::less<>>& settingReaders() {
       {"camera_view_height", number(&ScriptSettings::cameraViewHeight, 0.1, 1000, " m")},
       {"camera_target",
        [](ScriptSettings& s, std::string_view v) {
-         const auto comma = v.find(',');
-         const auto trimmed = [](std::string_view x) {
-           while (!x.empty() && x.front() == ' ') x.remove_prefix(1);
-           while (!x.empty() && x.back() == ' ') x.remove_suffix(1);
-           return x;
-         };
-         const auto x = comma == std::string_view::npos ? std::nullopt : parseNumber(trimmed(v.substr(0, comma)));
-         const auto z = comma == std::string_view::npos ? std::nullopt : parseNumber(trimmed(v.substr(comma + 1)));
-         if (!x || !z || std::abs(*x) > kMaxCameraTargetM || std::abs(*z) > kMaxCameraTargetM)
+         const auto xz = numberList(v, 2);
+         if (!xz || std::abs((*xz)[0]) > kMaxCameraTargetM || std::abs((*xz)[1]) > kMaxCameraTargetM)
            throw std::runtime_error(
                fmt::format("expected x, z: two numbers of metres from {0} to {1}, e.g. 5, -2", -kMaxCameraTargetM, kMaxCameraTargetM));
-         s.cameraTarget = std::array<double, 2>{*x, *z};
+         s.cameraTarget = std::array<double, 2>{(*xz)[0], (*xz)[1]};
        }},
       {"camera_follow", choice(&ScriptSettings::cameraFollow, {"world", "heading"})},
+      {"camera_runner",
+       [](ScriptSettings& s, std::string_view v) {
+         if (!isRunnerName(v)) throw std::runtime_error(kRunnerNameRule);
+         s.cameraRunner = std::string(v);
+       }},
+      {"lane_width", number(&ScriptSettings::laneWidth, 0.3, 100, " m")},
+      {"start",
+       [](ScriptSettings& s, std::string_view v) {
+         const auto xz = numberList(v, 2);
+         if (!xz || std::abs((*xz)[0]) > kMaxCameraTargetM || std::abs((*xz)[1]) > kMaxCameraTargetM)
+           throw std::runtime_error(
+               fmt::format("expected x, z: two numbers of metres from {0} to {1}, e.g. 0, 2.44", -kMaxCameraTargetM, kMaxCameraTargetM));
+         s.start = {(*xz)[0], (*xz)[1]};
+       }},
+      {"start_heading", number(&ScriptSettings::startHeadingDeg, -360, 360, " degrees")},
+      {"colour",
+       [](ScriptSettings& s, std::string_view v) {
+         if (const auto hex = hexColour(v)) {
+           s.colour = *hex;
+           return;
+         }
+         const auto rgb = numberList(v, 3);
+         if (!rgb || std::any_of(rgb->begin(), rgb->end(), [](double c) { return c < 0.0 || c > 1.0; }))
+           throw std::runtime_error("expected a linear albedo r, g, b of three numbers from 0 to 1 (0.2, 0.4, 0.8) or an sRGB #RRGGBB");
+         s.colour = std::array<double, 3>{(*rgb)[0], (*rgb)[1], (*rgb)[2]};
+       }},
       {"seed",
        [](ScriptSettings& s, std::string_view v) {
          std::uint64_t x = 0;
@@ -159,7 +224,9 @@ std::string knownSettings() {
   return list;
 }
 
-void readSetting(const Line& line, std::size_t eq, std::map<std::string, int>& seen, ScriptSettings& settings) {
+// Reads `name = value` into `settings`; `seen` holds the settings already given where this one
+// stands (the film's lines, or a runner's block), `block` names that block's runner if any.
+std::string readSetting(const Line& line, std::size_t eq, std::map<std::string, int>& seen, ScriptSettings& settings, const std::string* block) {
   std::size_t nameStart = 0;
   while (nameStart < eq && isBlank(line.text[nameStart])) ++nameStart;
   std::size_t nameEnd = eq;
@@ -171,6 +238,8 @@ void readSetting(const Line& line, std::size_t eq, std::map<std::string, int>& s
   while (valueEnd > valueStart && isBlank(line.text[valueEnd - 1])) --valueEnd;
   const auto reader = settingReaders().find(name);
   if (reader == settingReaders().end()) line.fail(nameStart, fmt::format("unknown setting '{}' (known: {})", name, knownSettings()));
+  if (block && isFilmSetting(name))
+    line.fail(nameStart, fmt::format("'{}' is the film's, not runner {}'s: set it above the first 'runner NAME:' line", name, *block));
   if (auto it = seen.find(name); it != seen.end()) line.fail(nameStart, fmt::format("'{}' is already set on line {}", name, it->second));
   seen[name] = line.number;
   if (valueStart >= valueEnd) line.fail(eq, fmt::format("'{}' needs a value", name));
@@ -179,6 +248,68 @@ void readSetting(const Line& line, std::size_t eq, std::map<std::string, int>& s
   } catch (const std::runtime_error& e) {
     line.fail(valueStart, fmt::format("{}: {} (got '{}')", name, e.what(), line.text.substr(valueStart, valueEnd - valueStart)));
   }
+  return name;
+}
+
+// `runner NAME:` (the body of a line, comment removed): the name and its byte offset, or nullopt when
+// the line is something else. A line that begins with the word but is not a block's head fails.
+std::optional<std::pair<std::string, std::size_t>> runnerHead(const Line& line, std::string_view body, std::size_t first) {
+  constexpr std::string_view kWord = "runner";
+  if (body.substr(first, kWord.size()) != kWord || (first + kWord.size() < body.size() && !isBlank(body[first + kWord.size()]))) return std::nullopt;
+  std::size_t nameStart = first + kWord.size();
+  while (nameStart < body.size() && isBlank(body[nameStart])) ++nameStart;
+  std::size_t end = body.size();
+  while (end > nameStart && isBlank(body[end - 1])) --end;
+  if (end == nameStart || body[end - 1] != ':') line.fail(first, "a runner's block begins with a line 'runner NAME:' (a name, then a colon)");
+  std::size_t nameEnd = end - 1;
+  while (nameEnd > nameStart && isBlank(body[nameEnd - 1])) --nameEnd;
+  const std::string_view name = body.substr(nameStart, nameEnd - nameStart);
+  if (!isRunnerName(name)) line.fail(nameStart, fmt::format("{} (got '{}')", kRunnerNameRule, name));
+  return std::pair{std::string(name), nameStart};
+}
+
+// Where a line's comment begins ('#'), or npos. A colour's #RRGGBB is its value, not a comment.
+std::size_t commentStart(std::string_view body) {
+  const std::size_t hash = body.find('#');
+  if (hash == std::string_view::npos) return hash;
+  std::string_view before = body.substr(0, hash);
+  while (!before.empty() && isBlank(before.back())) before.remove_suffix(1);
+  if (before.empty() || before.back() != '=') return hash;
+  before.remove_suffix(1);
+  while (!before.empty() && isBlank(before.back())) before.remove_suffix(1);
+  const bool colour =
+      before.size() >= 6 && before.substr(before.size() - 6) == "colour" && (before.size() == 6 || isBlank(before[before.size() - 7]));
+  const bool hex =
+      hash + 7 <= body.size() &&
+      std::all_of(body.begin() + hash + 1, body.begin() + hash + 7, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); }) &&
+      (hash + 7 == body.size() || isBlank(body[hash + 7]));
+  if (!colour || !hex) return hash;
+  const std::size_t next = body.find('#', hash + 7);
+  return next;
+}
+
+// A race's runner without `start` stands in lane k: k lanes to the right of the film's start,
+// facing the film's start heading.
+void placeInLane(Script& runner, const ScriptSettings& film, std::size_t lane) {
+  if (runner.settingLines.count("start") && runner.settingLines.at("start") >= runner.runnerLine) return;  // their own
+  runner.settings.start = laneStart(film, lane);
+}
+
+// What every script, and every runner's, must satisfy once read.
+void checkCommands(const Script& script, const std::string& file, int lastLine) {
+  if (script.events.empty() && !script.runner.empty())
+    throw UserError(
+        SourceLocation{file, script.runnerLine, 1, {}},
+        fmt::format("runner {} has no commands: give at least one below 'runner {}:' (0 走れ, or 0 停止 to stand)", script.runner, script.runner));
+  // An empty script would render a figure standing still for the default duration, which is never
+  // what an empty or all-comment file meant; a still figure is one command away (0 停止).
+  if (script.events.empty())
+    throw UserError(SourceLocation{file, lastLine, 1, {}},
+                    "the script has no commands: give at least one, as a time and a command (0 走れ, or 0 停止 to stand)");
+  if (script.settings.duration && script.events.back().time > *script.settings.duration)
+    throw UserError(
+        SourceLocation{file, script.events.back().line, 1, {}},
+        fmt::format("command at {} s is after the end of the script (duration = {})", script.events.back().time, *script.settings.duration));
 }
 
 }  // namespace
@@ -203,7 +334,9 @@ Script parseScript(const std::string& rawText, const std::string& file) {
     }
     text = unified;
   }
-  std::map<std::string, int>& seen = script.settingLines;
+  // Where lines go: the script itself, or the runner block being read (and that block's own lines).
+  Script* target = &script;
+  std::map<std::string, int> blockLines;
   double previous = -1.0;
   int number = 0;
   for (std::size_t start = 0; start <= text.size();) {
@@ -214,7 +347,7 @@ Script parseScript(const std::string& rawText, const std::string& file) {
     const Line line{file, number, mapped};
     start = end + 1;
     std::string_view body = line.text;
-    if (const auto hash = body.find('#'); hash != std::string_view::npos) body = body.substr(0, hash);
+    if (const auto hash = commentStart(body); hash != std::string_view::npos) body = body.substr(0, hash);
     std::size_t first = 0;
     while (first < body.size() && isBlank(body[first])) ++first;
     if (first == body.size()) {
@@ -222,8 +355,30 @@ Script parseScript(const std::string& rawText, const std::string& file) {
       continue;
     }
     normaliseInput(written, file, number);  // rejects invalid UTF-8 anywhere on the line, with its byte
+    if (const auto head = runnerHead(Line{file, number, body}, body, first)) {
+      if (!script.events.empty())
+        line.fail(first, fmt::format("the commands above (from line {}) belong to no runner: in a race every command stands in a runner's block",
+                                     script.events.front().line));
+      for (const auto& r : script.runners)
+        if (r.runner == head->first) line.fail(head->second, fmt::format("runner {} already has a block, on line {}", r.runner, r.runnerLine));
+      Script runner;
+      runner.file = file;
+      runner.settings = script.settings;  // the film's, and its defaults for every runner
+      runner.settingLines = script.settingLines;
+      runner.runner = head->first;
+      runner.runnerLine = number;
+      script.runners.push_back(std::move(runner));
+      target = &script.runners.back();
+      blockLines.clear();
+      previous = -1.0;
+      if (end == text.size()) break;
+      continue;
+    }
     if (const auto eq = body.find('='); eq != std::string_view::npos) {
-      readSetting(Line{file, number, body}, eq, seen, script.settings);
+      const bool inBlock = target != &script;
+      const std::string name = readSetting(Line{file, number, body}, eq, inBlock ? blockLines : script.settingLines, target->settings,
+                                           inBlock ? &target->runner : nullptr);
+      target->settingLines[name] = number;
       if (end == text.size()) break;
       continue;
     }
@@ -255,26 +410,55 @@ Script parseScript(const std::string& rawText, const std::string& file) {
     const std::size_t to = byteOfCodePoint(written, codePointsBefore(mapped, commandEnd));
     event.input = std::string(written.substr(from, to - from));
     event.commands = parseCommandText(event.input, SourceLocation{file, number, line.column(commandStart), {}});
-    script.events.push_back(std::move(event));
+    target->events.push_back(std::move(event));
     previous = time;
     if (end == text.size()) break;
   }
-  // An empty script would render a figure standing still for the default duration, which is never
-  // what an empty or all-comment file meant; a still figure is one command away (0 停止).
-  if (script.events.empty())
-    throw UserError(SourceLocation{file, number, 1, {}},
-                    "the script has no commands: give at least one, as a time and a command (0 走れ, or 0 停止 to stand)");
+  if (script.runners.empty()) checkCommands(script, file, number);
+  for (auto& runner : script.runners) checkCommands(runner, file, number);
   // Settings that the chosen camera would ignore are a contradiction, not a preference.
   const auto settingAt = [&](const char* name) { return SourceLocation{file, script.settingLines.at(name), 1, {}}; };
-  if (script.settings.camera != "fixed" && script.settingLines.count("camera_target"))
+  const ScriptSettings& film = script.settings;
+  if (film.camera != "fixed" && script.settingLines.count("camera_target"))
     throw UserError(settingAt("camera_target"), "camera_target is for camera = fixed (the tracking camera looks at the runner)");
-  if (script.settings.camera == "fixed" && script.settingLines.count("camera_follow"))
+  if (film.camera == "fixed" && script.settingLines.count("camera_follow"))
     throw UserError(settingAt("camera_follow"), "camera_follow is for camera = tracking (a fixed camera does not move)");
-  if (script.settings.duration && script.events.back().time > *script.settings.duration)
-    throw UserError(
-        SourceLocation{file, script.events.back().line, 1, {}},
-        fmt::format("command at {} s is after the end of the script (duration = {})", script.events.back().time, *script.settings.duration));
+  for (const char* raceOnly : {"lane_width", "camera_runner"})
+    if (!script.isRace() && script.settingLines.count(raceOnly))
+      throw UserError(settingAt(raceOnly), fmt::format("{} is for a race, a script of 'runner NAME:' blocks", raceOnly));
+  if (!film.cameraRunner.empty()) {
+    if (film.camera == "fixed") throw UserError(settingAt("camera_runner"), "camera_runner is for camera = tracking (a fixed camera follows no one)");
+    if (std::none_of(script.runners.begin(), script.runners.end(), [&](const Script& r) { return r.runner == film.cameraRunner; }))
+      throw UserError(settingAt("camera_runner"), fmt::format("camera_runner = {} names no runner of the race", film.cameraRunner));
+  }
+  if (script.isRace() && film.cameraFollow == "heading" && film.cameraRunner.empty())
+    throw UserError(settingAt("camera_follow"), "camera_follow = heading turns with one runner: name them with camera_runner");
+  for (std::size_t k = 0; k < script.runners.size(); ++k) placeInLane(script.runners[k], film, k);
   return script;
+}
+
+const std::array<std::array<double, 3>, 8> kRaceColours = {{
+    {0.14, 0.30, 0.62},  // blue
+    {0.58, 0.52, 0.10},  // ochre
+    {0.16, 0.48, 0.22},  // green
+    {0.52, 0.16, 0.42},  // plum
+    {0.10, 0.46, 0.50},  // teal
+    {0.66, 0.20, 0.16},  // red
+    {0.60, 0.60, 0.58},  // pale grey
+    {0.36, 0.22, 0.60},  // violet
+}};
+
+std::array<double, 2> laneStart(const ScriptSettings& film, std::size_t lane) {
+  const double h = film.startHeadingDeg * std::numbers::pi / 180.0;
+  const double offset = film.laneWidth * static_cast<double>(lane);
+  return {film.start[0] + offset * std::sin(h), film.start[1] + offset * std::cos(h)};  // the body's right: +Z at heading 0
+}
+
+bool isFilmSetting(std::string_view name) {
+  static constexpr std::array<std::string_view, 12> kFilm = {
+      "fps",           "duration",      "model",      "camera", "camera_azimuth", "camera_elevation", "camera_view_height", "camera_target",
+      "camera_follow", "camera_runner", "lane_width", "seed"};
+  return std::find(kFilm.begin(), kFilm.end(), name) != kFilm.end();
 }
 
 Script loadScript(const std::string& path) { return parseScript(readTextFile(path), path); }

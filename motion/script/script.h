@@ -14,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "motion/commands/command.h"
@@ -36,6 +37,17 @@ struct ScriptSettings {
   // so that the camera stays at the same side of them through every turn.
   std::string cameraFollow = "world";
   std::uint64_t seed = 0;
+  // Where the runner stands at 0 s (x, z metres) and the way they face (degrees, counter-clockwise
+  // from +X seen from above). In a race, a runner without `start` stands in their lane.
+  std::array<double, 2> start{0.0, 0.0};
+  double startHeadingDeg = 0.0;
+  // The running suit's linear albedo; by default the scene's `body` material (a race gives each
+  // runner after the first a colour of its own, kRaceColours).
+  std::optional<std::array<double, 3>> colour;
+  // A race: the distance between neighbouring lanes (an athletics track's), and the runner a
+  // tracking camera follows (empty: it frames them all).
+  double laneWidth = 1.22;
+  std::string cameraRunner;
   bool operator==(const ScriptSettings&) const = default;
 };
 
@@ -47,12 +59,34 @@ struct ScriptEvent {
   bool operator==(const ScriptEvent&) const = default;
 };
 
+// A script holds one runner, or a race: blocks that each begin with a line `runner NAME:` and hold
+// that runner's settings and commands (docs/races.md). Settings above the first block are the film's
+// (fps, duration, camera…) and every runner's defaults (speed, body_height…).
 struct Script {
   std::string file;
   ScriptSettings settings;
   std::map<std::string, int> settingLines;  // the line each setting was given on
   std::vector<ScriptEvent> events;
+  // A race's runner: their name, and the line of their `runner NAME:`; empty and 0 otherwise.
+  std::string runner;
+  int runnerLine = 0;
+  // A race: each runner's own script (the film's settings with theirs over them, and their
+  // commands); this script's events are then empty. Empty for a one-runner script.
+  std::vector<Script> runners;
+
+  bool isRace() const { return !runners.empty(); }
 };
+
+// The suit colours of a race's runners after the first (who wears the scene's `body`), in order,
+// repeating: linear albedos far apart in hue and all lighter than the ground's shadow.
+extern const std::array<std::array<double, 3>, 8> kRaceColours;
+
+// Where a race's runner number `lane` (from 0) starts without a `start` of their own: that many
+// lane widths to the right of the film's start, across its start heading.
+std::array<double, 2> laneStart(const ScriptSettings& film, std::size_t lane);
+
+// The settings only the film as a whole has: a race's runner block cannot set them.
+bool isFilmSetting(std::string_view name);
 
 Script parseScript(const std::string& text, const std::string& file);
 Script loadScript(const std::string& path);

@@ -102,6 +102,7 @@ void Timeline::buildFromStart() {
 void Timeline::begin() {
   stand_ = jumpingPose(jumping_, body_, std::clamp(script_.settings.jumpDistance, jumping_.minDistance(), jumping_.maxDistance()), 0.0);
   carry_.targetSpeed = script_.settings.speedKmh;
+  carry_.targetHeading = script_.settings.startHeadingDeg * std::numbers::pi / 180.0;
   if (carry_.targetSpeed < running_.minSpeed() || carry_.targetSpeed > running_.maxSpeed()) {
     const double clamped = std::clamp(carry_.targetSpeed, running_.minSpeed(), running_.maxSpeed());
     const auto line = script_.settingLines.find("speed");
@@ -411,7 +412,10 @@ void Timeline::simulate(const Checkpoint* from) {
     next = from->nextEvent;
     first = from->step;
   } else {
-    // Standing at the start: both feet flat where the standing pose has them.
+    // Standing at the start, where the script puts the runner: both feet flat where the standing
+    // pose has them.
+    s.position = {script_.settings.start[0], 0.0, script_.settings.start[1]};
+    s.heading = carry_.targetHeading;
     for (int side = 0; side < 2; ++side) {
       const Footprint print = modelFootprint(s, side, s.heading);
       plant(s, side, &print);

@@ -19,7 +19,7 @@ class EndCaps : public ::testing::Test {
   void SetUp() override {
     scene_ = testing::floatingObjects();
     scene_.spheres.clear();
-    scene_.capsules = {{"limb", {a_.x, a_.y, a_.z}, {b_.x, b_.y, b_.z}, r_, "white"}};
+    scene_.capsules = {{"limb", {a_.x, a_.y, a_.z}, {b_.x, b_.y, b_.z}, r_, "white", ""}};
     traceable_ = std::make_unique<TraceableScene>(device_, scene_);
   }
 
@@ -64,7 +64,7 @@ TEST_F(EndCaps, CapsuleSeenEndOnOrDegenerateIsStillThere) {
   for (const glm::vec3 b : {glm::vec3(1.0f, 1.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f)}) {
     SceneDescription scene = testing::floatingObjects();
     scene.spheres.clear();
-    scene.capsules = {{"limb", {0.0, 1.0, 0.0}, glm::dvec3(b), 0.1, "white"}};
+    scene.capsules = {{"limb", {0.0, 1.0, 0.0}, glm::dvec3(b), 0.1, "white", ""}};
     const TraceableScene traceable(device_, scene);
     for (float dy : {0.0f, 0.05f, 0.099f}) {
       SurfaceHit hit;

@@ -39,7 +39,7 @@ std::vector<SceneDescription> movingSphere(double r, double L, int steps) {
   for (int k = 0; k < steps; ++k) {
     SceneDescription s = testing::floatingObjects();
     s.capsules.clear();
-    s.spheres = {{"ball", {-0.5 * L + L * k / (steps - 1), 1.1, 0.0}, r, "white"}};
+    s.spheres = {{"ball", {-0.5 * L + L * k / (steps - 1), 1.1, 0.0}, r, "white", ""}};
     s.camera.azimuth_deg = 0;
     s.camera.elevation_deg = 0;  // looking along +Z: the motion is across the image
     instants.push_back(s);

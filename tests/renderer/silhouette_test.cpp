@@ -38,7 +38,7 @@ TEST_P(Silhouette, CapsuleCoverageMatchesProjectedArea) {
   const Case c = GetParam();
   SceneDescription scene = testing::floatingObjects();
   scene.spheres.clear();
-  scene.capsules = {{"capsule", c.a, c.b, c.radius, "white"}};
+  scene.capsules = {{"capsule", c.a, c.b, c.radius, "white", ""}};
   scene.camera.target = (c.a + c.b) * 0.5;
   scene.camera.azimuth_deg = c.azimuth;
   scene.camera.elevation_deg = c.elevation;
@@ -61,7 +61,7 @@ INSTANTIATE_TEST_SUITE_P(Poses, Silhouette,
 TEST(Silhouette, SphereCoverageIsADisc) {
   SceneDescription scene = testing::floatingObjects();
   scene.capsules.clear();
-  scene.spheres = {{"ball", {0.1, 1.0, -0.1}, 0.35, "white"}};
+  scene.spheres = {{"ball", {0.1, 1.0, -0.1}, 0.35, "white", ""}};
   EXPECT_NEAR(coveredArea(render(scene)), std::numbers::pi * 0.35 * 0.35, std::numbers::pi * 0.35 * 0.35 * 0.005);
 }
 

@@ -12,8 +12,8 @@ inline SceneDescription floatingObjects(const std::string& material = "white") {
   s.ground.enabled = false;
   s.sun.irradiance = glm::dvec3(0.0);
   s.sky.zenith = s.sky.horizon = glm::dvec3(1.0);
-  s.capsules.push_back({"limb", {-0.5, 0.8, 0.1}, {0.4, 1.2, -0.2}, 0.15, material});
-  s.spheres.push_back({"head", {0.3, 1.5, 0.3}, 0.2, material});
+  s.capsules.push_back({"limb", {-0.5, 0.8, 0.1}, {0.4, 1.2, -0.2}, 0.15, material, ""});
+  s.spheres.push_back({"head", {0.3, 1.5, 0.3}, 0.2, material, ""});
   s.camera.target = {0.0, 1.1, 0.0};
   s.camera.view_height = 2.0;
   return s;

@@ -49,7 +49,7 @@ TEST(TraceableScene, UpdateMovesGeometryInPlaceOrRebuilds) {
   traceable.update(scene);
   ASSERT_TRUE(traceable.intersect(down, hit));
   EXPECT_NEAR(hit.position.y, 2.2f, 1e-4f);
-  scene.spheres.push_back({"extra", {3.0, 1.0, 3.0}, 0.5, "white"});  // new count: rebuilt
+  scene.spheres.push_back({"extra", {3.0, 1.0, 3.0}, 0.5, "white", ""});  // new count: rebuilt
   traceable.update(scene);
   ASSERT_TRUE(traceable.intersect(Ray{{3.0f, 3.0f, 3.0f}, {0, -1, 0}}, hit));
   EXPECT_EQ(hit.object, 3);

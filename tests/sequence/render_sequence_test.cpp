@@ -56,7 +56,7 @@ TEST(RenderSequence, TheFramesMetadataAgreesWithTheBurnIn) {
   const OIIO::ImageSpec& spec = in->spec();
   const double heading = spec.get_float_attribute("hashire:heading_deg", -1.0f);
   EXPECT_NEAR(heading, 270.0, 0.5);
-  const std::vector<std::string> lines = burnInLines(loaded.timeline, frame / 24.0);
+  const std::vector<std::string> lines = burnInLines(loaded.race[0], frame / 24.0);
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_NE(lines[1].find(fmt::format("方位 {:.0f}°", heading)), std::string::npos) << lines[1];
   EXPECT_EQ(spec.get_string_attribute("hashire:state"), "running");
