@@ -45,6 +45,7 @@ add_executable(renderer_tests
   renderer/sampler_test.cpp
   renderer/settings_test.cpp
   renderer/silhouette_test.cpp
+  renderer/instanced_bodies_test.cpp
   renderer/traceable_scene_test.cpp)
 target_link_libraries(renderer_tests PRIVATE hashire_renderer OpenImageIO::OpenImageIO GTest::gtest_main hashire_warnings)
 target_compile_definitions(renderer_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -78,6 +79,7 @@ add_executable(sequence_tests
   sequence/frame_claim_test.cpp
   sequence/frame_pattern_test.cpp
   sequence/frame_scene_test.cpp
+  sequence/race_film_test.cpp
   sequence/frame_selection_test.cpp
   sequence/live_session_test.cpp
   sequence/render_sequence_test.cpp
@@ -99,6 +101,7 @@ add_executable(motion_tests
   motion/model_files_test.cpp
   motion/natural_language_test.cpp
   motion/paper_commands_test.cpp
+  motion/race_test.cpp
   motion/script_test.cpp
   motion/shared_series_test.cpp
   motion/timeline_resume_test.cpp

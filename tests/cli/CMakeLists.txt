@@ -105,8 +105,28 @@ script_error(script_camera_target_tracking "hashire: error: bad/script_camera_ta
              bad/script_camera_target_tracking.txt)
 script_error(script_camera_target_malformed "hashire: error: bad/script_camera_target_malformed.txt:2:17: camera_target: expected x, z: two numbers of metres from -100000 to 100000, e.g. 5, -2 (got '1; 2')"
              bad/script_camera_target_malformed.txt)
-script_error(script_unknown_setting "hashire: error: bad/script_unknown_setting.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_follow, camera_target, camera_view_height, duration, fps, jump_distance, model, seed, speed)"
+script_error(script_unknown_setting "hashire: error: bad/script_unknown_setting.txt:2:1: unknown setting 'gravity' (known: body_height, camera, camera_azimuth, camera_elevation, camera_follow, camera_runner, camera_target, camera_view_height, colour, duration, fps, jump_distance, lane_width, model, seed, speed, start, start_heading)"
              bad/script_unknown_setting.txt)
+# Races (docs/races.md): blocks, names and the settings only a race or only the film has.
+script_error(script_race_film_setting_in_block "hashire: error: bad/script_race_film_setting_in_block.txt:2:1: 'fps' is the film's, not runner a's: set it above the first 'runner NAME:' line"
+             bad/script_race_film_setting_in_block.txt)
+script_error(script_race_commands_before_blocks "hashire: error: bad/script_race_commands_before_blocks.txt:2:1: the commands above (from line 1) belong to no runner: in a race every command stands in a runner's block"
+             bad/script_race_commands_before_blocks.txt)
+script_error(script_race_runner_twice "hashire: error: bad/script_race_runner_twice.txt:3:8: runner a already has a block, on line 1" bad/script_race_runner_twice.txt)
+script_error(script_race_runner_without_commands "hashire: error: bad/script_race_runner_without_commands.txt:3:1: runner b has no commands: give at least one below 'runner b:' (0 走れ, or 0 停止 to stand)"
+             bad/script_race_runner_without_commands.txt)
+script_error(script_race_head_without_colon "hashire: error: bad/script_race_head_without_colon.txt:1:1: a runner's block begins with a line 'runner NAME:' (a name, then a colon)"
+             bad/script_race_head_without_colon.txt)
+script_error(script_race_name_with_slash "hashire: error: bad/script_race_name_with_slash.txt:1:8: a runner's name is letters, digits, '_', '-' or '.' (no blanks), at most 32 bytes (got 'a/b')"
+             bad/script_race_name_with_slash.txt)
+script_error(script_race_camera_runner_unknown "hashire: error: bad/script_race_camera_runner_unknown.txt:1:1: camera_runner = c names no runner of the race"
+             bad/script_race_camera_runner_unknown.txt)
+script_error(script_lane_width_without_race "hashire: error: bad/script_lane_width_without_race.txt:1:1: lane_width is for a race, a script of 'runner NAME:' blocks"
+             bad/script_lane_width_without_race.txt)
+script_error(script_colour_out_of_range "hashire: error: bad/script_colour_out_of_range.txt:1:10: colour: expected a linear albedo r, g, b of three numbers from 0 to 1 (0.2, 0.4, 0.8) or an sRGB #RRGGBB (got '1.2, 0, 0')"
+             bad/script_colour_out_of_range.txt)
+script_error(script_start_one_number "hashire: error: bad/script_start_one_number.txt:1:9: start: expected x, z: two numbers of metres from -100000 to 100000, e.g. 0, 2.44 (got '3')"
+             bad/script_start_one_number.txt)
 script_error(script_setting_twice "hashire: error: bad/script_setting_twice.txt:3:1: 'fps' is already set on line 1" bad/script_setting_twice.txt)
 script_error(script_setting_no_value "hashire: error: bad/script_setting_no_value.txt:1:7: 'speed' needs a value" bad/script_setting_no_value.txt)
 script_error(script_fps_zero "hashire: error: bad/script_fps_zero.txt:1:7: fps: expected a number from 1 to 240 frames per second (got '0')"
@@ -218,6 +238,18 @@ cli_error(plan.models_missing "hashire: error: nowhere/running_fourier.json: can
 
 # ---- export: options -----------------------------------------------------------------------------------
 cli_error(export.no_output "hashire: error: give --geometry OUT.json, --bvh OUT.bvh or both" export ${demo})
+cli_error(export.race_bvh_without_runner "hashire: error: bad/race_two_runners.txt:2:1: a race of 2 runners: choose one with --runner NAME (a, b)"
+          export bad/race_two_runners.txt --bvh @DIR@/motion.bvh)
+cli_error(export.race_bvh_unknown_runner "hashire: error: --runner: no runner c in bad/race_two_runners.txt (its runners: a, b)"
+          export bad/race_two_runners.txt --bvh @DIR@/motion.bvh --runner c)
+cli_error(export.runner_without_race "hashire: error: --runner: ${stop} is not a race: it has one runner, no 'runner NAME:' blocks"
+          export ${stop} --bvh @DIR@/motion.bvh --runner a)
+cli_error(export.runner_for_geometry "hashire: error: --runner: applies only to --bvh (a scene holds every runner)"
+          export bad/race_two_runners.txt --geometry @DIR@/race.json --runner a)
+cli_error(analyze.race_without_runner "hashire: error: bad/race_two_runners.txt:2:1: a race of 2 runners: choose one with --runner NAME (a, b)"
+          analyze bad/race_two_runners.txt)
+cli_error(analyze.runner_for_a_bvh "hashire: error: --runner: applies only to a script (a BVH file holds one skeleton)"
+          analyze bad/analyze_no_legs.bvh --runner a)
 cli_error(export.bvh_folder_is_a_file "hashire: error: bad/empty.json/x.bvh: 'bad/empty.json' is a file, not a folder"
           export ${demo} --bvh bad/empty.json/x.bvh)
 cli_error(export.bvh_unwritable_folder "hashire: error: /proc/sys/x.bvh: output folder '/proc/sys' is not writable: Permission denied" export ${demo} --bvh /proc/sys/x.bvh)
@@ -245,7 +277,7 @@ geometry_error(invalid_utf8 ":2:26: invalid JSON: syntax error while parsing val
 geometry_error(nan_radius ":3:48: invalid JSON: syntax error while parsing value - invalid literal" bad/nan_radius.json)
 geometry_error(huge_coordinate ":2:30: invalid JSON: number 1e400 is out of range" bad/huge_coordinate.json)
 geometry_error(top_level_array ":1:1: (top level): expected an object, found an array" bad/top_level_array.json)
-geometry_error(unknown_field ":2:52: spheres[0].colour: unknown field (expected one of: name, center, radius, material)" bad/unknown_field.json)
+geometry_error(unknown_field ":2:52: spheres[0].colour: unknown field (expected one of: name, center, radius, material, group)" bad/unknown_field.json)
 geometry_error(capsules_not_array ":2:15: capsules: expected an array, found an object" bad/capsules_not_array.json)
 geometry_error(capsule_not_object ":2:16: capsules[0]: expected an object, found a string" bad/capsule_not_object.json)
 geometry_error(missing_radius ":2:16: capsules[0].radius: missing required field" bad/missing_radius.json)
@@ -399,6 +431,8 @@ cli_error(live.width_zero "hashire: error: width: must be in [1, 16384] (got 0)"
 cli_error(live.spp_above_still "hashire: error: --spp: must be from 1 to --still-spp (64) (got 100)" live --spp 100)
 cli_error(live.bind_not_an_address "hashire: error: --bind: '999.1.1.1' is no address or host name this machine can resolve" live --bind 999.1.1.1 --port 0)
 cli_error(live.missing_script "hashire: error: nowhere.txt: cannot open file" live nowhere.txt)
+cli_error(live.race "hashire: error: bad/race_two_runners.txt:2:1: live drives one runner, and this is a race of 2: start it from one runner's script"
+          live bad/race_two_runners.txt)
 cli_error(live.record_under_a_file "hashire: error: bad/empty.json/session.txt: 'bad/empty.json' is a file, not a folder" live --record bad/empty.json/session.txt)
 cli_error(live.at_without_script "hashire: error: --at: needs a SCRIPT to start into" live --at 5)
 cli_error(live.at_not_seconds "hashire: error: --at: expected seconds or `end` (got \"2m\")" live ${stop} --at 2m)
@@ -408,6 +442,8 @@ cli_error(live.still_spp_too_many_samples "hashire: error: --still-spp: 3840x216
 # ---- sweep -----------------------------------------------------------------------------------------------
 set(sw sweep ${stop} -o @DIR@/sweep)
 cli_error(sweep.neither "hashire: error: sweep needs one of --speeds FIRST:LAST:STEP or --distances FIRST:LAST:STEP" ${sw})
+cli_error(sweep.race_script "hashire: error: bad/race_two_runners.txt:2:1: sweep varies one runner's script, and this is a race: sweep one runner's commands (--race puts the variants side by side)"
+          sweep bad/race_two_runners.txt -o @DIR@/sweep --speeds 10,12)
 cli_error(sweep.both "hashire: error: --speeds excludes --distances" ${sw} --speeds 8 --distances 1)
 cli_error(sweep.step_zero "hashire: error: --speeds: STEP must be more than 0 (got '8:20:0')" ${sw} --speeds 8:20:0)
 cli_error(sweep.last_before_first "hashire: error: --speeds: LAST must not be less than FIRST (got '20:8:2')" ${sw} --speeds 20:8:2)

@@ -66,7 +66,7 @@ TEST(SceneJson, RejectsUnknownFieldsEverywhere) {
   EXPECT_EQ(errorOf(R"({"capsule": []})"),
             "t.json:1:2: capsule: unknown field (expected one of: units, up, sun, sky, ground, materials, capsules, spheres, camera)");
   EXPECT_EQ(errorOf(R"({"capsules": [{"a":[0,0,0],"b":[1,0,0],"radius":0.1,"colour":"red"}]})"),
-            "t.json:1:53: capsules[0].colour: unknown field (expected one of: name, a, b, radius, material)");
+            "t.json:1:53: capsules[0].colour: unknown field (expected one of: name, a, b, radius, material, group)");
   EXPECT_EQ(errorOf(R"({"camera": {"fov": 40}})"),
             "t.json:1:13: camera.fov: unknown field (expected one of: projection, target, azimuth_deg, elevation_deg, view_height)");
 }

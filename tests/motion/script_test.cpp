@@ -71,11 +71,11 @@ TEST(Script, DefaultsAreDocumented) {
 }
 
 TEST(Script, MistakesAreNamedByLineAndColumn) {
+  EXPECT_EQ(errorOf("fps = 24\ngravity = 9.8\n"),
+            "s.txt:2:1: unknown setting 'gravity' (known: body_height, camera, camera_azimuth, camera_elevation, camera_follow, camera_runner, "
+            "camera_target, camera_view_height, colour, duration, fps, jump_distance, lane_width, model, seed, speed, start, start_heading)");
   EXPECT_EQ(errorOf("fps = 24\ncolour = red\n"),
-            "s.txt:2:1: unknown setting 'colour' (known: body_height, camera, camera_azimuth, camera_elevation, camera_follow, camera_target, "
-            "camera_view_height, "
-            "duration, fps, "
-            "jump_distance, model, seed, speed)");
+            "s.txt:2:10: colour: expected a linear albedo r, g, b of three numbers from 0 to 1 (0.2, 0.4, 0.8) or an sRGB #RRGGBB (got 'red')");
   EXPECT_EQ(errorOf("fps = 24\n fps = 30\n"), "s.txt:2:2: 'fps' is already set on line 1");
   EXPECT_EQ(errorOf("fps = fast\n"), "s.txt:1:7: fps: expected a number from 1 to 240 frames per second (got 'fast')");
   EXPECT_EQ(errorOf("speed = nan\n"), "s.txt:1:9: speed: expected a number from 1 to 40 km/h (got 'nan')");
