@@ -19,6 +19,7 @@ add_library(hashire_sequence STATIC
   render_sequence.cpp
   resolved_settings.cpp
   sequence_benchmark.cpp
+  race_benchmark.cpp
   timeline_benchmark.cpp
   sequence_limits.cpp
   report/analysis_report.cpp

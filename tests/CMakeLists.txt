@@ -141,6 +141,10 @@ add_test(NAME sweep_speeds_reports_and_matches_plain_renders
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DIDIFF=${IDIFF} -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/commands/run.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
 
+add_test(NAME sweep_race_is_the_race_script_of_its_values
+         COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DIDIFF=${IDIFF} -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/commands/run.txt
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep_race -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_race.cmake)
+
 find_program(FFPROBE ffprobe REQUIRED)  # ffmpeg, from scripts/install-deps.sh
 add_test(NAME render_movie_encodes_every_frame
          COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -DFFPROBE=${FFPROBE} -DSCRIPT=${PROJECT_SOURCE_DIR}/scenes/commands/stop.txt

@@ -13,6 +13,7 @@
 #include "renderer/embree_device.h"
 #include "renderer/render_frame.h"
 #include "renderer/traceable_scene.h"
+#include "sequence/race_benchmark.h"
 #include "sequence/sequence_benchmark.h"
 #include "sequence/timeline_benchmark.h"
 #include "tools/subcommands.h"
@@ -30,6 +31,7 @@ struct Args {
   int threads = 0;
   SequenceBenchArgs sequence;
   TimelineBenchArgs timeline;
+  RaceBenchArgs race{.counts = {}};
 };
 
 struct Measurement {
@@ -91,7 +93,39 @@ int printTimelineBench(const TimelineBenchArgs& a, bool json) {
   return 0;
 }
 
+// bench --race: a frame's cost against the number of runners in it.
+int printRaceBench(const RaceBenchArgs& a, bool json) {
+  const std::vector<RaceBenchRow> rows = benchRace(a);
+  const unsigned threads = a.threads > 0 ? static_cast<unsigned>(a.threads) : std::thread::hardware_concurrency();
+  if (json) {
+    nlohmann::ordered_json out = {{"width", 1280}, {"height", 720}, {"spp", 16}, {"bounces", 1}, {"threads", threads}, {"repeat", a.repeat}};
+    for (const auto& r : rows)
+      out["runs"].push_back({{"runners", r.runners},
+                             {"describe_s", r.describeSeconds},
+                             {"update_s", r.updateSeconds},
+                             {"trace_s", r.traceSeconds},
+                             {"rays", r.rays.total()},
+                             {"body_pixels", r.coverage},
+                             {"embree_bytes", r.embreeBytes}});
+    fmt::print("{}\n", out.dump(1));
+    return 0;
+  }
+  fmt::print("bench --race: crowds in lanes 8 abreast through one fixed view, 1280x720, 16 spp, 1 bounce, {} threads, best of {}\n", threads,
+             a.repeat);
+  fmt::print("  {:>7} {:>10} {:>9} {:>8} {:>9} {:>11} {:>10} {:>10}\n", "runners", "describe", "update", "trace", "M rays", "body pixels", "Embree",
+             "trace/1st");
+  for (const auto& r : rows)
+    fmt::print("  {:>7} {:>8.4f} s {:>7.4f} s {:>6.3f} s {:>9.2f} {:>10.1f} % {:>7.2f} MB {:>9.2f}x\n", r.runners, r.describeSeconds, r.updateSeconds,
+               r.traceSeconds, render::millions(r.rays.total()), 100.0 * r.coverage, r.embreeBytes / 1e6, r.traceSeconds / rows.front().traceSeconds);
+  return 0;
+}
+
 int run(const Args& args) {
+  if (!args.race.counts.empty()) {
+    RaceBenchArgs r = args.race;
+    r.repeat = args.repeat, r.threads = args.threads;
+    return printRaceBench(r, args.json);
+  }
   if (!args.timeline.script.empty()) {
     TimelineBenchArgs t = args.timeline;
     t.repeat = args.repeat;
@@ -171,6 +205,8 @@ Runner addBench(CLI::App& app) {
   cmd->add_option("--sequence", args->sequence.script, "instead: the per-frame overhead of rendering this script (sequence/sequence_benchmark.h)");
   cmd->add_option("--timeline", args->timeline.script,
                   "instead: a command entered after this script, its timeline built from the start and resumed (sequence/timeline_benchmark.h)");
+  cmd->add_option("--race", args->race.counts, "instead: a frame of crowds of these many runners, e.g. 1,4,16,64 (sequence/race_benchmark.h)")
+      ->delimiter(',');
   cmd->add_option("--command", args->timeline.command, "with --timeline: the command")->capture_default_str();
   cmd->add_option("--at", args->timeline.at, "with --timeline: its time (s; default a second after the script's last command)");
   cmd->add_option("--models", args->timeline.modelsDir, "with --timeline: folder of fitted model files")->capture_default_str();

@@ -1,4 +1,4 @@
-# Golden images: one frame per command family plus a motion-blurred one, rendered small.
+# Golden images: one frame per command family plus a motion-blurred one, and two races, rendered small.
 # Regenerate after an intended change: scripts/regenerate-goldens.sh (then look at every image).
 option(HASHIRE_REGENERATE_GOLDENS "golden tests overwrite tests/golden/*.png instead of comparing" OFF)
 set(scenes ${PROJECT_SOURCE_DIR}/scenes)
@@ -10,7 +10,9 @@ set(cases
     "stop_standing  commands/stop.txt                 125    0"
     "accelerate     commands/accelerate.txt           130    0"
     "run_blurred    commands/run.txt                  36     180"
-    "demo_jump      demo.txt                          130    180")
+    "demo_jump      demo.txt                          130    180"
+    "race_lanes     races/three_lanes.txt             100    0"
+    "race_follow    races/follow_the_leader.txt       72     180")
 foreach(row IN LISTS cases)
   string(REGEX REPLACE " +" ";" fields "${row}")
   list(GET fields 0 name)
