@@ -98,8 +98,14 @@ std::vector<std::string> burnInLines(std::span<const motion::Timeline> runners, 
     return {fmt::format("コマンド: {}", now.command), fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", motion::japaneseName(now.state.state),
                                                                   now.state.speedKmh, compassDegrees(now.state.heading))};
   }
+  // A line a runner, as many as a box at the top of a frame holds; a crowd's rest is counted.
+  constexpr std::size_t kMostLines = 8;
   std::vector<std::string> lines;
   for (const auto& r : runners) {
+    if (lines.size() == kMostLines - 1 && runners.size() > kMostLines) {
+      lines.push_back(fmt::format("… and {} more runners", runners.size() - lines.size()));
+      break;
+    }
     const RunnerNow now = runnerNow(r, t);
     lines.push_back(fmt::format("{}  {}  {:.1f} km/h  方位 {:.0f}°  {}", r.script().runner, motion::japaneseName(now.state.state), now.state.speedKmh,
                                 compassDegrees(now.state.heading), now.command));

@@ -173,6 +173,21 @@ TEST(RaceFilm, TheExrNamesEveryRunnerAndTheirIds) {
   fs::remove_all(dir);
 }
 
+TEST(RaceFilm, TheBurnInHasALineARunnerAsManyAsFit) {
+  const motion::Race three = raceOf("runner a:\n0 走れ\nrunner b:\n0 走れ\n1 停止\nrunner c:\n0 停止\n");
+  const std::vector<std::string> lines = burnInLines(three.runners(), 2.0);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_TRUE(lines[0].starts_with("a  走行中")) << lines[0];
+  EXPECT_TRUE(lines[1].starts_with("b  ")) << lines[1];
+  EXPECT_TRUE(lines[1].ends_with("停止")) << lines[1];  // the command in force
+  std::string crowd;
+  for (int k = 0; k < 12; ++k) crowd += fmt::format("runner r{}:\n0 走れ\n", k);
+  const std::vector<std::string> many = burnInLines(raceOf(crowd).runners(), 1.0);
+  ASSERT_EQ(many.size(), 8u);
+  EXPECT_TRUE(many[6].starts_with("r6  "));
+  EXPECT_EQ(many[7], "… and 5 more runners");
+}
+
 // Where a world point falls in the view, in units of the view's half-height and half-width.
 glm::dvec2 inView(const ObliqueOrthographicCamera& camera, double aspect, const glm::dvec3& p) {
   const CameraAxes axes = cameraAxes(camera);
