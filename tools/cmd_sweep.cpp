@@ -87,6 +87,21 @@ std::string outOfRange(SweepKind kind, double value, const RunningModel& running
   return "";
 }
 
+SweepVariant variantOf(SweepKind kind, double value) {
+  SweepVariant v;
+  v.value = value;
+  v.label = kind == SweepKind::kSpeed ? fmt::format("{:.1f} km/h", value) : fmt::format("{:.2f} m", value);
+  return v;
+}
+
+// The models' gait at the variant's value (what the metrics report).
+void measure(SweepVariant& v, SweepKind kind, const RunningModel& running, const JumpingModel& jumping, double bodyHeight) {
+  if (kind == SweepKind::kSpeed)
+    v.running = runningMetrics(running, jumping, bodyHeight, v.value);
+  else
+    v.jump = jumpMetrics(running, jumping, bodyHeight, v.value);
+}
+
 // --race: every variant a runner in a lane of its own (named by its value, 10kmh or 1.5m), all in
 // one film that the tracking camera frames; the metrics as without --race, and a contact sheet of
 // the race at eight instants.
@@ -100,10 +115,7 @@ int runRace(const Args& a, const LoadedScript& loaded, SweepKind kind, const std
   std::vector<Timeline> runners;
   int failed = 0;
   for (const double value : values) {
-    SweepVariant v;
-    v.value = value;
-    v.label = kind == SweepKind::kSpeed ? fmt::format("{:.1f} km/h", value) : fmt::format("{:.2f} m", value);
-    v.ok = false;
+    SweepVariant v = variantOf(kind, value);
     if (const std::string why = outOfRange(kind, value, running, jumping, loaded.runningForm); !why.empty()) {
       v.failure = why;
       ++failed;
@@ -117,10 +129,7 @@ int runRace(const Args& a, const LoadedScript& loaded, SweepKind kind, const std
     script.settings.start = laneStart(base.settings, runners.size());
     runners.emplace_back(std::move(script), running, jumping);
     for (const auto& w : runners.back().warnings()) v.warnings.push_back(fmt::format("{}:{}: {}", a.script, w.line, w.message));
-    if (kind == SweepKind::kSpeed)
-      v.running = runningMetrics(running, jumping, body.height, value);
-    else
-      v.jump = jumpMetrics(running, jumping, body.height, value);
+    measure(v, kind, running, jumping, body.height);
     v.ok = true;
     variants.push_back(std::move(v));
   }
@@ -208,9 +217,7 @@ int run(const Args& a) {
   std::vector<SheetTile> tiles;
   int failed = 0;
   for (const double value : values) {
-    SweepVariant v;
-    v.value = value;
-    v.label = kind == SweepKind::kSpeed ? fmt::format("{:.1f} km/h", value) : fmt::format("{:.2f} m", value);
+    SweepVariant v = variantOf(kind, value);
     v.folder = (dir / (kind == SweepKind::kSpeed ? fmt::format("speed_{:05.2f}kmh", value) : fmt::format("distance_{:04.2f}m", value))).string();
     const std::string ext = a.exrOnly || a.png ? ".exr" : ".png";
     v.pattern = (fs::path(v.folder) / (stem + ".####" + ext)).string();
@@ -240,10 +247,7 @@ int run(const Args& a) {
       }
       v.ok = true;
       v.framesRendered = report.rendered, v.framesSkipped = report.skipped, v.renderSeconds = report.seconds;
-      if (kind == SweepKind::kSpeed)
-        v.running = runningMetrics(running, jumping, body.height, value);
-      else
-        v.jump = jumpMetrics(running, jumping, body.height, value);
+      measure(v, kind, running, jumping, body.height);
       const int frame = a.sheetFrame >= 0 ? std::clamp(a.sheetFrame, job.frames.first, job.frames.last) : (job.frames.first + job.frames.last) / 2;
       tile.image = expandFramePattern(job.patterns.back(), frame);
     } catch (const UserError& e) {
