@@ -3,13 +3,18 @@ find_package(Freetype REQUIRED)  # burn-in text (renderer/burn_in.*)
 find_package(ZLIB REQUIRED)      # CRCs of PNG chunks (renderer/image_check.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)  # burn-in text decoding
+# No OpenImageIO here: its calls are in libhashire_images.so (oiio/), which image_library.cpp loads on
+# the first image, so that a command that writes none never maps OIIO's 250 libraries.
+add_subdirectory(oiio)
 add_library(hashire_renderer
   bare_trace.cpp
   burn_in.cpp
   camera.cpp
+  display_encoder.cpp
   embree_device.cpp
-  exr_pixels.cpp
   image_check.cpp
+  image_format.cpp
+  image_library.cpp
   image_output.cpp
   integrator.cpp
   render_frame.cpp
@@ -18,4 +23,8 @@ add_library(hashire_renderer
 target_include_directories(hashire_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_renderer
   PUBLIC hashire_geometry embree glm::glm TBB::tbb
-  PRIVATE OpenImageIO::OpenImageIO Freetype::Freetype PkgConfig::UTF8PROC ZLIB::ZLIB fmt::fmt hashire_warnings)
+  PRIVATE Freetype::Freetype PkgConfig::UTF8PROC ZLIB::ZLIB fmt::fmt ${CMAKE_DL_LIBS} hashire_warnings)
+# Whatever links the renderer can load the image library: it is built first, and its build path is
+# the loader's second place to look (the first is beside the executable).
+add_dependencies(hashire_renderer hashire_images)
+set_property(SOURCE image_library.cpp APPEND PROPERTY COMPILE_DEFINITIONS HASHIRE_IMAGE_LIBRARY_BUILD_PATH="$<TARGET_FILE:hashire_images>")

@@ -7,8 +7,9 @@
 #include <fstream>
 #include <vector>
 
-#include <OpenImageIO/imageio.h>
 #include <zlib.h>
+
+#include "renderer/image_library.h"
 
 namespace hashire::render {
 
@@ -61,20 +62,9 @@ ImageCheck checkImage(const std::string& path, const std::string& stringAttribut
     check.problem = "truncated or corrupt";
     return check;
   }
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    OIIO::geterror();  // consume it, so that it does not surface in a later, unrelated error
-    check.problem = "not a readable image";
-    return check;
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  std::vector<float> pixels(spec.image_pixels() * static_cast<std::size_t>(spec.nchannels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) {
-    in->geterror();
-    check.problem = "truncated or corrupt";
-    return check;
-  }
-  check.attribute = spec.get_string_attribute(stringAttribute);
+  // Decoding every pixel is OIIO's: in the image library, loaded by the first check.
+  check.problem = imageLibrary().readWhole(path, stringAttribute, check.attribute);
+  if (!check.problem.empty()) return check;
   check.complete = true;
   return check;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Writes a Film through OpenImageIO, the format chosen by the file's extension:
+// Writes a Film through OpenImageIO, the format chosen by the file's extension (OIIO is called in
+// libhashire_images.so, loaded on the first image: renderer/image_library.h):
 // - .exr: linear scene radiance with every AOV (half floats by default, 32-bit with `floatExr`;
 //   Z and id are always 32-bit, as half would quantise depth to centimetres at 10 m);
 // - anything else OIIO writes (.png, .jpg, .tif, ...): 8-bit display RGB, tone-mapped as
@@ -7,14 +8,15 @@
 // The file is written under a temporary name in the target folder and renamed when complete, so a
 // failed or interrupted write never leaves a partial image under the real name.
 
-#include <array>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
 
+#include "renderer/display_encoder.h"
 #include "renderer/film.h"
+#include "renderer/image_format.h"
 
 namespace hashire::render {
 
@@ -34,8 +36,6 @@ struct ImageMetadata {
   glm::mat4 worldToCamera{1.0f};
 };
 
-bool isLinearFormat(const std::string& path);  // .exr
-
 // Throws UserError when an option is out of range (exposure must be finite, within ±20 stops) or the
 // EXR codec is not one of the above.
 void validate(const OutputOptions& options);
@@ -53,28 +53,8 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
 // for the same file). Files are byte-identical either way. Process-wide (an OIIO attribute).
 void encodeImagesOnTheWritingThread();
 
-// The film's colour as a JPEG in memory (the live view's frames), with the display transfer below.
+// The film's colour as a JPEG in memory (the live view's frames), with the display transfer of
+// renderer/display_encoder.h.
 std::vector<unsigned char> encodeJpeg(const Film& film, float exposureEv, int quality);
-
-// The PNG/JPEG transfer: linear radiance → 8-bit sRGB code value.
-unsigned char encodeDisplay(float linear, float exposureScale);
-
-// encodeDisplay at one exposure, by table: the 255 linear values at which the code steps up, found
-// by bisection on encodeDisplay itself, so that a lookup (8 comparisons) gives exactly its result
-// without a powf and an lroundf per value, which were a fifth of a PNG write (perf, BENCHMARKS.md).
-class DisplayEncoder {
- public:
-  explicit DisplayEncoder(float exposureScale);
-  // How many steps are at or below `linear`, by binary lifting: eight steps without a branch (a
-  // branching search mispredicts on noisy pixels and cost as much as the powf).
-  unsigned char operator()(float linear) const {
-    unsigned i = 0;
-    for (unsigned step = 128; step > 0; step >>= 1) i += steps_[i + step - 1] <= linear ? step : 0;
-    return static_cast<unsigned char>(i);
-  }
-
- private:
-  std::array<float, 255> steps_;  // steps_[k]: the least value whose code is above k
-};
 
 }  // namespace hashire::render

@@ -28,5 +28,5 @@ add_library(hashire_sequence STATIC
   report/sweep_report.cpp)
 target_include_directories(hashire_sequence PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_sequence PUBLIC hashire_renderer hashire_geometry hashire_motion fmt::fmt Threads::Threads
-                      PRIVATE hashire_motion_fit nlohmann_json::nlohmann_json PkgConfig::CAIRO Freetype::Freetype OpenImageIO::OpenImageIO hashire_warnings)
+                      PRIVATE hashire_motion_fit nlohmann_json::nlohmann_json PkgConfig::CAIRO Freetype::Freetype hashire_warnings)
 target_compile_definitions(hashire_sequence PUBLIC HASHIRE_VERSION="${PROJECT_VERSION}" HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

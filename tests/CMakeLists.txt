@@ -45,13 +45,17 @@ add_executable(renderer_tests
   renderer/sampler_test.cpp
   renderer/settings_test.cpp
   renderer/silhouette_test.cpp
-  renderer/traceable_scene_test.cpp)
+  renderer/traceable_scene_test.cpp
+  # Only the image library (renderer/oiio/) links the EXR packing; its test compiles its own.
+  ${PROJECT_SOURCE_DIR}/renderer/exr_pixels.cpp)
 target_link_libraries(renderer_tests PRIVATE hashire_renderer OpenImageIO::OpenImageIO GTest::gtest_main hashire_warnings)
 target_compile_definitions(renderer_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hashire_gtests(renderer_tests)
 
 # The architecture as a test: motion/ and geometry/ never see Embree or OIIO; renderer/ never sees motion/.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+# Process start: hashire maps no OIIO until its first image (renderer/image_library.h).
+add_test(NAME start_maps_no_oiio COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -P ${CMAKE_CURRENT_SOURCE_DIR}/start_libraries.cmake)
 # The code as .clang-format formats it.
 find_program(CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
 add_test(NAME format COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/format.cmake)

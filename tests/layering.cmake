@@ -13,3 +13,16 @@ forbid(geometry "#include [<\"](embree|OpenImageIO|renderer/|motion/)" "geometry
 forbid(renderer "#include [<\"]motion/" "renderer/ knows capsules and spheres, not runners")
 forbid(base "#include [<\"](embree|OpenImageIO|renderer/|motion/|geometry/)" "base/ depends on nothing")
 forbid(sequence "#include [<\"]tools/" "sequence/ is below tools/: it joins motion and renderer, never the command line")
+# OpenImageIO is called only in the image library that hashire loads on its first image
+# (renderer/image_library.h): anywhere else, an OIIO call would link OIIO's 250 libraries back into
+# every process.
+foreach(folder renderer sequence tools)
+  file(GLOB_RECURSE files "${SOURCE_DIR}/${folder}/*.h" "${SOURCE_DIR}/${folder}/*.cpp")
+  list(FILTER files EXCLUDE REGEX "^${SOURCE_DIR}/renderer/oiio/")
+  foreach(f IN LISTS files)
+    file(STRINGS "${f}" hits REGEX "#include [<\"]OpenImageIO/")
+    if(hits)
+      message(SEND_ERROR "${f}: only renderer/oiio/ (libhashire_images.so) includes OpenImageIO: ${hits}")
+    endif()
+  endforeach()
+endforeach()

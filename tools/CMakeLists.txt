@@ -35,7 +35,7 @@ add_library(hashire_cli STATIC
   progress_printer.cpp)
 
 target_include_directories(hashire_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hashire_cli PUBLIC hashire_sequence hashire_renderer hashire_geometry hashire_motion hashire_motion_fit OpenImageIO::OpenImageIO
+target_link_libraries(hashire_cli PUBLIC hashire_sequence hashire_renderer hashire_geometry hashire_motion hashire_motion_fit
                       CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json Threads::Threads PkgConfig::HTTPLIB PRIVATE hashire_warnings)
 target_compile_definitions(hashire_cli PUBLIC HASHIRE_VERSION="${PROJECT_VERSION}" HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,0 +1,10 @@
+#pragma once
+// Which kind of image a file name asks for, by its extension (case-insensitive).
+
+#include <string>
+
+namespace hashire::render {
+
+bool isLinearFormat(const std::string& path);  // .exr: linear radiance with AOVs; the rest display RGB
+
+}  // namespace hashire::render
