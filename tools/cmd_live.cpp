@@ -5,7 +5,6 @@
 #include <atomic>
 #include <charconv>
 #include <cmath>
-#include <future>
 #include <thread>
 
 #include <fmt/format.h>
@@ -79,18 +78,17 @@ int run(const Args& a) {
   if (a.look.movingSpp < 1 || a.look.movingSpp > a.look.stillSpp)
     throw UserError(SourceLocation{{}, 0, 0, "--spp"}, fmt::format("must be from 1 to --still-spp ({}) (got {})", a.look.stillSpp, a.look.movingSpp));
   if (!a.server.recordPath.empty()) ensureOutputFolder(a.server.recordPath);
-  // The Embree device first: making it starts oneTBB, which loads two libraries of its own (dlopen),
-  // and those would wait for the loader's lock while the image library loads.
-  const render::EmbreeDevice device;
-  // The first frame needs the JPEG encoder, which is the image library's (renderer/image_library.h):
-  // it loads on a thread of its own while the script and its timeline load.
-  std::future<void> images = std::async(std::launch::async, [] { render::imageLibrary(); });
+  // Every frame is a JPEG, which the image library encodes (renderer/image_library.h): it is loaded
+  // first, so that a missing library is the command's error before anything starts. Loading it on a
+  // thread of its own beside the script and the timeline was measured slower on this 2-core machine
+  // (BENCHMARKS.md, "Process start").
+  render::imageLibrary();
   sequence::LiveSession session = startSession(a);
   sequence::LatestFrame frames;
   LiveServer server(session, frames, a.server);
   const int port = server.bind();
+  const render::EmbreeDevice device;
   const InterruptionGuard interruption;
-  images.get();  // a missing library is the command's error, before the page is offered
   std::thread view([&] { sequence::runLiveView(device, session, a.look, frames, interruption.flag()); });
   std::thread http([&] { server.listen(); });
   if (a.server.bind != "127.0.0.1" && a.server.bind != "localhost" && a.server.bind != "::1")
