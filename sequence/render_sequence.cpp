@@ -108,12 +108,14 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
   const double fps = timeline.script().settings.fps;
   const double shutterSeconds = job.shutterDeg / 360.0 / fps;
   SequenceReport report;
+  // The writer runs beside the tracing threads (below). Before the clock starts: the process's first
+  // call loads the image library (renderer/image_library.h), half a second that is no frame's.
+  render::encodeImagesOnTheWritingThread();
   const auto start = Clock::now();
   render::RenderSettings settings = job.settings;
   const FrameCamera camera(timeline, static_cast<double>(job.settings.width) / job.settings.height);
   std::vector<SceneDescription> instants = shutterScenes(timeline, camera, job.frames.first / fps, shutterSeconds);
   render::TraceableScene traceable(device, instants);
-  render::encodeImagesOnTheWritingThread();  // the writer runs beside the tracing threads (below)
   // Frame f is written while frame f+1 traces: writing is single-threaded and would leave a core
   // idle. At most one write is in flight; its errors surface when the next frame has traced, or
   // after the loop. The two films take turns, the one just written becoming the next one traced
