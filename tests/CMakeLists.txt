@@ -3,8 +3,8 @@ find_program(IDIFF idiff REQUIRED)
 include(GoogleTest)
 
 # hashire_gtests(TARGET): one CTest test per case, so a failure names its case and ctest spreads
-# them over the cores. In the sanitizer build a process takes about a second to start (ASan maps
-# its shadow memory, then 260 shared libraries load), which made start-up most of that suite's
+# them over the cores. In the sanitizer build a process took about a second to start (ASan maps
+# its shadow memory; until issue 15, 260 shared libraries loaded too), which made start-up most of that suite's
 # time; there each binary runs as two GoogleTest shards instead, whose output names the failure.
 set(HASHIRE_SANITIZE_GTEST_SHARDS 2)
 function(hashire_gtests target)

@@ -1,7 +1,8 @@
 #pragma once
 // The whole hashire command line as a function, so that main() is one call and the bad-input corpus
-// (tests/cli) can run hundreds of cases in one process instead of paying the start-up of a process
-// linked against OpenImageIO's 260 shared libraries for each.
+// (tests/cli) can run hundreds of cases in one process instead of paying a process start for each
+// (half a second while hashire linked OpenImageIO's 260 shared libraries, which it now loads only for
+// its first image, renderer/image_library.h; still about 0.13 s of CPU under ASan).
 
 namespace hashire::tools {
 
