@@ -6,7 +6,7 @@
 // that writes no image (plan, export, analyze, --version) now never maps them.
 //
 // Only renderer/image_output.cpp, renderer/image_check.cpp and sequence/report/contact_sheet.cpp call
-// the table; everyone else keeps calling them. Both sides are built from the same tree in the same
+// the table; the rest of hashire calls their functions as before. Both sides are built from the same tree in the same
 // build, so the table passes C++ types; the entry point's name carries a version (v1), bumped when
 // the table changes, so that a stale library is refused instead of called wrongly.
 //
