@@ -12,6 +12,7 @@
 #include "base/atomic_file.h"
 #include "base/user_error.h"
 #include "renderer/embree_device.h"
+#include "renderer/image_library.h"
 #include "renderer/render_settings.h"
 #include "sequence/live/live_session.h"
 #include "sequence/live/live_view.h"
@@ -79,6 +80,11 @@ int run(const Args& a) {
   if (a.look.movingSpp < 1 || a.look.movingSpp > a.look.stillSpp)
     throw UserError(SourceLocation{{}, 0, 0, "--spp"}, fmt::format("must be from 1 to --still-spp ({}) (got {})", a.look.stillSpp, a.look.movingSpp));
   if (!a.server.recordPath.empty()) ensureOutputFolder(a.server.recordPath);
+  // Every frame is a JPEG, which the image library encodes (renderer/image_library.h): it is loaded
+  // first, so that a missing library is the command's error before anything starts. Loading it on a
+  // thread of its own beside the script and the timeline was measured slower on this 2-core machine
+  // (BENCHMARKS.md, "Process start").
+  render::imageLibrary();
   sequence::LiveSession session = startSession(a);
   sequence::LatestFrame frames;
   LiveServer server(session, frames, a.server);
