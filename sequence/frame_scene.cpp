@@ -18,7 +18,9 @@ namespace {
 
 constexpr double kTargetHeightFraction = 0.55;  // of the body's height: the middle of the figure, a little up
 constexpr double kFramingMargin = 1.15;         // the fixed view's size over the path's
-constexpr double kPathSampleSeconds = 0.1;      // the path changes slowly: a turn takes ~0.5 s
+constexpr double kPathSampleSeconds = 0.1;
+constexpr double kBodyHalfWidth =
+    0.6;  // m, a runner's arms to either side of their waist, seen from any side      // the path changes slowly: a turn takes ~0.5 s
 
 ObliqueOrthographicCamera scriptCamera(const ScriptSettings& settings) {
   ObliqueOrthographicCamera camera;
@@ -35,21 +37,24 @@ glm::dvec3 middle(const std::vector<glm::dvec3>& points, double y) {
   return {0.5 * (lo.x + hi.x), y, 0.5 * (lo.z + hi.z)};
 }
 
-// The view height that holds every point, feet to head (0 to `height`), seen from the camera, with a margin.
-double framingHeight(const ObliqueOrthographicCamera& camera, const std::vector<glm::dvec3>& points, double height, double aspect) {
+// The view height that holds every point, feet to head (0 to `height`) and `halfWidth` to either
+// side (the arms' reach), seen from the camera, with a margin.
+double framingHeight(const ObliqueOrthographicCamera& camera, const std::vector<glm::dvec3>& points, double height, double aspect,
+                     double halfWidth = 0.0) {
   const CameraAxes axes = cameraAxes(camera);
   double halfHeight = 0.0;
   for (const auto& p : points)
     for (double y : {0.0, height}) {
       const glm::dvec3 d = glm::dvec3(p.x, y, p.z) - camera.target;
-      halfHeight = std::max({halfHeight, std::abs(glm::dot(d, axes.up)), std::abs(glm::dot(d, axes.right)) / aspect});
+      halfHeight = std::max({halfHeight, std::abs(glm::dot(d, axes.up)), (std::abs(glm::dot(d, axes.right)) + halfWidth) / aspect});
     }
   return 2.0 * kFramingMargin * halfHeight;
 }
 
 }  // namespace
 
-FrameCamera::FrameCamera(std::span<const Timeline> runners, double aspect) : runners_(runners), aspect_(aspect) {
+FrameCamera::FrameCamera(std::span<const Timeline> runners, double aspect, double topInset)
+    : runners_(runners), aspect_(aspect), topInset_(std::clamp(topInset, 0.0, 0.8)) {
   HASHIRE_CHECK(!runners.empty(), "FrameCamera: no runners");
   const Timeline& first = runners.front();
   const ScriptSettings& settings = first.script().settings;
@@ -95,7 +100,11 @@ ObliqueOrthographicCamera FrameCamera::at(double t) const {
     height = std::max(height, r.body().height);
   }
   camera.target = middle(where, kTargetHeightFraction * height);
-  camera.view_height = std::max(framingHeight(camera, where, height, aspect_), settings.cameraViewHeight);
+  const double needed = std::max(framingHeight(camera, where, height, aspect_, kBodyHalfWidth), settings.cameraViewHeight);
+  // Below a burn-in: the view grows to hold the runners in the rest of the image, and looks a
+  // little higher so that they stand in the middle of that rest.
+  camera.view_height = needed / (1.0 - topInset_);
+  camera.target += cameraAxes(camera).up * (0.5 * topInset_ * camera.view_height);
   return camera;
 }
 

@@ -27,13 +27,15 @@ constexpr int kShutterInstants = 3;
 // Built once per film: a fixed camera measures the paths once. The runners must outlive it.
 class FrameCamera {
  public:
-  FrameCamera(std::span<const motion::Timeline> runners, double aspect);
+  // `topInset`: the fraction of the image's height at its top that a burn-in covers, which a
+  // camera framing a whole race keeps the runners out of.
+  FrameCamera(std::span<const motion::Timeline> runners, double aspect, double topInset = 0.0);
   FrameCamera(const motion::Timeline& timeline, double aspect) : FrameCamera(std::span(&timeline, 1), aspect) {}
   ObliqueOrthographicCamera at(double t) const;
 
  private:
   std::span<const motion::Timeline> runners_;
-  double aspect_;
+  double aspect_, topInset_;
   const motion::Timeline* followed_ = nullptr;  // tracking one runner (the only one, or camera_runner)
   ObliqueOrthographicCamera fixed_;             // camera = fixed: the whole film's
 };

@@ -43,6 +43,17 @@ LoadedScript withSettings(const LoadedScript& base, const motion::ScriptSettings
                       motion::Race(script, base.runningModel(), base.jumpingModel())};
 }
 
+LoadedScript oneRunner(LoadedScript loaded) {
+  if (loaded.race.solo() || loaded.race.size() != 1) return loaded;
+  motion::Script script = loaded.race[0].script();
+  script.runner.clear();
+  script.runnerLine = 0;
+  const motion::RunningModel running = loaded.runningModel();
+  const motion::JumpingModel jumping = loaded.jumpingModel();
+  loaded.race = motion::Race(script, running, jumping);
+  return loaded;
+}
+
 const motion::Timeline& LoadedScript::runner(const std::string& name, const std::string& option) const {
   if (race.solo()) {
     if (!name.empty())

@@ -33,6 +33,10 @@ LoadedScript loadScript(const std::string& path, const std::string& modelsDir);
 // The same script and models with other settings (a sweep's variant).
 LoadedScript withSettings(const LoadedScript& base, const motion::ScriptSettings& settings);
 
+// A script of one runner as a one-runner script: a race of one block becomes its runner's script
+// (unnamed); anything else is returned as it is. For the commands that drive one runner (live, sweep).
+LoadedScript oneRunner(LoadedScript loaded);
+
 // FNV-1a 64 of the bytes, as 16 hex digits.
 std::string fnv1a(const std::string& bytes);
 

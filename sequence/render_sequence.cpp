@@ -92,14 +92,20 @@ struct PendingWrite {
 
 }  // namespace
 
+namespace {
+// The heading as the burn-in prints it, whole degrees: 359.6° is 0°, never 360°.
+double shownDegrees(double radians) { return std::fmod(std::round(compassDegrees(radians)), 360.0); }
+}  // namespace
+
 std::vector<std::string> burnInLines(std::span<const motion::Timeline> runners, double t) {
   if (runners.size() == 1 && runners.front().script().runner.empty()) {
     const RunnerNow now = runnerNow(runners.front(), t);
-    return {fmt::format("コマンド: {}", now.command), fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", motion::japaneseName(now.state.state),
-                                                                  now.state.speedKmh, compassDegrees(now.state.heading))};
+    return {fmt::format("コマンド: {}", now.command),
+            fmt::format("{}  {:.1f} km/h  方位 {:.0f}°", motion::japaneseName(now.state.state), now.state.speedKmh, shownDegrees(now.state.heading))};
   }
-  // A line a runner, as many as a box at the top of a frame holds; a crowd's rest is counted.
-  constexpr std::size_t kMostLines = 8;
+  // A line a runner, as many as leave most of the frame to the picture (four lines are a third of
+  // its height); a crowd's rest is counted.
+  constexpr std::size_t kMostLines = 4;
   std::vector<std::string> lines;
   for (const auto& r : runners) {
     if (lines.size() == kMostLines - 1 && runners.size() > kMostLines) {
@@ -108,7 +114,7 @@ std::vector<std::string> burnInLines(std::span<const motion::Timeline> runners, 
     }
     const RunnerNow now = runnerNow(r, t);
     lines.push_back(fmt::format("{}  {}  {:.1f} km/h  方位 {:.0f}°  {}", r.script().runner, motion::japaneseName(now.state.state), now.state.speedKmh,
-                                compassDegrees(now.state.heading), now.command));
+                                shownDegrees(now.state.heading), now.command));
   }
   return lines;
 }
@@ -146,7 +152,9 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
   render::encodeImagesOnTheWritingThread();
   const auto start = Clock::now();
   render::RenderSettings settings = job.settings;
-  const FrameCamera camera(runners, static_cast<double>(job.settings.width) / job.settings.height);
+  // A race's camera keeps its runners below the burn-in's box.
+  const double burnInRows = job.burnIn ? job.burnIn->boxHeight(job.settings.height, static_cast<int>(burnInLines(runners, 0.0).size())) : 0.0;
+  const FrameCamera camera(runners, static_cast<double>(job.settings.width) / job.settings.height, burnInRows / job.settings.height);
   std::vector<SceneDescription> instants = shutterScenes(runners, camera, job.frames.first / fps, shutterSeconds);
   render::TraceableScene traceable(device, instants);
   // Frame f is written while frame f+1 traces: writing is single-threaded and would leave a core

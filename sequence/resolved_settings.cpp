@@ -29,7 +29,11 @@ ResolvedSettings resolveSettings(const LoadedScript& script, const FilmLook& loo
   r.burnInFont = look.burnInFont;
   if (look.burnInFont) r.burnInFontHash = fnv1a(readTextFile(*look.burnInFont));
   if (!script.race.solo())
-    for (const auto& runner : script.race.runners()) r.runners.push_back({runner.script().runner, runner.script().settings});
+    for (std::size_t i = 0; i < script.race.size(); ++i) {
+      ResolvedSettings::Runner runner{script.race.name(i), script.race[i].script().settings};
+      runner.settings.colour = motion::raceColour(script.race[i], i);  // what they wear, the race's colours too
+      r.runners.push_back(std::move(runner));
+    }
   return r;
 }
 

@@ -59,7 +59,7 @@ sequence::LiveSession startSession(const Args& a) {
     const std::string form = sequence::resolveRunningForm(a.models, empty.settings.model);
     return sequence::LiveSession(std::move(empty), sequence::loadRunningModel(a.models, form), sequence::loadJumpingModel(a.models));
   }
-  sequence::LoadedScript loaded = sequence::loadScript(a.script, a.models);
+  sequence::LoadedScript loaded = sequence::oneRunner(sequence::loadScript(a.script, a.models));
   if (!loaded.race.solo())  // the page drives one runner
     throw UserError(SourceLocation{a.script, loaded.race[0].script().runnerLine, 1, {}},
                     fmt::format("live drives one runner, and this is a race of {}: start it from one runner's script", loaded.race.size()));

@@ -111,6 +111,11 @@ void printRunnerText(const Timeline& timeline, const char* indent) {
   }
 }
 
+// A suit's linear albedo, or null for the scene's `body`.
+ordered_json suitJson(const std::optional<std::array<double, 3>>& colour) {
+  return colour ? ordered_json{(*colour)[0], (*colour)[1], (*colour)[2]} : ordered_json(nullptr);
+}
+
 int planScript(const Args& a) {
   const LoadedScript loaded = loadScript(a.script, a.models);
   const Script& script = loaded.script();
@@ -135,7 +140,8 @@ int planScript(const Args& a) {
                                               {"speed_kmh", own.settings.speedKmh},
                                               {"body_height_m", own.settings.bodyHeight},
                                               {"start_xz", {own.settings.start[0], own.settings.start[1]}},
-                                              {"start_heading_deg", own.settings.startHeadingDeg}});
+                                              {"start_heading_deg", own.settings.startHeadingDeg},
+                                              {"colour", suitJson(motion::raceColour(race[i], i))}});
       }
       fmt::print("]}}");
     }
@@ -148,13 +154,15 @@ int planScript(const Args& a) {
     printRunnerText(race[0], "");
     return 0;
   }
-  fmt::print("{}: a race of {} runners, {:.2f} s at {} fps ({} frames), model {}\n", a.script, race.size(), race.duration(), fps, frames,
-             script.settings.model);
+  fmt::print("{}: a race of {} runner{}, {:.2f} s at {} fps ({} frames), model {}\n", a.script, race.size(), race.size() == 1 ? "" : "s",
+             race.duration(), fps, frames, script.settings.model);
   for (std::size_t i = 0; i < race.size(); ++i) {
     const Script& own = race[i].script();
-    fmt::print("runner {} (line {}): {} events, {} km/h, {:.2f} m tall, starts at ({:.2f}, {:.2f}) facing {:.0f}°\n", own.runner, own.runnerLine,
-               own.events.size(), own.settings.speedKmh, own.settings.bodyHeight, own.settings.start[0], own.settings.start[1],
-               own.settings.startHeadingDeg);
+    const auto colour = motion::raceColour(race[i], i);
+    fmt::print("runner {} (line {}): {} events, {} km/h, {:.2f} m tall, starts at ({:.2f}, {:.2f}) facing {:.0f}°, suit {}\n", own.runner,
+               own.runnerLine, own.events.size(), own.settings.speedKmh, own.settings.bodyHeight, own.settings.start[0], own.settings.start[1],
+               own.settings.startHeadingDeg,
+               colour ? fmt::format("{:.3f}, {:.3f}, {:.3f}", (*colour)[0], (*colour)[1], (*colour)[2]) : "the scene's body");
     printRunnerText(race[i], "  ");
   }
   return 0;

@@ -66,6 +66,8 @@ int run(const Args& a) {
   render::validate(a.render.output);
   std::vector<std::string> patterns = {a.pattern};
   if (a.png && render::isLinearFormat(a.pattern)) patterns.push_back(withExtension(a.pattern, ".png"));
+  // The script before the output's folders: a mistake in it leaves no folder behind.
+  const LoadedScript loaded = loadScript(a.script, a.models);
   for (const auto& p : patterns) render::checkOutputPath(expandFramePattern(p, 0));
   const Chunk chunk = parseChunk(a.chunk);
   std::string moviePattern, ffmpeg;
@@ -83,7 +85,6 @@ int run(const Args& a) {
     burnIn = std::make_unique<render::BurnIn>(style);
   }
 
-  const LoadedScript loaded = loadScript(a.script, a.models);
   for (const auto& runner : loaded.race.runners())
     for (const auto& w : runner.warnings())
       fmt::print(stderr, "hashire: warning: {}:{}: {}{}\n", a.script, w.line, runner.script().runner.empty() ? "" : runner.script().runner + ": ",

@@ -127,6 +127,7 @@ int runRace(const Args& a, const LoadedScript& loaded, SweepKind kind, const std
     script.runner = kind == SweepKind::kSpeed ? fmt::format("{:g}kmh", value) : fmt::format("{:g}m", value);
     (kind == SweepKind::kSpeed ? script.settings.speedKmh : script.settings.jumpDistance) = value;
     script.settings.start = laneStart(base.settings, runners.size());
+    if (!runners.empty()) script.settings.colour.reset();  // the script's colour is the first lane's; the others wear the race's
     runners.emplace_back(std::move(script), running, jumping);
     for (const auto& w : runners.back().warnings()) v.warnings.push_back(fmt::format("{}:{}: {}", a.script, w.line, w.message));
     measure(v, kind, running, jumping, body.height);
@@ -194,7 +195,7 @@ int run(const Args& a) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UserError(SourceLocation{a.dir, 0, 0, {}}, "is a file, not a folder");
 
-  const LoadedScript loaded = loadScript(a.script, a.models);
+  const LoadedScript loaded = oneRunner(loadScript(a.script, a.models));
   if (!loaded.race.solo())
     throw UserError(SourceLocation{a.script, loaded.race[0].script().runnerLine, 1, {}},
                     "sweep varies one runner's script, and this is a race: sweep one runner's commands (--race puts the variants side by side)");

@@ -21,6 +21,9 @@ namespace {
 
 constexpr double kMaxDuration = 3600.0;         // an hour of film; longer scripts are almost surely typos
 constexpr double kMaxCameraTargetM = 100000.0;  // 100 km: beyond any hour's run
+// Where a runner may start: the renderer traces in single precision, whose shadows fray tens of
+// kilometres out (a floating origin would lift this).
+constexpr double kMaxStartM = 10000.0;
 
 struct Line {
   const std::string& file;
@@ -121,14 +124,22 @@ std::optional<std::array<double, 3>> hexColour(std::string_view v) {
 }
 
 // A runner's name stands in file names, EXR metadata and object names (`NAME/r_thigh`).
-constexpr const char* kRunnerNameRule = "a runner's name is letters, digits, '_', '-' or '.' (no blanks), at most 32 bytes";
+constexpr std::size_t kMaxRunnerNameBytes = 32;
+constexpr const char* kRunnerNameRule = "a runner's name is a letter or digit, then letters, digits, '_', '-' or '.' (no blanks)";
 bool isRunnerName(std::string_view v) {
-  if (v.empty() || v.size() > 32) return false;
+  if (v.empty() || v.size() > kMaxRunnerNameBytes) return false;
+  if (const auto first = static_cast<unsigned char>(v.front()); !(std::isalnum(first) || first >= 0x80)) return false;
   for (char c : v) {
     const auto u = static_cast<unsigned char>(c);
     if (!(std::isalnum(u) || c == '_' || c == '-' || c == '.' || u >= 0x80)) return false;  // any non-ASCII letter (太郎)
   }
   return true;
+}
+// Why `v` cannot be a runner's name.
+std::string runnerNameProblem(std::string_view v) {
+  if (v.size() > kMaxRunnerNameBytes)
+    return fmt::format("a runner's name is at most {} bytes (got '{}', {} bytes)", kMaxRunnerNameBytes, v, v.size());
+  return fmt::format("{} (got '{}')", kRunnerNameRule, v);
 }
 
 // name → how to read its value into the settings (throws a message on a bad value).
@@ -183,16 +194,15 @@ const std::map<std::string, SettingReader, std::less<>>& settingReaders() {
       {"camera_follow", choice(&ScriptSettings::cameraFollow, {"world", "heading"})},
       {"camera_runner",
        [](ScriptSettings& s, std::string_view v) {
-         if (!isRunnerName(v)) throw std::runtime_error(kRunnerNameRule);
+         if (!isRunnerName(v)) throw std::runtime_error(runnerNameProblem(v));
          s.cameraRunner = std::string(v);
        }},
       {"lane_width", number(&ScriptSettings::laneWidth, 0.3, 100, " m")},
       {"start",
        [](ScriptSettings& s, std::string_view v) {
          const auto xz = numberList(v, 2);
-         if (!xz || std::abs((*xz)[0]) > kMaxCameraTargetM || std::abs((*xz)[1]) > kMaxCameraTargetM)
-           throw std::runtime_error(
-               fmt::format("expected x, z: two numbers of metres from {0} to {1}, e.g. 0, 2.44", -kMaxCameraTargetM, kMaxCameraTargetM));
+         if (!xz || std::abs((*xz)[0]) > kMaxStartM || std::abs((*xz)[1]) > kMaxStartM)
+           throw std::runtime_error(fmt::format("expected x, z: two numbers of metres from {0} to {1}, e.g. 0, 2.44", -kMaxStartM, kMaxStartM));
          s.start = {(*xz)[0], (*xz)[1]};
        }},
       {"start_heading", number(&ScriptSettings::startHeadingDeg, -360, 360, " degrees")},
@@ -260,11 +270,12 @@ std::optional<std::pair<std::string, std::size_t>> runnerHead(const Line& line, 
   while (nameStart < body.size() && isBlank(body[nameStart])) ++nameStart;
   std::size_t end = body.size();
   while (end > nameStart && isBlank(body[end - 1])) --end;
-  if (end == nameStart || body[end - 1] != ':') line.fail(first, "a runner's block begins with a line 'runner NAME:' (a name, then a colon)");
+  if (end == nameStart || body[end - 1] != ':')
+    line.fail(first, "a runner's block begins with a line of its own, 'runner NAME:' (a name, then a colon, then nothing but a comment)");
   std::size_t nameEnd = end - 1;
   while (nameEnd > nameStart && isBlank(body[nameEnd - 1])) --nameEnd;
   const std::string_view name = body.substr(nameStart, nameEnd - nameStart);
-  if (!isRunnerName(name)) line.fail(nameStart, fmt::format("{} (got '{}')", kRunnerNameRule, name));
+  if (!isRunnerName(name)) line.fail(nameStart, runnerNameProblem(name));
   return std::pair{std::string(name), nameStart};
 }
 
@@ -279,13 +290,12 @@ std::size_t commentStart(std::string_view body) {
   while (!before.empty() && isBlank(before.back())) before.remove_suffix(1);
   const bool colour =
       before.size() >= 6 && before.substr(before.size() - 6) == "colour" && (before.size() == 6 || isBlank(before[before.size() - 7]));
-  const bool hex =
-      hash + 7 <= body.size() &&
-      std::all_of(body.begin() + hash + 1, body.begin() + hash + 7, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); }) &&
-      (hash + 7 == body.size() || isBlank(body[hash + 7]));
-  if (!colour || !hex) return hash;
-  const std::size_t next = body.find('#', hash + 7);
-  return next;
+  // `colour = #…` up to the next blank is the value, even mistyped (#12345), so that its error is
+  // about the colour and not a missing value.
+  if (!colour || hash + 1 >= body.size() || isBlank(body[hash + 1])) return hash;
+  std::size_t end = hash + 1;
+  while (end < body.size() && !isBlank(body[end])) ++end;
+  return body.find('#', end);
 }
 
 // A race's runner without `start` stands in lane k: k lanes to the right of the film's start,
@@ -357,8 +367,10 @@ Script parseScript(const std::string& rawText, const std::string& file) {
     normaliseInput(written, file, number);  // rejects invalid UTF-8 anywhere on the line, with its byte
     if (const auto head = runnerHead(Line{file, number, body}, body, first)) {
       if (!script.events.empty())
-        line.fail(first, fmt::format("the commands above (from line {}) belong to no runner: in a race every command stands in a runner's block",
-                                     script.events.front().line));
+        throw UserError(SourceLocation{file, script.events.front().line, 1, {}},
+                        fmt::format("this command belongs to no runner: in a race (a 'runner NAME:' block begins on line {}) every command stands in "
+                                    "a runner's block",
+                                    number));
       for (const auto& r : script.runners)
         if (r.runner == head->first) line.fail(head->second, fmt::format("runner {} already has a block, on line {}", r.runner, r.runnerLine));
       Script runner;

@@ -110,14 +110,14 @@ script_error(script_unknown_setting "hashire: error: bad/script_unknown_setting.
 # Races (docs/races.md): blocks, names and the settings only a race or only the film has.
 script_error(script_race_film_setting_in_block "hashire: error: bad/script_race_film_setting_in_block.txt:2:1: 'fps' is the film's, not runner a's: set it above the first 'runner NAME:' line"
              bad/script_race_film_setting_in_block.txt)
-script_error(script_race_commands_before_blocks "hashire: error: bad/script_race_commands_before_blocks.txt:2:1: the commands above (from line 1) belong to no runner: in a race every command stands in a runner's block"
+script_error(script_race_commands_before_blocks "hashire: error: bad/script_race_commands_before_blocks.txt:1:1: this command belongs to no runner: in a race (a 'runner NAME:' block begins on line 2) every command stands in a runner's block"
              bad/script_race_commands_before_blocks.txt)
 script_error(script_race_runner_twice "hashire: error: bad/script_race_runner_twice.txt:3:8: runner a already has a block, on line 1" bad/script_race_runner_twice.txt)
 script_error(script_race_runner_without_commands "hashire: error: bad/script_race_runner_without_commands.txt:3:1: runner b has no commands: give at least one below 'runner b:' (0 走れ, or 0 停止 to stand)"
              bad/script_race_runner_without_commands.txt)
-script_error(script_race_head_without_colon "hashire: error: bad/script_race_head_without_colon.txt:1:1: a runner's block begins with a line 'runner NAME:' (a name, then a colon)"
+script_error(script_race_head_without_colon "hashire: error: bad/script_race_head_without_colon.txt:1:1: a runner's block begins with a line of its own, 'runner NAME:' (a name, then a colon, then nothing but a comment)"
              bad/script_race_head_without_colon.txt)
-script_error(script_race_name_with_slash "hashire: error: bad/script_race_name_with_slash.txt:1:8: a runner's name is letters, digits, '_', '-' or '.' (no blanks), at most 32 bytes (got 'a/b')"
+script_error(script_race_name_with_slash "hashire: error: bad/script_race_name_with_slash.txt:1:8: a runner's name is a letter or digit, then letters, digits, '_', '-' or '.' (no blanks) (got 'a/b')"
              bad/script_race_name_with_slash.txt)
 script_error(script_race_camera_runner_unknown "hashire: error: bad/script_race_camera_runner_unknown.txt:1:1: camera_runner = c names no runner of the race"
              bad/script_race_camera_runner_unknown.txt)
@@ -125,7 +125,9 @@ script_error(script_lane_width_without_race "hashire: error: bad/script_lane_wid
              bad/script_lane_width_without_race.txt)
 script_error(script_colour_out_of_range "hashire: error: bad/script_colour_out_of_range.txt:1:10: colour: expected a linear albedo r, g, b of three numbers from 0 to 1 (0.2, 0.4, 0.8) or an sRGB #RRGGBB (got '1.2, 0, 0')"
              bad/script_colour_out_of_range.txt)
-script_error(script_start_one_number "hashire: error: bad/script_start_one_number.txt:1:9: start: expected x, z: two numbers of metres from -100000 to 100000, e.g. 0, 2.44 (got '3')"
+script_error(script_colour_hex_five_digits "hashire: error: bad/script_colour_hex_five_digits.txt:1:10: colour: expected a linear albedo r, g, b of three numbers from 0 to 1 (0.2, 0.4, 0.8) or an sRGB #RRGGBB (got '#12345')"
+             bad/script_colour_hex_five_digits.txt)
+script_error(script_start_one_number "hashire: error: bad/script_start_one_number.txt:1:9: start: expected x, z: two numbers of metres from -10000 to 10000, e.g. 0, 2.44 (got '3')"
              bad/script_start_one_number.txt)
 script_error(script_setting_twice "hashire: error: bad/script_setting_twice.txt:3:1: 'fps' is already set on line 1" bad/script_setting_twice.txt)
 script_error(script_setting_no_value "hashire: error: bad/script_setting_no_value.txt:1:7: 'speed' needs a value" bad/script_setting_no_value.txt)

@@ -183,9 +183,9 @@ TEST(RaceFilm, TheBurnInHasALineARunnerAsManyAsFit) {
   std::string crowd;
   for (int k = 0; k < 12; ++k) crowd += fmt::format("runner r{}:\n0 走れ\n", k);
   const std::vector<std::string> many = burnInLines(raceOf(crowd).runners(), 1.0);
-  ASSERT_EQ(many.size(), 8u);
-  EXPECT_TRUE(many[6].starts_with("r6  "));
-  EXPECT_EQ(many[7], "… and 5 more runners");
+  ASSERT_EQ(many.size(), 4u);
+  EXPECT_TRUE(many[2].starts_with("r2  "));
+  EXPECT_EQ(many[3], "… and 9 more runners");
 }
 
 // Where a world point falls in the view, in units of the view's half-height and half-width.
