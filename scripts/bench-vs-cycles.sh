@@ -31,6 +31,7 @@
 #                          hashire does not trace: see scripts/cycles_scene.py)
 #   --hashire-args "..."   extra options for every hashire render (e.g. a future
 #                          "--noise-threshold 0.01"); the search still varies --spp
+#   --cycles-args "..."    extra options for scripts/cycles_scene.py (e.g. "--chord-error-px 0.002")
 #   --hashire BIN          hashire binary (build/tools/hashire)
 #   --blender BIN          Blender binary (blender)
 #   --ref-dir DIR          keep the references here and reuse them when the settings match
@@ -55,6 +56,7 @@ repeat=3
 cycles_adaptive=0
 world_mis=0
 hashire_args=""
+cycles_args=""
 hashire="$root/build/tools/hashire"
 blender="blender"
 ref_dir=""
@@ -78,6 +80,7 @@ while [[ $# -gt 0 ]]; do
     --cycles-adaptive) cycles_adaptive=1; shift ;;
     --world-mis) world_mis=1; shift ;;
     --hashire-args) need_value "$@"; hashire_args=$2; shift 2 ;;
+    --cycles-args) need_value "$@"; cycles_args=$2; shift 2 ;;
     --hashire) need_value "$@"; hashire=$2; shift 2 ;;
     --blender) need_value "$@"; blender=$2; shift 2 ;;
     --ref-dir) need_value "$@"; ref_dir=$2; shift 2 ;;
@@ -110,17 +113,20 @@ mkdir -p "$res"
 now() { echo "$EPOCHREALTIME"; }
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b - a }'; }
 
-# One hashire render: render_hashire SPP SEED OUT.exr; prints the process wall time.
+# One hashire render: render_hashire SPP SEED OUT.exr; prints the process wall time. Its own
+# render time (renderFrame, as it prints it) is left in $tmp/hashire.log: hashire_render_time.
 render_hashire() {
   local t0 t1
   t0=$(now)
   # shellcheck disable=SC2086  # --hashire-args is a list of words on purpose
-  "$hashire" render-geometry "$scene" -o "$3" --float --quiet --width "$width" --height "$height" \
+  "$hashire" render-geometry "$scene" -o "$3" --float --width "$width" --height "$height" \
     --spp "$1" --bounces "$bounces" --threads "$threads" --seed "$2" $hashire_args >"$tmp/hashire.log" 2>&1 \
     || { cat "$tmp/hashire.log" >&2; die "hashire failed (spp $1)"; }
   t1=$(now)
   elapsed "$t0" "$t1"
 }
+
+hashire_render_time() { awk '/ spp: [0-9.]+ s,/ { sub(/.* spp: /, ""); print $1 + 0; found = 1 } END { if (!found) exit 1 }' "$tmp/hashire.log"; }
 
 # One Cycles render: render_cycles SPP SEED OUT.exr [ADAPTIVE_THRESHOLD]; prints the process wall
 # time (Blender start-up and the Python scene build included).
@@ -129,9 +135,10 @@ render_cycles() {
   [[ "${4:-0}" != 0 ]] && extra+=(--adaptive-threshold "$4")
   [[ $world_mis == 1 ]] && extra+=(--world-mis)
   t0=$(now)
+  # shellcheck disable=SC2086  # --cycles-args is a list of words on purpose
   "$blender" -b --factory-startup --python-exit-code 1 --python "$here/cycles_scene.py" -- "$scene" "$3" \
     --width "$width" --height "$height" --spp "$1" --bounces "$bounces" --threads "$threads" --seed "$2" \
-    "${extra[@]}" >"$tmp/blender.log" 2>&1 || { tail -30 "$tmp/blender.log" >&2; die "Blender failed (spp $1)"; }
+    "${extra[@]}" $cycles_args >"$tmp/blender.log" 2>&1 || { tail -30 "$tmp/blender.log" >&2; die "Blender failed (spp $1)"; }
   t1=$(now)
   [[ -s "$3" ]] || { tail -30 "$tmp/blender.log" >&2; die "Blender wrote no image $3"; }
   elapsed "$t0" "$t1"
@@ -161,10 +168,11 @@ below() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a <= b) }'; }
 # The references, rendered once per settings (and per version of the renderer's side: the binary's
 # or the script's contents), with another seed than the test renders so that their noise is
 # independent of them.
-key() { { cat "$scene"; echo "$width $height $bounces $ref_spp $world_mis $hashire_args"; cat "$@"; } | sha1sum | cut -c1-12; }
-href="$ref_dir/hashire-$(key "$hashire").exr"
-cref="$ref_dir/cycles-$(key "$here/cycles_scene.py" <("$blender" --version 2>/dev/null | head -1)).exr"
-echo "scene $scene, ${width}x${height}, $bounces bounce(s), $threads threads; $blender_version"
+key() { { cat "$scene"; echo "$width $height $bounces $ref_spp $world_mis"; cat "$@"; } | sha1sum | cut -c1-12; }
+href="$ref_dir/hashire-$(key "$hashire" <(echo "$hashire_args")).exr"
+cref="$ref_dir/cycles-$(key "$here/cycles_scene.py" <(echo "$blender_version $cycles_args")).exr"
+load_start=$(cut -d' ' -f1-3 /proc/loadavg)
+echo "scene $scene, ${width}x${height}, $bounces bounce(s), $threads threads; $blender_version; load average $load_start"
 if [[ ! -s "$href" ]]; then
   echo "hashire reference, $ref_spp spp ..."
   t=$(render_hashire "$ref_spp" 1 "$tmp/href.exr"); mv "$tmp/href.exr" "$href"
@@ -269,17 +277,20 @@ c_mse=${cmse[$c_spp/$c_thr]}
 
 # The timed runs, alternated so that a slow spell of the shared machine hits both alike.
 echo "timing: hashire $h_spp spp against Cycles $([[ $c_thr == 0 ]] && echo "$c_spp spp" || echo "adaptive $c_thr"), $repeat runs each, alternated ..."
-h_times=(); c_times=(); c_own=()
+h_times=(); c_times=(); h_own=(); c_own=()
 for (( i = 0; i < repeat; ++i )); do
   h_times+=("$(render_hashire "$h_spp" 0 "$tmp/h.exr")")
+  h_own+=("$(hashire_render_time)")
   c_times+=("$(render_cycles "$c_spp" 0 "$tmp/c.exr" "$c_thr")")
   c_own+=("$(cycles_render_time "$tmp/c.exr")")
-  echo "  run $(( i + 1 )): hashire ${h_times[-1]} s, Cycles ${c_times[-1]} s (its own render time ${c_own[-1]} s)"
+  echo "  run $(( i + 1 )): hashire ${h_times[-1]} s (render ${h_own[-1]} s), Cycles ${c_times[-1]} s (render ${c_own[-1]} s)"
 done
+load_end=$(cut -d' ' -f1-3 /proc/loadavg)
 best() { printf '%s\n' "$@" | sort -g | head -1; }
 h_best=$(best "${h_times[@]}")
 c_best=$(best "${c_times[@]}")
 c_own_best=$(best "${c_own[@]}")
+h_own_best=$(best "${h_own[@]}")
 ratio=$(awk -v c="$c_best" -v h="$h_best" 'BEGIN { printf "%.2f", c / h }')
 
 # Do the two pictures agree? Their converged references, side by side and differenced.
@@ -299,12 +310,15 @@ cat >"$res/summary.json" <<EOF
   "hashire_commit": "$commit",
   "blender": "$blender_version",
   "machine": "$(nproc) cores, $(uname -sr)",
+  "load_average_start": "$load_start", "load_average_end": "$load_end",
   "width": $width, "height": $height, "bounces": $bounces, "threads": $threads,
   "reference_spp": $ref_spp,
   "target_rel_mse": $target,
-  "hashire": {"spp": $h_spp, "rel_mse": $h_mse, "process_s": $h_best, "process_s_runs": $(json_list "${h_times[@]}"), "extra_args": "$hashire_args"},
+  "hashire": {"spp": $h_spp, "rel_mse": $h_mse, "process_s": $h_best, "process_s_runs": $(json_list "${h_times[@]}"),
+              "render_s_own": $h_own_best, "render_s_own_runs": $(json_list "${h_own[@]}"), "extra_args": "$hashire_args"},
   "cycles": {"spp": $c_spp, "adaptive_threshold": $c_thr, "world_mis": $([[ $world_mis == 1 ]] && echo true || echo false), "rel_mse": $c_mse, "process_s": $c_best,
-             "process_s_runs": $(json_list "${c_times[@]}"), "render_s_own": $c_own_best},
+             "process_s_runs": $(json_list "${c_times[@]}"), "render_s_own": $c_own_best, "render_s_own_runs": $(json_list "${c_own[@]}"),
+             "extra_args": "$cycles_args"},
   "ratio_cycles_over_hashire": $ratio,
   "goal_ratio": 8,
   "references": {"mean_abs_diff_rgb": $mad, "mean_hashire": $(json_rgb "$h_mean"), "mean_cycles": $(json_rgb "$c_mean"),
@@ -315,11 +329,12 @@ EOF
 echo
 echo "references: mean |hashire - Cycles| = $mad (image means: hashire $h_mean, Cycles $c_mean)"
 echo "flat patch $flat_window: hashire $h_flat, Cycles $c_flat (Cycles / hashire: $(ratios "$h_flat" "$c_flat"))"
-printf '\n%-8s %22s %12s %12s\n' renderer "spp needed" "rel MSE" "process s"
-printf '%-8s %22s %12s %12s\n' hashire "$h_spp" "$h_mse" "$h_best"
-printf '%-8s %22s %12s %12s\n' Cycles "$([[ $c_thr == 0 ]] && echo "$c_spp" || echo "adaptive $c_thr/max $c_spp")" "$c_mse" "$c_best"
+printf '\n%-8s %22s %12s %12s %12s\n' renderer "spp needed" "rel MSE" "process s" "render s"
+printf '%-8s %22s %12s %12s %12s\n' hashire "$h_spp" "$h_mse" "$h_best" "$h_own_best"
+printf '%-8s %22s %12s %12s %12s\n' Cycles "$([[ $c_thr == 0 ]] && echo "$c_spp" || echo "adaptive $c_thr/max $c_spp")" "$c_mse" "$c_best" "$c_own_best"
 echo
-echo "Cycles / hashire, whole process: ${ratio}x (goal: at least 8x); Cycles' own render time ${c_own_best} s"
+echo "Cycles / hashire, whole process: ${ratio}x (goal: at least 8x); render only (each one's own count): $(awk -v c="$c_own_best" -v h="$h_own_best" 'BEGIN { printf "%.2f", c / h }')x"
+echo "load average at the start $load_start, at the end $load_end (2 cores)"
 
 # Replace a previous result, but never a directory that is not one.
 if [[ -e "$out" ]]; then

@@ -3,7 +3,7 @@
 # run it as
 #   blender -b --factory-startup --python-exit-code 1 --python scripts/cycles_scene.py -- SCENE.json OUT.exr \
 #       [--width 1280] [--height 720] [--spp 16] [--bounces 1] [--threads 2] [--seed 0] \
-#       [--adaptive-threshold 0] [--world-mis] [--save-blend FILE.blend]
+#       [--adaptive-threshold 0] [--world-mis] [--chord-error-px 0.05] [--save-blend FILE.blend]
 # It prints one line "CYCLES_TIMING build_s=... render_s=..." (scene build, then render and write).
 #
 # What it matches, and how (each point checked against the hashire sources named):
@@ -11,7 +11,11 @@
 #   rotation, so handedness, normals and the checker's phase carry over.
 # - Capsules (renderer/traceable_scene.cpp: Embree round linear curves, exact) become smooth-shaded
 #   meshes: a cylinder and two hemispheres, with the segment count chosen from the radius so that
-#   the polygon's chord error stays under kChordErrorPx of a pixel at the render's scale.
+#   the polygon's chord error stays under --chord-error-px of a pixel at the render's scale. At
+#   the default 0.05 px the silhouettes match; the shading along the sun's terminator on thin
+#   limbs still shows the facets (smooth normals on flat faces): up to 0.05 in radiance (about
+#   10 %) on a strip a pixel wide, measured at 320x180. 0.002 px cuts the largest difference
+#   there by 3x, at many more triangles for Cycles.
 # - Ground (renderer/shading.h SurfaceAlbedo): y = 0, albedo when floor(x/s) + floor(z/s) is even,
 #   checker_albedo when odd, computed with math nodes on world position (z = -Blender Y).
 #   hashire's plane is infinite; here it is a square of kGroundHalfSize around the target.
@@ -26,12 +30,12 @@
 #   0..N and picks up the sky only where one of the N bounce rays escapes (it never samples the
 #   sky), so with N = 1 the sky reaches the camera off one surface and the sun off one or two.
 #   Cycles' max_bounces = N samples lights at vertices 0..N too, but it also traces the BSDF ray of
-#   vertex N (ray depth N+1) and adds whatever emission that ray finds: sky off N+1 surfaces,
-#   about 3 % more light on the body's shaded side at N = 1 (measured). So the world's strength is
-#   1 only for ray depth <= N (a Light Path node), and the world is not sampled as a light
-#   (sampling method 'NONE'), so that only BSDF rays find it, as in hashire: the same paths.
-#   --world-mis instead keeps Cycles' defaults (world sampled, no depth mask): faster to
-#   converge in Cycles, but with that extra light.
+#   vertex N and adds whatever emission that ray finds: sky off N+1 surfaces, 15 % more light on
+#   the body's shaded side at N = 1 (measured on the trunk). So the world's strength is 1 only
+#   for the camera's rays and the first N bounce rays (a Light Path node), and the world is not
+#   sampled as a light (sampling method 'NONE'), so that only BSDF rays find it, as in hashire:
+#   the same paths. --world-mis instead keeps Cycles' own world sampling and no depth mask: its
+#   default light paths, with that extra light.
 # - Filter (renderer/render_frame.cpp): Gaussian σ = 0.5 px. Cycles' Gaussian of width w is
 #   exp(-8 v²/w²) (its table stretches the width by 3), i.e. σ = w/4: w = 4σ = 2 px.
 # - Film opaque, view transform Standard, 32-bit float linear EXR, no denoising, no clamping, no
@@ -47,7 +51,6 @@ import bmesh
 import bpy
 from mathutils import Matrix, Vector
 
-kChordErrorPx = 0.05  # polygon-to-circle error, as a fraction of a pixel
 kGroundHalfSize = 2000.0  # m: a bounce ray misses it only within ~1/2000 rad of the horizon
 kCameraDistance = 100.0  # m from the target towards the camera: clears any runner
 
@@ -81,6 +84,7 @@ def parse_args():
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--adaptive-threshold", type=float, default=0.0, help="0 = adaptive sampling off")
     ap.add_argument("--world-mis", action="store_true", help="sample the world as a light (Cycles' default)")
+    ap.add_argument("--chord-error-px", type=float, default=0.05, help="largest polygon-to-circle error, in pixels")
     ap.add_argument("--save-blend", default="")
     return ap.parse_args(argv)
 
@@ -101,18 +105,17 @@ def resolve(scene):
     return cam, sun, (zenith, horizon), ground, materials
 
 
-def segments_for(radius, pixel_m):
-    """Segments around a circle of `radius` so that the chord error is under kChordErrorPx pixels."""
-    tol = kChordErrorPx * pixel_m
+def segments_for(radius, tol):
+    """Segments around a circle of `radius` so that the chord error is under `tol` metres."""
     if tol >= radius:
         return 16
     return max(16, math.ceil(math.pi / math.acos(1.0 - tol / radius)))
 
 
-def capsule_mesh(name, a, b, radius, pixel_m):
+def capsule_mesh(name, a, b, radius, tol):
     """A closed capsule along a -> b (Blender coordinates): rings of a UV sphere split at the equator
     and pulled apart by the cylinder's length. Poles are single vertices."""
-    seg = segments_for(radius, pixel_m)
+    seg = segments_for(radius, tol)
     rings = max(4, seg // 4)  # per hemisphere, same angular step as around
     axis = b - a
     length = axis.length
@@ -153,8 +156,9 @@ def capsule_mesh(name, a, b, radius, pixel_m):
     bm.free()
     for poly in me.polygons:
         poly.use_smooth = True
-    # Exact normals of the analytic surface would be better than interpolated ones, but custom
-    # normals need auto smooth; the smooth-shaded mesh at this density differs by under 0.1°.
+    # The vertex normals are the exact ones (bmesh averages the faces around a vertex, which for
+    # this symmetric grid is the radial direction); between vertices Cycles interpolates them, but
+    # the shadow rays start from the flat faces: the terminator difference in the header.
     return me
 
 
@@ -251,7 +255,7 @@ def build(args, scene):
     for obj in list(bpy.data.objects):
         bpy.data.objects.remove(obj, do_unlink=True)
     coll = bs.collection
-    pixel_m = cam["view_height"] / args.height
+    tol = args.chord_error_px * cam["view_height"] / args.height  # metres
 
     mats = {}
 
@@ -262,13 +266,13 @@ def build(args, scene):
 
     for i, c in enumerate(scene.get("capsules", [])):
         name = c.get("name") or f"capsule{i}"
-        me = capsule_mesh(name, to_blender(c["a"]), to_blender(c["b"]), c["radius"], pixel_m)
+        me = capsule_mesh(name, to_blender(c["a"]), to_blender(c["b"]), c["radius"], tol)
         me.materials.append(material(c.get("material", "body")))
         coll.objects.link(bpy.data.objects.new(name, me))
     for i, s in enumerate(scene.get("spheres", [])):
         name = s.get("name") or f"sphere{i}"
         centre = to_blender(s["center"])
-        me = capsule_mesh(name, centre, centre, s["radius"], pixel_m)
+        me = capsule_mesh(name, centre, centre, s["radius"], tol)
         me.materials.append(material(s.get("material", "body")))
         coll.objects.link(bpy.data.objects.new(name, me))
 
