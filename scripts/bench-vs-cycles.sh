@@ -26,7 +26,7 @@
 #   --max-spp N            give up searching above this (--ref-spp / 4)
 #   --repeat N             timed runs of each final configuration, alternated (3)
 #   --cycles-adaptive      search Cycles' adaptive-sampling threshold (samples capped at
-#                          --max-spp) instead of a fixed spp
+#                          --max-spp, minimum Cycles' automatic one) instead of a fixed spp
 #   --world-mis            let Cycles sample the sky as a light (its default; adds light paths
 #                          hashire does not trace: see scripts/cycles_scene.py)
 #   --hashire-args "..."   extra options for every hashire render (e.g. a future
@@ -238,9 +238,11 @@ fewest_spp() {  # fewest_spp FUNCTION: sets found
 }
 
 # Cycles' adaptive sampling: the largest threshold (fastest) reaching the target, samples capped at
-# --max-spp; the threshold halves from 0.5 until it passes, then 4 bisections in log space.
+# --max-spp; the threshold halves from 1 (its largest) until it passes, then 4 bisections in log
+# space. If 1 passes, Cycles' automatic minimum of samples decides (it grows as the threshold
+# falls; 32 spp at 0.5, measured), not the threshold.
 largest_threshold() {  # sets found
-  local lo="" hi=0.5 mid
+  local lo="" hi=1 mid
   while ! passes cycles_at "$max_spp" "$hi"; do
     lo=$hi; hi=$(awk -v x="$hi" 'BEGIN { printf "%.5g", x / 2 }')
     below 0.0005 "$hi" || die "Cycles adaptive: the target $target is not reached at threshold 0.0005"

@@ -3,7 +3,7 @@
 # run it as
 #   blender -b --factory-startup --python-exit-code 1 --python scripts/cycles_scene.py -- SCENE.json OUT.exr \
 #       [--width 1280] [--height 720] [--spp 16] [--bounces 1] [--threads 2] [--seed 0] \
-#       [--adaptive-threshold 0] [--world-mis] [--chord-error-px 0.05] [--save-blend FILE.blend]
+#       [--adaptive-threshold 0] [--adaptive-min-samples 0] [--world-mis] [--chord-error-px 0.05] [--save-blend FILE.blend]
 # It prints one line "CYCLES_TIMING build_s=... render_s=..." (scene build, then render and write).
 #
 # What it matches, and how (each point checked against the hashire sources named):
@@ -83,6 +83,7 @@ def parse_args():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--adaptive-threshold", type=float, default=0.0, help="0 = adaptive sampling off")
+    ap.add_argument("--adaptive-min-samples", type=int, default=0, help="0 = Cycles' automatic minimum")
     ap.add_argument("--world-mis", action="store_true", help="sample the world as a light (Cycles' default)")
     ap.add_argument("--chord-error-px", type=float, default=0.05, help="largest polygon-to-circle error, in pixels")
     ap.add_argument("--save-blend", default="")
@@ -349,7 +350,7 @@ def settings(args):
     c.use_adaptive_sampling = args.adaptive_threshold > 0
     if c.use_adaptive_sampling:
         c.adaptive_threshold = args.adaptive_threshold
-        c.adaptive_min_samples = 0  # Cycles' automatic minimum
+        c.adaptive_min_samples = args.adaptive_min_samples
     c.time_limit = 0.0
     c.use_denoising = False
     c.seed = args.seed
