@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # hashire against Blender Cycles at equal quality (issue 15). Not in CI: it needs Blender and takes
-# a quarter of an hour on the 2-core project machine, most of it in the Cycles reference.
+# 15-30 min on the 2-core project machine (27 min at a load of 6), most of it in the Cycles
+# reference; 4-7 min when --ref-dir keeps the references from an earlier run.
 #
 #   scripts/bench-vs-cycles.sh [SCENE.json] [--target-rel-mse X] [--width W --height H] [...]
 #
@@ -95,6 +96,10 @@ done
 for n in "$target_spp" "$width" "$height" "$bounces" "$threads" "$ref_spp" "$max_spp" "$repeat"; do
   [[ "$n" =~ ^[0-9]+$ ]] || die "expected a whole number, got '$n'"
 done
+if [[ -n "$target" ]]; then
+  [[ "$target" =~ ^[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$ ]] || die "--target-rel-mse: expected a positive number, got '$target'"
+  target=$(awk -v x="$target" 'BEGIN { printf "%.6g", x }')  # also a valid JSON number
+fi
 [[ -f "$scene" ]] || die "no scene file $scene"
 [[ -x "$hashire" ]] || die "no hashire binary at $hashire: build it (cmake --build build --target hashire) or pass --hashire"
 command -v "$blender" >/dev/null || die "Blender not found: apt-get install -y blender (Debian 12 has 3.4.1), or pass --blender"
