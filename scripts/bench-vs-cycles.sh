@@ -30,8 +30,9 @@
 #                          --max-spp, minimum Cycles' automatic one) instead of a fixed spp
 #   --world-mis            let Cycles sample the sky as a light (its default; adds light paths
 #                          hashire does not trace: see scripts/cycles_scene.py)
-#   --hashire-args "..."   extra options for every hashire render (e.g. a future
-#                          "--noise-threshold 0.01"); the search still varies --spp
+#   --hashire-args "..."   extra options for hashire's test renders (e.g. a future
+#                          "--noise-threshold 0.01"; not for its reference, a plain converged
+#                          render); the search still varies --spp
 #   --cycles-args "..."    extra options for scripts/cycles_scene.py (e.g. "--chord-error-px 0.002")
 #   --hashire BIN          hashire binary (build/tools/hashire)
 #   --blender BIN          Blender binary (blender)
@@ -118,14 +119,15 @@ mkdir -p "$res"
 now() { echo "$EPOCHREALTIME"; }
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b - a }'; }
 
-# One hashire render: render_hashire SPP SEED OUT.exr; prints the process wall time. Its own
-# render time (renderFrame, as it prints it) is left in $tmp/hashire.log: hashire_render_time.
+# One hashire render: render_hashire SPP SEED OUT.exr [EXTRA_ARGS]; prints the process wall time.
+# Its own render time (renderFrame's, as it prints it) is left in $tmp/hashire.log for
+# hashire_render_time.
 render_hashire() {
   local t0 t1
   t0=$(now)
-  # shellcheck disable=SC2086  # --hashire-args is a list of words on purpose
+  # shellcheck disable=SC2086  # the extra options are a list of words on purpose
   "$hashire" render-geometry "$scene" -o "$3" --float --width "$width" --height "$height" \
-    --spp "$1" --bounces "$bounces" --threads "$threads" --seed "$2" $hashire_args >"$tmp/hashire.log" 2>&1 \
+    --spp "$1" --bounces "$bounces" --threads "$threads" --seed "$2" ${4:-} >"$tmp/hashire.log" 2>&1 \
     || { cat "$tmp/hashire.log" >&2; die "hashire failed (spp $1)"; }
   t1=$(now)
   elapsed "$t0" "$t1"
@@ -173,9 +175,9 @@ below() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a <= b) }'; }
 # The references, rendered once per settings (and per version of the renderer's side: the binary's
 # or the script's contents), with another seed than the test renders so that their noise is
 # independent of them.
-key() { { cat "$scene"; echo "$width $height $bounces $ref_spp $world_mis"; cat "$@"; } | sha1sum | cut -c1-12; }
-href="$ref_dir/hashire-$(key "$hashire" <(echo "$hashire_args")).exr"
-cref="$ref_dir/cycles-$(key "$here/cycles_scene.py" <(echo "$blender_version $cycles_args")).exr"
+key() { { cat "$scene"; echo "$width $height $bounces $ref_spp"; cat "$@"; } | sha1sum | cut -c1-12; }
+href="$ref_dir/hashire-$(key "$hashire").exr"
+cref="$ref_dir/cycles-$(key "$here/cycles_scene.py" <(echo "$blender_version $world_mis $cycles_args")).exr"
 load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "scene $scene, ${width}x${height}, $bounces bounce(s), $threads threads; $blender_version; load average $load_start"
 if [[ ! -s "$href" ]]; then
@@ -198,7 +200,7 @@ mse=""
 hashire_at() {  # hashire_at SPP: sets mse (cached per spp)
   if [[ -z "${hmse[$1]:-}" ]]; then
     # "|| exit": these run inside if-conditions, where set -e does not apply.
-    local t; t=$(render_hashire "$1" 0 "$tmp/h.exr") || exit 1
+    local t; t=$(render_hashire "$1" 0 "$tmp/h.exr" "$hashire_args") || exit 1
     hmse[$1]=$(rel_mse "$tmp/h.exr" "$href") || die "could not compute relMSE"
     printf 'hashire\t%s\t0\t%s\t%s\n' "$1" "${hmse[$1]}" "$t" >>"$log"
     echo "  hashire $1 spp: relMSE ${hmse[$1]} ($t s)"
@@ -286,7 +288,7 @@ c_mse=${cmse[$c_spp/$c_thr]}
 echo "timing: hashire $h_spp spp against Cycles $([[ $c_thr == 0 ]] && echo "$c_spp spp" || echo "adaptive $c_thr"), $repeat runs each, alternated ..."
 h_times=(); c_times=(); h_own=(); c_own=()
 for (( i = 0; i < repeat; ++i )); do
-  h_times+=("$(render_hashire "$h_spp" 0 "$tmp/h.exr")")
+  h_times+=("$(render_hashire "$h_spp" 0 "$tmp/h.exr" "$hashire_args")")
   h_own+=("$(hashire_render_time)")
   c_times+=("$(render_cycles "$c_spp" 0 "$tmp/c.exr" "$c_thr")")
   c_own+=("$(cycles_render_time "$tmp/c.exr")")
