@@ -8,6 +8,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "renderer/pixel_accumulator.h"
+
 namespace hashire::render {
 
 glm::vec2 sampleFilterOffset(glm::vec2 u) {
@@ -45,41 +47,15 @@ void renderPixel(const Integrator& integrator, const OrthographicCamera& camera,
                  float* out, RayCounts& counts) {
   const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed, settings.spp,
                              settings.bounces);
-  glm::vec3 radiance(0.0f), normal(0.0f), albedo(0.0f);
-  float coverage = 0.0f;
-  // Z and id are not averaged (a mean depth or id across an edge is meaningless): they come from the
-  // sample nearest the pixel centre.
-  float nearest = 1e30f, depth = Film::kBackgroundDepth;
-  int object = kNoObject;
+  PixelAccumulator acc;
   for (int s = 0; s < settings.spp; ++s) {
     const auto index = static_cast<std::uint32_t>(s);
     const glm::vec2 offset = sampleFilterOffset(sampler.get2D(index, dims::kPixel));
     Ray ray = camera.generate(pixelCentre(px, py) + offset);
     if (motionBlur) ray.time = sampler.get2D(index, dims::kTime).x;
-    const PathSample sample = integrator.trace(ray, sampler, index, counts);
-    radiance += sample.radiance;
-    if (sample.object != kNoObject) {
-      coverage += 1.0f;
-      normal += sample.normal;
-      albedo += sample.albedo;
-    }
-    if (const float d2 = glm::dot(offset, offset); d2 < nearest) {
-      nearest = d2;
-      object = sample.object;
-      depth = sample.object == kNoObject ? Film::kBackgroundDepth : sample.depth;
-    }
+    acc.add(integrator.trace(ray, sampler, index, counts), offset);
   }
-  // Every channel is written here, once: a recycled film (renderFrame) is not cleared first.
-  static_assert(Film::kChannels == 12, "a new channel must be written below too");
-  const float inv = 1.0f / static_cast<float>(settings.spp);
-  for (int c = 0; c < 3; ++c) {
-    out[Film::kR + c] = radiance[c] * inv;
-    out[Film::kNormal + c] = normal[c] * inv;
-    out[Film::kAlbedo + c] = albedo[c] * inv;
-  }
-  out[Film::kA] = coverage * inv;
-  out[Film::kZ] = depth;
-  out[Film::kId] = static_cast<float>(object);
+  acc.write(out, settings.spp);
 }
 
 }  // namespace
