@@ -1,5 +1,7 @@
 #include "renderer/render_settings.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "base/user_error.h"
@@ -23,6 +25,10 @@ void validate(const RenderSettings& s) {
   checkRange("spp", s.spp, 1, RenderLimits::kMaxSpp);
   checkRange("bounces", s.bounces, 0, RenderLimits::kMaxBounces);
   checkRange("threads", s.threads, 0, RenderLimits::kMaxThreads);
+  // A relative error of 1 or more would stop every pixel at its first round: surely a mistake.
+  if (!(std::isfinite(s.noiseThreshold) && s.noiseThreshold >= 0.0 && s.noiseThreshold < 1.0))
+    throw UserError(SourceLocation{{}, 0, 0, "noise-threshold"},
+                    fmt::format("must be 0 (off) or a relative error in (0, 1) (got {})", s.noiseThreshold));
   if (const auto bytes = estimateImageBytes(s.width, s.height); bytes > RenderLimits::kMaxImageBytes)
     throw UserError(SourceLocation{{}, 0, 0, "resolution"},
                     fmt::format("{}x{} needs about {:.1f} GB of image memory; the limit is {:.1f} GB", s.width, s.height,

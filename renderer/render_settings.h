@@ -13,6 +13,10 @@ struct RenderSettings {
   int threads = 0;          // 0 = every core; the image does not depend on it
   std::uint32_t frame = 0;  // decorrelates noise between frames of a sequence
   std::uint64_t seed = 0;
+  // Adaptive sampling (docs/renderer.md): 0 = off, every pixel takes `spp` samples. Otherwise `spp` is
+  // the most a pixel takes, and it stops once its estimated relative error is below this.
+  double noiseThreshold = 0.0;
+  bool adaptive() const { return noiseThreshold > 0.0; }
 };
 
 // Limits (docs/renderer.md). The memory one is what the film and the output conversion need, so a

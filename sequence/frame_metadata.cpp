@@ -23,6 +23,7 @@ render::ImageMetadata describeRender(const render::RenderSettings& settings, con
   };
   m.ints = {{"hashire:spp", settings.spp}, {"hashire:bounces", settings.bounces}, {"hashire:frame", static_cast<int>(settings.frame)}};
   m.floats = {{"hashire:view_width_m", camera.viewWidth()}, {"hashire:view_height_m", camera.viewHeight()}};
+  if (settings.adaptive()) m.floats.push_back({"hashire:noise_threshold", static_cast<float>(settings.noiseThreshold)});
   m.worldToCamera = camera.worldToCamera();
   return m;
 }

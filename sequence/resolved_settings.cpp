@@ -22,6 +22,7 @@ ResolvedSettings resolveSettings(const LoadedScript& script, const FilmLook& loo
   r.jumpingModelHash = script.jumpingModelHash;
   r.cameraViewHeightGiven = script.script().settingLines.count("camera_view_height") > 0;  // a fixed camera frames the path otherwise
   r.width = look.render.width, r.height = look.render.height, r.spp = look.render.spp, r.bounces = look.render.bounces;
+  r.noiseThreshold = look.render.noiseThreshold;
   r.shutterDeg = look.shutterDeg;
   r.exposureEv = look.output.exposureEv;
   r.floatExr = look.output.floatExr;
@@ -65,6 +66,8 @@ std::string toJson(const ResolvedSettings& r) {
       {"burn_in", r.burnInFont ? nlohmann::ordered_json{{"font", *r.burnInFont}, {"fnv1a", r.burnInFontHash}} : nlohmann::ordered_json(false)},
       {"software", r.software},
   };
+  // Written only when on: a film rendered without it keeps the settings hash it always had.
+  if (r.noiseThreshold > 0.0) j["noise_threshold"] = r.noiseThreshold;
   return j.dump(1) + "\n";
 }
 
@@ -122,6 +125,7 @@ ResolvedSettings resolvedSettingsFromJson(const std::string& text, const std::st
     f.fail("burn_in", "is true: give the font and its hash, or false");
   }
   r.software = f.string("software");
+  f.read("noise_threshold", r.noiseThreshold);
   f.finish();
   return r;
 }

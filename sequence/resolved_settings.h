@@ -34,6 +34,7 @@ struct ResolvedSettings {
   std::string models, runningForm, runningModelHash, jumpingModelHash;
   bool cameraViewHeightGiven = false;  // camera_view_height set in the script (a fixed camera frames the path otherwise)
   int width = 0, height = 0, spp = 0, bounces = 0;
+  double noiseThreshold = 0.0;  // adaptive sampling; in the document only when on, so older documents read the same
   double shutterDeg = 180.0;
   float exposureEv = 0.0f;
   bool floatExr = false;

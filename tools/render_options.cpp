@@ -8,6 +8,10 @@ void addRenderOptions(CLI::App& command, RenderOptions& o, bool oneImage) {
   command.add_option("--height", s.height, "image height in pixels")->capture_default_str();
   command.add_option("--spp", s.spp, "samples per pixel (powers of two stratify best)")->capture_default_str();
   command.add_option("--bounces", s.bounces, "diffuse bounces after the first hit")->capture_default_str();
+  command
+      .add_option("--noise-threshold", s.noiseThreshold,
+                  "adaptive sampling: stop a pixel below this relative error, 0 = off (--spp is then the most)")
+      ->capture_default_str();
   command.add_option("--threads", s.threads, "worker threads, 0 = all cores (the image does not depend on it)")->capture_default_str();
   if (oneImage) {
     // CLI11 would wrap "-1" into 2^64 - 1 for an unsigned option.

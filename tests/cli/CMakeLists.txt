@@ -154,6 +154,7 @@ cli_error(render.spp_70000 "hashire: error: spp: must be in [1, 65536] (got 7000
 cli_error(render.width_100000 "hashire: error: width: must be in [1, 16384] (got 100000)" ${seq} --width 100000)
 cli_error(render.threads_5000 "hashire: error: threads: must be in [0, 1024] (got 5000)" ${seq} --threads 5000)
 cli_error(render.bounces_65 "hashire: error: bounces: must be in [0, 64] (got 65)" ${seq} --bounces 65)
+cli_error(render.noise_threshold_one "hashire: error: noise-threshold: must be 0 (off) or a relative error in (0, 1) (got 1)" ${seq} --noise-threshold 1)
 cli_error(render.exposure_inf "hashire: error: exposure: must be a finite number of stops in [-20, 20] (got inf)" ${seq} --exposure inf)
 cli_error(render.exr_codec_unknown "hashire: error: exr-compression: unknown EXR codec 'lzma' (none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab)"
           ${seq} --exr-compression lzma)
@@ -286,6 +287,10 @@ cli_error(render_geometry.frame_samples "hashire: error: spp: 3840x2160 at 16384
           ${rg} --width 3840 --height 2160 --spp 16384)
 cli_error(render_geometry.negative_bounces "hashire: error: bounces: must be in [0, 64] (got -1)" ${rg} --bounces -1)
 cli_error(render_geometry.threads_2000 "hashire: error: threads: must be in [0, 1024] (got 2000)" ${rg} --threads 2000)
+cli_error(render_geometry.noise_threshold_nan "hashire: error: noise-threshold: must be 0 (off) or a relative error in (0, 1) (got nan)"
+          ${rg} --noise-threshold nan)
+cli_error(render_geometry.noise_threshold_negative "hashire: error: noise-threshold: must be 0 (off) or a relative error in (0, 1) (got -0.1)"
+          ${rg} --noise-threshold -0.1)
 cli_error(render_geometry.width_not_a_number "hashire: error: Could not convert: --width = abc" ${rg} --width abc)
 cli_error(render_geometry.frame_negative "hashire: error: Could not convert: --frame = -1" ${rg} --frame -1)
 cli_error(render_geometry.exr_codec_empty "hashire: error: --exr-compression: needs a value (got an empty one)"

@@ -1,5 +1,8 @@
 #include "renderer/render_settings.h"
 
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "base/user_error.h"
@@ -41,6 +44,23 @@ TEST(RenderSettings, RefusesEachOutOfRangeValue) {
   s = {};
   s.threads = -1;
   EXPECT_EQ(errorOf(s), "threads: must be in [0, 1024] (got -1)");
+}
+
+TEST(RenderSettings, NoiseThresholdIsOffByDefaultAndMustBeARelativeErrorBelowOne) {
+  RenderSettings s;
+  EXPECT_FALSE(s.adaptive());
+  for (double ok : {0.0, 1e-6, 0.05, 0.999}) {
+    s.noiseThreshold = ok;
+    EXPECT_EQ(errorOf(s), "(no error)") << ok;
+  }
+  s.noiseThreshold = 1.0;
+  EXPECT_EQ(errorOf(s), "noise-threshold: must be 0 (off) or a relative error in (0, 1) (got 1)");
+  s.noiseThreshold = -0.01;
+  EXPECT_EQ(errorOf(s), "noise-threshold: must be 0 (off) or a relative error in (0, 1) (got -0.01)");
+  s.noiseThreshold = std::nan("");
+  EXPECT_EQ(errorOf(s), "noise-threshold: must be 0 (off) or a relative error in (0, 1) (got nan)");
+  s.noiseThreshold = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(errorOf(s), "noise-threshold: must be 0 (off) or a relative error in (0, 1) (got inf)");
 }
 
 TEST(RenderSettings, RefusesResolutionsBeyondTheMemoryLimitWithAnEstimate) {
