@@ -13,6 +13,7 @@ PathSample Integrator::trace(const Ray& cameraRay, const PixelSampler& sampler, 
   out.depth = hit.t;
   out.object = hit.object;
   out.normal = hit.normal;
+  out.openGround = hit.object == kGroundId;
 
   glm::vec3 throughput(1.0f);
   for (std::uint32_t vertex = 0;; ++vertex) {
@@ -27,6 +28,8 @@ PathSample Integrator::trace(const Ray& cameraRay, const PixelSampler& sampler, 
         ++counts.shadow;
         if (!scene_.occluded(Ray{origin, wi, 0.0f, 1e30f, cameraRay.time}))
           out.radiance += throughput * albedo * (cosTheta / kPi) * sun_.irradiance();
+        else
+          out.openGround = false;
       }
     }
     if (vertex == static_cast<std::uint32_t>(bounces_)) break;
@@ -38,6 +41,7 @@ PathSample Integrator::trace(const Ray& cameraRay, const PixelSampler& sampler, 
       out.radiance += throughput * sky_.radiance(wi);
       break;
     }
+    out.openGround = false;
   }
   return out;
 }

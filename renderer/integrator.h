@@ -31,6 +31,9 @@ struct PathSample {
   glm::vec3 albedo{0.0f};
   float depth = 0.0f;
   int object = kNoObject;
+  // The path was the ground under open sky: it met the ground first, its sun sample there was not
+  // shadowed and its bounce there (if any) escaped. Such a sample is exactly what OpenGround predicts.
+  bool openGround = false;
 };
 
 class Integrator {

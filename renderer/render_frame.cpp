@@ -3,11 +3,14 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "renderer/adaptive_sampling.h"
+#include "renderer/open_ground.h"
 #include "renderer/pixel_accumulator.h"
 
 namespace hashire::render {
@@ -74,17 +77,33 @@ FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& des
   std::mutex countsMutex;
   constexpr int kTile = 16;
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range2d<int>(0, settings.height, kTile, 0, settings.width, kTile), [&](const tbb::blocked_range2d<int>& tile) {
-      if (cancel && cancel->load(std::memory_order_relaxed)) return;
-      RayCounts local;
-      for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
-        for (int x = tile.cols().begin(); x < tile.cols().end(); ++x)
-          renderPixel(integrator, result.camera, settings, motionBlur, x, y, result.film.pixel(x, y), local);
-      std::lock_guard lock(countsMutex);
-      result.rays += local;
+  // Runs `pixel(x, y, counts)` over the frame, tiles in parallel.
+  auto eachPixel = [&](auto&& pixel) {
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range2d<int>(0, settings.height, kTile, 0, settings.width, kTile), [&](const tbb::blocked_range2d<int>& tile) {
+        if (cancel && cancel->load(std::memory_order_relaxed)) return;
+        RayCounts local;
+        for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
+          for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) pixel(x, y, local);
+        std::lock_guard lock(countsMutex);
+        result.rays += local;
+      });
     });
-  });
+  };
+  if (!settings.adaptive()) {
+    eachPixel([&](int x, int y, RayCounts& counts) {
+      renderPixel(integrator, result.camera, settings, motionBlur, x, y, result.film.pixel(x, y), counts);
+    });
+  } else {
+    std::optional<OpenGround> ground;
+    if (settings.openGroundModel)
+      ground = OpenGround::make(desc, result.camera, scene.bodyBounds(), settings.width, settings.height, settings.bounces);
+    const AdaptiveJob job{integrator, result.camera, settings, motionBlur, ground ? &*ground : nullptr};
+    AdaptiveFrame frame(job, result.film);
+    do {
+      eachPixel([&](int x, int y, RayCounts& counts) { frame.samplePixel(x, y, counts); });
+    } while (frame.nextPass() && !(cancel && cancel->load()));
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.cancelled = cancel && cancel->load();
   return result;

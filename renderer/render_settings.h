@@ -17,6 +17,9 @@ struct RenderSettings {
   // the most a pixel takes, and it stops once its estimated relative error is below this.
   double noiseThreshold = 0.0;
   bool adaptive() const { return noiseThreshold > 0.0; }
+  // With adaptive sampling, the open ground's known answer as a control variate (renderer/open_ground.h);
+  // not a command-line option: `hashire bench --quality` turns it off to measure what it buys.
+  bool openGroundModel = true;
 };
 
 // Limits (docs/renderer.md). The memory one is what the film and the output conversion need, so a

@@ -31,6 +31,7 @@ target_compile_definitions(geometry_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_
 hashire_gtests(geometry_tests)
 
 add_executable(renderer_tests
+  renderer/adaptive_sampling_test.cpp
   renderer/burn_in_test.cpp
   renderer/bare_trace_test.cpp
   renderer/camera_test.cpp

@@ -1,0 +1,74 @@
+#include "renderer/quality_benchmark.h"
+
+#include <cmath>
+
+#include "base/check.h"
+#include "renderer/render_frame.h"
+
+namespace hashire::render {
+
+double relativeMse(const Film& image, const Film& reference) {
+  HASHIRE_CHECK(image.width() == reference.width() && image.height() == reference.height(), "relMSE of a {}x{} image against a {}x{} one",
+                image.width(), image.height(), reference.width(), reference.height());
+  double sum = 0.0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const float *a = image.pixel(x, y), *r = reference.pixel(x, y);
+      for (int c = 0; c < 3; ++c) {
+        const double d = static_cast<double>(a[Film::kR + c]) - r[Film::kR + c];
+        sum += d * d / (static_cast<double>(r[Film::kR + c]) * r[Film::kR + c] + 0.01);
+      }
+    }
+  return sum / (3.0 * image.width() * image.height());
+}
+
+std::optional<double> timeToReach(const std::vector<QualityPoint>& points, double target) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (points[i].relMse > target) continue;
+    if (i == 0) return points[0].seconds;
+    const QualityPoint &a = points[i - 1], &b = points[i];
+    const double f = (std::log(target) - std::log(a.relMse)) / (std::log(b.relMse) - std::log(a.relMse));
+    return std::exp(std::log(a.seconds) + f * (std::log(b.seconds) - std::log(a.seconds)));
+  }
+  return std::nullopt;
+}
+
+QualityBenchResult benchQuality(const TraceableScene& scene, const SceneDescription& desc, const QualityBenchArgs& args) {
+  RenderSettings base;
+  base.width = args.width, base.height = args.height, base.bounces = args.bounces, base.threads = args.threads;
+  auto run = [&](const RenderSettings& settings, const Film& reference) {
+    const FrameResult frame = renderFrame(scene, desc, settings);
+    QualityPoint p;
+    p.spp = settings.spp, p.threshold = settings.noiseThreshold, p.seconds = frame.seconds;
+    p.relMse = relativeMse(frame.film, reference);
+    p.meanSpp = static_cast<double>(frame.rays.camera) / (static_cast<double>(settings.width) * settings.height);
+    return p;
+  };
+
+  RenderSettings referenceSettings = base;
+  referenceSettings.spp = args.referenceSpp;
+  referenceSettings.seed = base.seed + 1;  // no image below shares a sample with it
+  const FrameResult reference = renderFrame(scene, desc, referenceSettings);
+
+  QualityBenchResult result;
+  result.referenceSeconds = reference.seconds;
+  QualitySeries fixed{"fixed", {}, {}}, adaptive{"adaptive", {}, {}}, plain{"adaptive, no open-ground model", {}, {}};
+  for (int spp : args.fixedSpp) {
+    RenderSettings s = base;
+    s.spp = spp;
+    fixed.points.push_back(run(s, reference.film));
+  }
+  for (double threshold : args.thresholds)
+    for (QualitySeries* series : {&adaptive, &plain}) {
+      RenderSettings s = base;
+      s.spp = args.adaptiveSpp, s.noiseThreshold = threshold, s.openGroundModel = series == &adaptive;
+      series->points.push_back(run(s, reference.film));
+    }
+  for (QualitySeries* series : {&fixed, &adaptive, &plain}) {
+    for (double target : args.targets) series->timeToTarget.push_back(timeToReach(series->points, target));
+    result.series.push_back(std::move(*series));
+  }
+  return result;
+}
+
+}  // namespace hashire::render
