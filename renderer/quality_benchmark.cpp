@@ -1,6 +1,8 @@
 #include "renderer/quality_benchmark.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "base/check.h"
 #include "renderer/render_frame.h"
@@ -53,17 +55,26 @@ QualityBenchResult benchQuality(const TraceableScene& scene, const SceneDescript
   QualityBenchResult result;
   result.referenceSeconds = reference.seconds;
   QualitySeries fixed{"fixed", {}, {}}, adaptive{"adaptive", {}, {}}, plain{"adaptive, no open-ground model", {}, {}};
+  std::vector<std::pair<QualitySeries*, RenderSettings>> runs;
   for (int spp : args.fixedSpp) {
     RenderSettings s = base;
     s.spp = spp;
-    fixed.points.push_back(run(s, reference.film));
+    runs.emplace_back(&fixed, s);
   }
   for (double threshold : args.thresholds)
     for (QualitySeries* series : {&adaptive, &plain}) {
       RenderSettings s = base;
       s.spp = args.adaptiveSpp, s.noiseThreshold = threshold, s.openGroundModel = series == &adaptive;
-      series->points.push_back(run(s, reference.film));
+      runs.emplace_back(series, s);
     }
+  // Repeats go round every image in turn, so that the shared machine's drifts hit them alike.
+  std::vector<QualityPoint> best(runs.size());
+  for (int r = 0; r < std::max(1, args.repeat); ++r)
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const QualityPoint p = run(runs[i].second, reference.film);
+      if (r == 0 || p.seconds < best[i].seconds) best[i] = p;
+    }
+  for (std::size_t i = 0; i < runs.size(); ++i) runs[i].first->points.push_back(best[i]);
   for (QualitySeries* series : {&fixed, &adaptive, &plain}) {
     for (double target : args.targets) series->timeToTarget.push_back(timeToReach(series->points, target));
     result.series.push_back(std::move(*series));

@@ -24,11 +24,12 @@ double relativeMse(const Film& image, const Film& reference);
 
 struct QualityBenchArgs {
   int width = 1280, height = 720, bounces = 1, threads = 0;
+  int repeat = 1;  // runs of each image, interleaved; the fastest is kept (the error is the same every time)
   int referenceSpp = 1024;
   std::vector<int> fixedSpp = {1, 2, 4, 8, 16, 32, 64, 128, 256};
-  std::vector<double> thresholds = {0.2, 0.1, 0.05, 0.03, 0.02, 0.01};
+  std::vector<double> thresholds = {0.1, 0.05, 0.02, 0.01, 0.005};
   int adaptiveSpp = 1024;  // the most an adaptive pixel takes
-  std::vector<double> targets = {1e-2, 3e-3, 1e-3, 3e-4};
+  std::vector<double> targets = {3e-4, 1e-4, 5e-5, 2e-5, 1e-5};
 };
 
 struct QualityPoint {

@@ -11,6 +11,7 @@
 #include "geometry/scene_json.h"
 #include "renderer/bare_trace.h"
 #include "renderer/embree_device.h"
+#include "renderer/quality_benchmark.h"
 #include "renderer/render_frame.h"
 #include "renderer/traceable_scene.h"
 #include "sequence/sequence_benchmark.h"
@@ -30,6 +31,8 @@ struct Args {
   int threads = 0;
   SequenceBenchArgs sequence;
   TimelineBenchArgs timeline;
+  bool quality = false;
+  render::QualityBenchArgs qualityArgs;
 };
 
 struct Measurement {
@@ -91,7 +94,75 @@ int printTimelineBench(const TimelineBenchArgs& a, bool json) {
   return 0;
 }
 
+std::string secondsOrNot(const std::optional<double>& s) { return s ? fmt::format("{:.2f} s", *s) : std::string("not reached"); }
+
+// bench --quality: time to a relative MSE, fixed against adaptive sampling (renderer/quality_benchmark.h).
+int printQualityBench(const Args& args) {
+  render::QualityBenchArgs q = args.qualityArgs;
+  q.threads = args.threads, q.repeat = args.repeat;
+  // Every setting is checked before the reference's minutes are spent.
+  render::RenderSettings check;
+  check.width = q.width, check.height = q.height, check.bounces = q.bounces;
+  for (int spp : q.fixedSpp) {
+    check.spp = spp;
+    render::validate(check);
+  }
+  check.spp = std::max(q.referenceSpp, q.adaptiveSpp);
+  render::validate(check);
+  for (double t : q.thresholds) {
+    check.noiseThreshold = t;
+    render::validate(check);
+  }
+  const SceneDescription scene = loadScene(args.scene);
+  const render::EmbreeDevice device;
+  const render::TraceableScene traceable(device, scene);
+  const render::QualityBenchResult r = render::benchQuality(traceable, scene, q);
+  const unsigned threads = args.threads > 0 ? static_cast<unsigned>(args.threads) : std::thread::hardware_concurrency();
+  if (args.json) {
+    nlohmann::ordered_json out = {{"scene", args.scene},
+                                  {"width", q.width},
+                                  {"height", q.height},
+                                  {"bounces", q.bounces},
+                                  {"threads", threads},
+                                  {"repeat", q.repeat},
+                                  {"reference_spp", q.referenceSpp},
+                                  {"reference_seconds", r.referenceSeconds},
+                                  {"targets_rel_mse", q.targets},
+                                  {"series", nlohmann::ordered_json::array()}};
+    for (const auto& series : r.series) {
+      nlohmann::ordered_json js = {
+          {"name", series.name}, {"points", nlohmann::ordered_json::array()}, {"seconds_to_target", nlohmann::ordered_json::array()}};
+      for (const auto& p : series.points)
+        js["points"].push_back(
+            {{"spp", p.spp}, {"noise_threshold", p.threshold}, {"seconds", p.seconds}, {"rel_mse", p.relMse}, {"mean_spp", p.meanSpp}});
+      for (const auto& t : series.timeToTarget) js["seconds_to_target"].push_back(t ? nlohmann::ordered_json(*t) : nlohmann::ordered_json(nullptr));
+      out["series"].push_back(js);
+    }
+    fmt::print("{}\n", out.dump(1));
+    return 0;
+  }
+  fmt::print("bench --quality: {}\n  {}x{}, {} bounce, {} threads, best of {}; reference {} spp (seed 1): {:.1f} s\n", args.scene, q.width, q.height,
+             q.bounces, threads, q.repeat, q.referenceSpp, r.referenceSeconds);
+  for (const auto& series : r.series) {
+    fmt::print("  {}:\n", series.name);
+    for (const auto& p : series.points) {
+      const std::string what = p.threshold > 0.0 ? fmt::format("threshold {:<5g} (max {} spp)", p.threshold, p.spp) : fmt::format("{:4} spp", p.spp);
+      fmt::print("    {:<30} {:8.3f} s  relMSE {:.3e}  {:7.2f} samples/pixel\n", what, p.seconds, p.relMse, p.meanSpp);
+    }
+  }
+  fmt::print("  time to reach a relMSE (interpolated log-log):\n    {:<12}", "target");
+  for (const auto& series : r.series) fmt::print(" {:>32}", series.name);
+  fmt::print("\n");
+  for (std::size_t t = 0; t < q.targets.size(); ++t) {
+    fmt::print("    {:<12.1e}", q.targets[t]);
+    for (const auto& series : r.series) fmt::print(" {:>32}", secondsOrNot(series.timeToTarget[t]));
+    fmt::print("\n");
+  }
+  return 0;
+}
+
 int run(const Args& args) {
+  if (args.quality) return printQualityBench(args);
   if (!args.timeline.script.empty()) {
     TimelineBenchArgs t = args.timeline;
     t.repeat = args.repeat;
@@ -171,6 +242,15 @@ Runner addBench(CLI::App& app) {
   cmd->add_option("--sequence", args->sequence.script, "instead: the per-frame overhead of rendering this script (sequence/sequence_benchmark.h)");
   cmd->add_option("--timeline", args->timeline.script,
                   "instead: a command entered after this script, its timeline built from the start and resumed (sequence/timeline_benchmark.h)");
+  cmd->add_flag("--quality", args->quality,
+                "instead: time to a relative MSE against a reference of many samples, fixed and adaptive sampling (renderer/quality_benchmark.h)");
+  cmd->add_option("--width", args->qualityArgs.width, "with --quality: image width")->capture_default_str();
+  cmd->add_option("--height", args->qualityArgs.height, "with --quality: image height")->capture_default_str();
+  cmd->add_option("--reference-spp", args->qualityArgs.referenceSpp, "with --quality: the reference's samples per pixel")->capture_default_str();
+  cmd->add_option("--fixed-spp", args->qualityArgs.fixedSpp, "with --quality: the fixed sample counts, in increasing order")->delimiter(',');
+  cmd->add_option("--noise-thresholds", args->qualityArgs.thresholds, "with --quality: the adaptive thresholds, loosest first")->delimiter(',');
+  cmd->add_option("--adaptive-spp", args->qualityArgs.adaptiveSpp, "with --quality: the most samples an adaptive pixel takes")->capture_default_str();
+  cmd->add_option("--target-rel-mse", args->qualityArgs.targets, "with --quality: the relative MSEs to report the time to")->delimiter(',');
   cmd->add_option("--command", args->timeline.command, "with --timeline: the command")->capture_default_str();
   cmd->add_option("--at", args->timeline.at, "with --timeline: its time (s; default a second after the script's last command)");
   cmd->add_option("--models", args->timeline.modelsDir, "with --timeline: folder of fitted model files")->capture_default_str();

@@ -385,6 +385,8 @@ cli_error(bench.missing_scene "hashire: error: nothing.json: cannot open file" b
 cli_error(bench.bad_scene "hashire: error: bad/syntax.json:3:23: invalid JSON: syntax error while parsing object - unexpected string literal; expected '}'"
           bench --scene bad/syntax.json)
 cli_error(bench.repeat_zero "hashire: error: --repeat: Value 0 not in range 1 to 100" bench --repeat 0)
+cli_error(bench.quality_threshold_two "hashire: error: noise-threshold: must be 0 (off) or a relative error in (0, 1) (got 2)"
+          bench --quality --noise-thresholds 0.1,2)
 cli_error(bench.threads_negative "hashire: error: --threads: Value -1 not in range 0 to 1024" bench --threads -1)
 cli_error(bench.sequence_missing "hashire: error: nowhere.txt: cannot open file" bench --sequence nowhere.txt)
 cli_error(bench.sequence_bad_script "hashire: error: bad/script_fps_zero.txt:1:7: fps: expected a number from 1 to 240 frames per second (got '0')"
