@@ -36,6 +36,7 @@ struct QualityPoint {
   int spp = 0;             // fixed: the count; adaptive: the maximum
   double threshold = 0.0;  // 0 for fixed sampling
   double seconds = 0.0;
+  double cpuSeconds = 0.0;  // the process's user + system time: on a shared machine, steadier than the wall clock
   double relMse = 0.0;
   double meanSpp = 0.0;  // camera samples per pixel, as taken
 };
@@ -43,7 +44,8 @@ struct QualityPoint {
 struct QualitySeries {
   std::string name;
   std::vector<QualityPoint> points;
-  std::vector<std::optional<double>> timeToTarget;  // per target: seconds, empty if not reached
+  std::vector<std::optional<double>> timeToTarget;     // per target: seconds, empty if not reached
+  std::vector<std::optional<double>> cpuTimeToTarget;  // the same in CPU seconds
 };
 
 struct QualityBenchResult {
@@ -56,6 +58,7 @@ QualityBenchResult benchQuality(const TraceableScene& scene, const SceneDescript
 // The time to reach `target`: interpolated log-log between the last point above it and the first at
 // or below it, in the order measured (more samples, or a tighter threshold); the first point's time
 // if that is already below; empty if no point reaches it.
-std::optional<double> timeToReach(const std::vector<QualityPoint>& points, double target);
+// `cost` picks what is interpolated (seconds by default; cpuSeconds, meanSpp).
+std::optional<double> timeToReach(const std::vector<QualityPoint>& points, double target, double QualityPoint::*cost = &QualityPoint::seconds);
 
 }  // namespace hashire::render

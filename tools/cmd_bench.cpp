@@ -136,6 +136,8 @@ int printQualityBench(const Args& args) {
         js["points"].push_back(
             {{"spp", p.spp}, {"noise_threshold", p.threshold}, {"seconds", p.seconds}, {"rel_mse", p.relMse}, {"mean_spp", p.meanSpp}});
       for (const auto& t : series.timeToTarget) js["seconds_to_target"].push_back(t ? nlohmann::ordered_json(*t) : nlohmann::ordered_json(nullptr));
+      for (const auto& t : series.cpuTimeToTarget)
+        js["cpu_seconds_to_target"].push_back(t ? nlohmann::ordered_json(*t) : nlohmann::ordered_json(nullptr));
       out["series"].push_back(js);
     }
     fmt::print("{}\n", out.dump(1));
@@ -147,15 +149,16 @@ int printQualityBench(const Args& args) {
     fmt::print("  {}:\n", series.name);
     for (const auto& p : series.points) {
       const std::string what = p.threshold > 0.0 ? fmt::format("threshold {:<5g} (max {} spp)", p.threshold, p.spp) : fmt::format("{:4} spp", p.spp);
-      fmt::print("    {:<30} {:8.3f} s  relMSE {:.3e}  {:7.2f} samples/pixel\n", what, p.seconds, p.relMse, p.meanSpp);
+      fmt::print("    {:<30} {:8.3f} s {:8.3f} CPU-s  relMSE {:.3e}  {:7.2f} samples/pixel\n", what, p.seconds, p.cpuSeconds, p.relMse, p.meanSpp);
     }
   }
-  fmt::print("  time to reach a relMSE (interpolated log-log):\n    {:<12}", "target");
+  fmt::print("  time to reach a relMSE (interpolated log-log), wall / CPU:\n    {:<12}", "target");
   for (const auto& series : r.series) fmt::print(" {:>32}", series.name);
   fmt::print("\n");
   for (std::size_t t = 0; t < q.targets.size(); ++t) {
     fmt::print("    {:<12.1e}", q.targets[t]);
-    for (const auto& series : r.series) fmt::print(" {:>32}", secondsOrNot(series.timeToTarget[t]));
+    for (const auto& series : r.series)
+      fmt::print(" {:>32}", fmt::format("{} / {}", secondsOrNot(series.timeToTarget[t]), secondsOrNot(series.cpuTimeToTarget[t])));
     fmt::print("\n");
   }
   return 0;
