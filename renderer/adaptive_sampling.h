@@ -58,6 +58,8 @@ class AdaptiveFrame {
   // Ends a pass; false when no pixel needs another.
   bool nextPass();
 
+  static constexpr std::uint64_t bytesPerPixel();
+
  private:
   // Everything a pixel carries from pass to pass (about 110 bytes).
   struct PixelState {
@@ -89,5 +91,8 @@ class AdaptiveFrame {
   std::vector<std::uint8_t> needsMore_[2];
   std::atomic<bool> anyNeedsMore_{false};
 };
+
+// The state and the two flags.
+constexpr std::uint64_t AdaptiveFrame::bytesPerPixel() { return sizeof(PixelState) + 2; }
 
 }  // namespace hashire::render

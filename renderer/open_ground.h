@@ -58,7 +58,7 @@ class OpenGround {
   int width_, height_, bounces_;
   glm::dvec3 groundAlbedo_, checkerAlbedo_;
   double checkerSize_;
-  glm::dvec3 meanLight_;  // sun plus sky, expected, on a unit-albedo ground point
+  glm::dvec3 meanLight_;                                             // sun plus sky, expected, on a unit-albedo ground point
   float bodyLo_[2] = {1e30f, 1e30f}, bodyHi_[2] = {-1e30f, -1e30f};  // the body's box on the film, pixels
 };
 

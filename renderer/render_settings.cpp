@@ -5,12 +5,14 @@
 #include <fmt/format.h>
 
 #include "base/user_error.h"
+#include "renderer/adaptive_sampling.h"
 #include "renderer/film.h"
 
 namespace hashire::render {
 
-std::uint64_t estimateImageBytes(int width, int height) {
-  return static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) * Film::bytesPerPixel() * 2;
+std::uint64_t estimateImageBytes(int width, int height, bool adaptive) {
+  const std::uint64_t perPixel = Film::bytesPerPixel() * 2 + (adaptive ? AdaptiveFrame::bytesPerPixel() : 0);
+  return static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) * perPixel;
 }
 
 namespace {
@@ -29,7 +31,7 @@ void validate(const RenderSettings& s) {
   if (!(std::isfinite(s.noiseThreshold) && s.noiseThreshold >= 0.0 && s.noiseThreshold < 1.0))
     throw UserError(SourceLocation{{}, 0, 0, "noise-threshold"},
                     fmt::format("must be 0 (off) or a relative error in (0, 1) (got {})", s.noiseThreshold));
-  if (const auto bytes = estimateImageBytes(s.width, s.height); bytes > RenderLimits::kMaxImageBytes)
+  if (const auto bytes = estimateImageBytes(s.width, s.height, s.adaptive()); bytes > RenderLimits::kMaxImageBytes)
     throw UserError(SourceLocation{{}, 0, 0, "resolution"},
                     fmt::format("{}x{} needs about {:.1f} GB of image memory; the limit is {:.1f} GB", s.width, s.height,
                                 static_cast<double>(bytes) * 1e-9, static_cast<double>(RenderLimits::kMaxImageBytes) * 1e-9));

@@ -35,8 +35,9 @@ struct RenderLimits {
   static constexpr double kNominalSamplesPerSecond = 7.0e6;  // the bench frame on 2 cores, for estimates (about 7.4 M)
 };
 
-// Film plus the largest output buffer (the same size again), in bytes.
-std::uint64_t estimateImageBytes(int width, int height);
+// Film plus the largest output buffer (the same size again), in bytes; with adaptive sampling, plus
+// what each pixel carries between passes (AdaptiveFrame).
+std::uint64_t estimateImageBytes(int width, int height, bool adaptive = false);
 
 // Throws UserError naming the setting when a value is outside its limit.
 void validate(const RenderSettings& settings);

@@ -71,6 +71,10 @@ TEST(RenderSettings, RefusesResolutionsBeyondTheMemoryLimitWithAnEstimate) {
   s.width = 7680;
   s.height = 4320;  // 8K is fine
   EXPECT_EQ(errorOf(s), "(no error)");
+  // Adaptive sampling keeps a state per pixel between passes, and counts it.
+  s.noiseThreshold = 0.01;
+  EXPECT_GT(estimateImageBytes(7680, 4320, true), estimateImageBytes(7680, 4320) + 7680ULL * 4320 * 100);
+  EXPECT_EQ(errorOf(s).rfind("resolution: 7680x4320 needs about ", 0), 0u) << errorOf(s);
 }
 
 }  // namespace
