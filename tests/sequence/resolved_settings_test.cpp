@@ -82,6 +82,7 @@ TEST(ResolvedSettings, TheHashChangesWhenAnythingThatDecidesPixelsChanges) {
       {"height", [](ResolvedSettings& r) { r.height = 181; }},
       {"spp", [](ResolvedSettings& r) { r.spp = 16; }},
       {"bounces", [](ResolvedSettings& r) { r.bounces = 2; }},
+      {"noise threshold", [](ResolvedSettings& r) { r.noiseThreshold = 0.01; }},
       {"shutter", [](ResolvedSettings& r) { r.shutterDeg = 90; }},
       {"shutter off", [](ResolvedSettings& r) { r.shutterDeg = 0; }},
       {"exposure", [](ResolvedSettings& r) { r.exposureEv = 0.5f; }},
@@ -143,6 +144,12 @@ TEST(ResolvedSettings, TheDocumentReadsBackExactly) {
   const ResolvedSettings plain = resolvedSettingsFromJson(toJson(sample()), "run.settings.json");
   EXPECT_FALSE(plain.burnInFont.has_value());
   EXPECT_FALSE(plain.settings.duration.has_value());
+  // Adaptive sampling is in the document only when on: a film without it keeps its old hash.
+  EXPECT_EQ(plain.noiseThreshold, 0.0);
+  EXPECT_FALSE(nlohmann::json::parse(toJson(sample())).contains("noise_threshold"));
+  ResolvedSettings adaptive = sample();
+  adaptive.noiseThreshold = 0.02;
+  EXPECT_EQ(resolvedSettingsFromJson(toJson(adaptive), "run.settings.json").noiseThreshold, 0.02);
 }
 
 // What a hand-edited or foreign file gets: the file and the field named.
