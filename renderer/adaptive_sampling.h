@@ -61,7 +61,7 @@ class AdaptiveFrame {
   static constexpr std::uint64_t bytesPerPixel();
 
  private:
-  // Everything a pixel carries from pass to pass (about 110 bytes).
+  // Everything a pixel carries from pass to pass (about 116 bytes).
   struct PixelState {
     PixelAccumulator acc;
     float blocks[kErrorBlocks];          // luminance sums of the blocks of the samples so far
