@@ -7,16 +7,20 @@ pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)  # burn-in text
 # the first image, so that a command that writes none never maps OIIO's 250 libraries.
 add_subdirectory(oiio)
 add_library(hashire_renderer
+  adaptive_sampling.cpp
   bare_trace.cpp
   burn_in.cpp
   camera.cpp
   display_encoder.cpp
   embree_device.cpp
+  filtered_checker.cpp
   image_check.cpp
   image_format.cpp
   image_library.cpp
   image_output.cpp
   integrator.cpp
+  open_ground.cpp
+  quality_benchmark.cpp
   render_frame.cpp
   render_settings.cpp
   traceable_scene.cpp)

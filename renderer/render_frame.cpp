@@ -3,10 +3,15 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+
+#include "renderer/adaptive_sampling.h"
+#include "renderer/open_ground.h"
+#include "renderer/pixel_accumulator.h"
 
 namespace hashire::render {
 
@@ -45,41 +50,15 @@ void renderPixel(const Integrator& integrator, const OrthographicCamera& camera,
                  float* out, RayCounts& counts) {
   const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed, settings.spp,
                              settings.bounces);
-  glm::vec3 radiance(0.0f), normal(0.0f), albedo(0.0f);
-  float coverage = 0.0f;
-  // Z and id are not averaged (a mean depth or id across an edge is meaningless): they come from the
-  // sample nearest the pixel centre.
-  float nearest = 1e30f, depth = Film::kBackgroundDepth;
-  int object = kNoObject;
+  PixelAccumulator acc;
   for (int s = 0; s < settings.spp; ++s) {
     const auto index = static_cast<std::uint32_t>(s);
     const glm::vec2 offset = sampleFilterOffset(sampler.get2D(index, dims::kPixel));
     Ray ray = camera.generate(pixelCentre(px, py) + offset);
     if (motionBlur) ray.time = sampler.get2D(index, dims::kTime).x;
-    const PathSample sample = integrator.trace(ray, sampler, index, counts);
-    radiance += sample.radiance;
-    if (sample.object != kNoObject) {
-      coverage += 1.0f;
-      normal += sample.normal;
-      albedo += sample.albedo;
-    }
-    if (const float d2 = glm::dot(offset, offset); d2 < nearest) {
-      nearest = d2;
-      object = sample.object;
-      depth = sample.object == kNoObject ? Film::kBackgroundDepth : sample.depth;
-    }
+    acc.add(integrator.trace(ray, sampler, index, counts), offset);
   }
-  // Every channel is written here, once: a recycled film (renderFrame) is not cleared first.
-  static_assert(Film::kChannels == 12, "a new channel must be written below too");
-  const float inv = 1.0f / static_cast<float>(settings.spp);
-  for (int c = 0; c < 3; ++c) {
-    out[Film::kR + c] = radiance[c] * inv;
-    out[Film::kNormal + c] = normal[c] * inv;
-    out[Film::kAlbedo + c] = albedo[c] * inv;
-  }
-  out[Film::kA] = coverage * inv;
-  out[Film::kZ] = depth;
-  out[Film::kId] = static_cast<float>(object);
+  acc.write(out, settings.spp);
 }
 
 }  // namespace
@@ -98,17 +77,33 @@ FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& des
   std::mutex countsMutex;
   constexpr int kTile = 16;
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range2d<int>(0, settings.height, kTile, 0, settings.width, kTile), [&](const tbb::blocked_range2d<int>& tile) {
-      if (cancel && cancel->load(std::memory_order_relaxed)) return;
-      RayCounts local;
-      for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
-        for (int x = tile.cols().begin(); x < tile.cols().end(); ++x)
-          renderPixel(integrator, result.camera, settings, motionBlur, x, y, result.film.pixel(x, y), local);
-      std::lock_guard lock(countsMutex);
-      result.rays += local;
+  // Runs `pixel(x, y, counts)` over the frame, tiles in parallel.
+  auto eachPixel = [&](auto&& pixel) {
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range2d<int>(0, settings.height, kTile, 0, settings.width, kTile), [&](const tbb::blocked_range2d<int>& tile) {
+        if (cancel && cancel->load(std::memory_order_relaxed)) return;
+        RayCounts local;
+        for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
+          for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) pixel(x, y, local);
+        std::lock_guard lock(countsMutex);
+        result.rays += local;
+      });
     });
-  });
+  };
+  if (!settings.adaptive()) {
+    eachPixel([&](int x, int y, RayCounts& counts) {
+      renderPixel(integrator, result.camera, settings, motionBlur, x, y, result.film.pixel(x, y), counts);
+    });
+  } else {
+    std::optional<OpenGround> ground;
+    if (settings.openGroundModel)
+      ground = OpenGround::make(desc, result.camera, scene.bodyBounds(), settings.width, settings.height, settings.bounces);
+    const AdaptiveJob job{integrator, result.camera, settings, motionBlur, ground ? &*ground : nullptr};
+    AdaptiveFrame frame(job, result.film);
+    do {
+      eachPixel([&](int x, int y, RayCounts& counts) { frame.samplePixel(x, y, counts); });
+    } while (frame.nextPass() && !(cancel && cancel->load()));
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.cancelled = cancel && cancel->load();
   return result;

@@ -13,6 +13,13 @@ struct RenderSettings {
   int threads = 0;          // 0 = every core; the image does not depend on it
   std::uint32_t frame = 0;  // decorrelates noise between frames of a sequence
   std::uint64_t seed = 0;
+  // Adaptive sampling (docs/renderer.md): 0 = off, every pixel takes `spp` samples. Otherwise `spp` is
+  // the most a pixel takes, and it stops once its estimated relative error is below this.
+  double noiseThreshold = 0.0;
+  bool adaptive() const { return noiseThreshold > 0.0; }
+  // With adaptive sampling, the open ground's known answer as a control variate (renderer/open_ground.h);
+  // not a command-line option: `hashire bench --quality` turns it off to measure what it buys.
+  bool openGroundModel = true;
 };
 
 // Limits (docs/renderer.md). The memory one is what the film and the output conversion need, so a
@@ -28,8 +35,9 @@ struct RenderLimits {
   static constexpr double kNominalSamplesPerSecond = 7.0e6;  // the bench frame on 2 cores, for estimates (about 7.4 M)
 };
 
-// Film plus the largest output buffer (the same size again), in bytes.
-std::uint64_t estimateImageBytes(int width, int height);
+// Film plus the largest output buffer (the same size again), in bytes; with adaptive sampling, plus
+// what each pixel carries between passes (AdaptiveFrame).
+std::uint64_t estimateImageBytes(int width, int height, bool adaptive = false);
 
 // Throws UserError naming the setting when a value is outside its limit.
 void validate(const RenderSettings& settings);

@@ -22,6 +22,7 @@ ResolvedSettings resolveSettings(const LoadedScript& script, const FilmLook& loo
   r.jumpingModelHash = script.jumpingModelHash;
   r.cameraViewHeightGiven = script.script().settingLines.count("camera_view_height") > 0;  // a fixed camera frames the path otherwise
   r.width = look.render.width, r.height = look.render.height, r.spp = look.render.spp, r.bounces = look.render.bounces;
+  r.noiseThreshold = look.render.noiseThreshold;
   r.shutterDeg = look.shutterDeg;
   r.exposureEv = look.output.exposureEv;
   r.floatExr = look.output.floatExr;
@@ -106,6 +107,8 @@ std::string toJson(const ResolvedSettings& r) {
       {"burn_in", r.burnInFont ? nlohmann::ordered_json{{"font", *r.burnInFont}, {"fnv1a", r.burnInFontHash}} : nlohmann::ordered_json(false)},
       {"software", r.software},
   };
+  // Written only when on: a film rendered without it keeps the settings hash it always had.
+  if (r.noiseThreshold > 0.0) j["noise_threshold"] = r.noiseThreshold;
   if (!r.runners.empty()) {
     j["runners"] = nlohmann::ordered_json::array();
     for (const auto& runner : r.runners) j["runners"].push_back(runnerJson(runner));
@@ -167,6 +170,7 @@ ResolvedSettings resolvedSettingsFromJson(const std::string& text, const std::st
     f.fail("burn_in", "is true: give the font and its hash, or false");
   }
   r.software = f.string("software");
+  f.read("noise_threshold", r.noiseThreshold);
   if (const Json* runners = f.optional("runners")) {
     if (!runners->is_array()) f.fail("runners", "expected an array of each runner's settings");
     for (std::size_t i = 0; i < runners->size(); ++i) r.runners.push_back(runnerFromJson(doc, (*runners)[i], JsonDocument::index("runners", i), s));

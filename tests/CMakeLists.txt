@@ -31,6 +31,7 @@ target_compile_definitions(geometry_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_
 hashire_gtests(geometry_tests)
 
 add_executable(renderer_tests
+  renderer/adaptive_sampling_test.cpp
   renderer/burn_in_test.cpp
   renderer/bare_trace_test.cpp
   renderer/camera_test.cpp
@@ -42,6 +43,7 @@ add_executable(renderer_tests
   renderer/image_check_test.cpp
   renderer/image_output_test.cpp
   renderer/motion_blur_test.cpp
+  renderer/quality_benchmark_test.cpp
   renderer/sampler_test.cpp
   renderer/settings_test.cpp
   renderer/silhouette_test.cpp

@@ -1,5 +1,8 @@
 #include "renderer/render_settings.h"
 
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "base/user_error.h"
@@ -43,6 +46,23 @@ TEST(RenderSettings, RefusesEachOutOfRangeValue) {
   EXPECT_EQ(errorOf(s), "threads: must be in [0, 1024] (got -1)");
 }
 
+TEST(RenderSettings, NoiseThresholdIsOffByDefaultAndMustBeARelativeErrorBelowOne) {
+  RenderSettings s;
+  EXPECT_FALSE(s.adaptive());
+  for (double ok : {0.0, 1e-6, 0.05, 0.999}) {
+    s.noiseThreshold = ok;
+    EXPECT_EQ(errorOf(s), "(no error)") << ok;
+  }
+  s.noiseThreshold = 1.0;
+  EXPECT_EQ(errorOf(s), "noise-threshold: must be 0 (off) or a relative error in (0, 1) (got 1)");
+  s.noiseThreshold = -0.01;
+  EXPECT_EQ(errorOf(s), "noise-threshold: must be 0 (off) or a relative error in (0, 1) (got -0.01)");
+  s.noiseThreshold = std::nan("");
+  EXPECT_EQ(errorOf(s), "noise-threshold: must be 0 (off) or a relative error in (0, 1) (got nan)");
+  s.noiseThreshold = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(errorOf(s), "noise-threshold: must be 0 (off) or a relative error in (0, 1) (got inf)");
+}
+
 TEST(RenderSettings, RefusesResolutionsBeyondTheMemoryLimitWithAnEstimate) {
   RenderSettings s;
   s.width = 16384;
@@ -51,6 +71,10 @@ TEST(RenderSettings, RefusesResolutionsBeyondTheMemoryLimitWithAnEstimate) {
   s.width = 7680;
   s.height = 4320;  // 8K is fine
   EXPECT_EQ(errorOf(s), "(no error)");
+  // Adaptive sampling keeps a state per pixel between passes, and counts it.
+  s.noiseThreshold = 0.01;
+  EXPECT_GT(estimateImageBytes(7680, 4320, true), estimateImageBytes(7680, 4320) + 7680ULL * 4320 * 100);
+  EXPECT_EQ(errorOf(s).rfind("resolution: 7680x4320 needs about ", 0), 0u) << errorOf(s);
 }
 
 }  // namespace
