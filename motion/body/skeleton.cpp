@@ -118,7 +118,7 @@ BodyMarkers markers(const BodyPose& pose, const BodyDimensions& body) {
 
 void appendBodyGeometry(const BodyMarkers& m, const BodyDimensions& b, std::vector<Capsule>& capsules, std::vector<Sphere>& spheres) {
   auto limb = [&](const char* name, glm::dvec3 a, glm::dvec3 c, double r, const char* material) {
-    capsules.push_back(Capsule{name, a, c, r, material});
+    capsules.push_back(Capsule{name, a, c, r, material, {}});
   };
   for (int s = 0; s < 2; ++s) {
     const SideMarkers& x = s == 0 ? m.right : m.left;
@@ -130,7 +130,7 @@ void appendBodyGeometry(const BodyMarkers& m, const BodyDimensions& b, std::vect
     limb((p + "foot").c_str(), x.p[kHeel], x.p[kToe], b.footRadius, "shoe");
     limb((p + "upper_arm").c_str(), x.p[kShoulder], x.p[kElbow], b.upperArmRadius, "body");
     limb((p + "forearm").c_str(), x.p[kElbow], x.p[kWrist], b.forearmRadius, "body");
-    spheres.push_back(Sphere{p + "hand", x.hand, b.handRadius, "skin"});
+    spheres.push_back(Sphere{p + "hand", x.hand, b.handRadius, "skin", {}});
   }
   const glm::dvec3 waist = 0.5 * (m.right.hipJoint + m.left.hipJoint);
   const glm::dvec3 shoulders = 0.5 * (m.right.shoulderCentre + m.left.shoulderCentre);
@@ -140,7 +140,7 @@ void appendBodyGeometry(const BodyMarkers& m, const BodyDimensions& b, std::vect
   const glm::dvec3 headJoint = 0.5 * (m.right.headJoint + m.left.headJoint);
   const glm::dvec3 headTop = 0.5 * (m.right.headTop + m.left.headTop);
   limb("neck", shoulders, headJoint, b.neckRadius, "skin");
-  spheres.push_back(Sphere{"head", 0.5 * (headJoint + headTop), b.headRadius, "skin"});
+  spheres.push_back(Sphere{"head", 0.5 * (headJoint + headTop), b.headRadius, "skin", {}});
 }
 
 double lowestFootPoint(const BodyMarkers& m, const BodyDimensions& b) {
