@@ -18,9 +18,8 @@ namespace {
 
 constexpr double kTargetHeightFraction = 0.55;  // of the body's height: the middle of the figure, a little up
 constexpr double kFramingMargin = 1.15;         // the fixed view's size over the path's
-constexpr double kPathSampleSeconds = 0.1;
-constexpr double kBodyHalfWidth =
-    0.6;  // m, a runner's arms to either side of their waist, seen from any side      // the path changes slowly: a turn takes ~0.5 s
+constexpr double kPathSampleSeconds = 0.1;      // the path changes slowly: a turn takes ~0.5 s
+constexpr double kBodyHalfWidth = 0.6;          // m: a runner's arms to either side of the waist, seen from any side
 
 ObliqueOrthographicCamera scriptCamera(const ScriptSettings& settings) {
   ObliqueOrthographicCamera camera;
