@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "renderer/render_frame.h"
+#include "sequence/frame_scene.h"
 
 namespace hashire::sequence {
 
@@ -21,6 +22,13 @@ render::ImageMetadata describeRender(const render::RenderSettings& settings, con
       {"hashire:filter", fmt::format("gaussian sigma={}px radius={}px", render::kFilterSigma, render::kFilterRadius)},
       {"hashire:objects", objects},  // the id channel indexes this list: 0 = ground, -1 = sky
   };
+  // A race's (or any scene's of several bodies): who is who in the id channel.
+  if (const std::vector<std::string> groups = scene.groups(); !groups.empty() && !(groups.size() == 1 && groups.front().empty())) {
+    std::string names;
+    for (const auto& g : groups) names += (names.empty() ? "" : ",") + g;
+    m.strings.push_back({"hashire:runners", names});
+    m.strings.push_back({"hashire:runner_ids", runnerIdRanges(scene)});  // each runner's ids in the id channel
+  }
   m.ints = {{"hashire:spp", settings.spp}, {"hashire:bounces", settings.bounces}, {"hashire:frame", static_cast<int>(settings.frame)}};
   m.floats = {{"hashire:view_width_m", camera.viewWidth()}, {"hashire:view_height_m", camera.viewHeight()}};
   if (settings.adaptive()) m.floats.push_back({"hashire:noise_threshold", static_cast<float>(settings.noiseThreshold)});

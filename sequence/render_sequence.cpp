@@ -62,7 +62,6 @@ render::ImageMetadata frameMetadata(const SequenceJob& job, const render::Render
   meta.floats.push_back({"hashire:shutter_deg", static_cast<float>(job.shutterDeg)});
   meta.floats.push_back({"hashire:time_s", static_cast<float>(t)});
   const bool race = job.runners.size() > 1 || !job.runners.front().script().runner.empty();
-  std::string names;
   for (const auto& r : job.runners) {
     const RunnerNow now = runnerNow(r, t);
     // One runner's are hashire:state…; a race's hashire:runner:NAME:state… for each.
@@ -71,11 +70,6 @@ render::ImageMetadata frameMetadata(const SequenceJob& job, const render::Render
     meta.strings.push_back({prefix + "command", now.command});
     meta.floats.push_back({prefix + "speed_kmh", static_cast<float>(now.state.speedKmh)});
     meta.floats.push_back({prefix + "heading_deg", static_cast<float>(compassDegrees(now.state.heading))});
-    names += (names.empty() ? "" : ",") + r.script().runner;
-  }
-  if (race) {
-    meta.strings.push_back({"hashire:runners", names});
-    meta.strings.push_back({"hashire:runner_ids", runnerIdRanges(scene)});  // each runner's ids in the id channel
   }
   return meta;
 }
