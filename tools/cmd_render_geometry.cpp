@@ -39,9 +39,16 @@ int run(const Args& args) {
     render::writeImage(frame.film, out, args.render.output, metadata);
     if (!args.quiet) fmt::print("wrote {}\n", out);
   }
-  if (!args.quiet)
-    fmt::print("{}x{}, {} spp: {:.2f} s, {:.1f} M rays ({:.1f} Mrays/s)\n", args.render.settings.width, args.render.settings.height,
-               args.render.settings.spp, frame.seconds, render::millions(frame.rays.total()), render::millions(frame.rays.total()) / frame.seconds);
+  if (!args.quiet) {
+    const auto& s = args.render.settings;
+    // Adaptive: the samples a pixel took on average (every sample is one camera ray).
+    const std::string spp = s.adaptive()
+                                ? fmt::format("at most {} spp ({:.1f} a pixel at noise threshold {})", s.spp,
+                                              static_cast<double>(frame.rays.camera) / (static_cast<double>(s.width) * s.height), s.noiseThreshold)
+                                : fmt::format("{} spp", s.spp);
+    fmt::print("{}x{}, {}: {:.2f} s, {:.1f} M rays ({:.1f} Mrays/s)\n", s.width, s.height, spp, frame.seconds, render::millions(frame.rays.total()),
+               render::millions(frame.rays.total()) / frame.seconds);
+  }
   return 0;
 }
 
