@@ -51,22 +51,20 @@ void AdaptiveFrame::sampleUpTo(PixelState& s, int px, int py, int target, RayCou
   const int blockSize = std::max(1, target / kErrorBlocks);
   for (; s.taken < target; ++s.taken) {
     const auto index = static_cast<std::uint32_t>(s.taken);
-    const glm::vec2 offset = sampleFilterOffset(sampler.get2D(index, dims::kPixel));
-    Ray ray = job_.camera.generate(pixelCentre(px, py) + offset);
-    if (job_.motionBlur) ray.time = sampler.get2D(index, dims::kTime).x;
-    PathSample sample = job_.integrator.trace(ray, sampler, index, counts);
+    const CameraSample c = cameraSample(job_.camera, sampler, index, px, py, job_.motionBlur);
+    PathSample sample = job_.integrator.trace(c.ray, sampler, index, counts);
     // With the control variate a sample counts as its difference from the open ground's
     // prediction, and the pixel is the prediction's expectation plus their mean.
     if (s.controlVariate) {
       if (sample.openGround) {
         sample.radiance = glm::vec3(0.0f), sample.albedo = glm::vec3(0.0f);  // exactly the prediction
       } else {
-        const OpenGround::Value predicted = job_.ground->sample(ray, sampler, index);
+        const OpenGround::Value predicted = job_.ground->sample(c.ray, sampler, index);
         sample.radiance -= predicted.radiance;
         sample.albedo -= predicted.albedo;
       }
     }
-    s.acc.add(sample, offset);
+    s.acc.add(sample, c.offset);
     s.blocks[std::min(kErrorBlocks - 1, s.taken / blockSize)] += luminance(sample.radiance);
   }
 }

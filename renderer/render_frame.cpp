@@ -53,10 +53,8 @@ void renderPixel(const Integrator& integrator, const OrthographicCamera& camera,
   PixelAccumulator acc;
   for (int s = 0; s < settings.spp; ++s) {
     const auto index = static_cast<std::uint32_t>(s);
-    const glm::vec2 offset = sampleFilterOffset(sampler.get2D(index, dims::kPixel));
-    Ray ray = camera.generate(pixelCentre(px, py) + offset);
-    if (motionBlur) ray.time = sampler.get2D(index, dims::kTime).x;
-    acc.add(integrator.trace(ray, sampler, index, counts), offset);
+    const CameraSample c = cameraSample(camera, sampler, index, px, py, motionBlur);
+    acc.add(integrator.trace(c.ray, sampler, index, counts), c.offset);
   }
   acc.write(out, settings.spp);
 }

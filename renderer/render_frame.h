@@ -9,6 +9,7 @@
 #include "renderer/film.h"
 #include "renderer/integrator.h"
 #include "renderer/render_settings.h"
+#include "renderer/sampler.h"
 #include "renderer/traceable_scene.h"
 
 namespace hashire::render {
@@ -19,6 +20,20 @@ constexpr float kFilterSigma = 0.5f;
 constexpr float kFilterRadius = 1.5f;
 glm::vec2 sampleFilterOffset(glm::vec2 u);
 inline glm::vec2 pixelCentre(int px, int py) { return {static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f}; }
+
+// Sample `index` of pixel (px, py), as fixed and adaptive sampling both take it: where the filter
+// puts it from the pixel's centre, and its camera ray (at its shutter time when there is blur).
+struct CameraSample {
+  glm::vec2 offset;
+  Ray ray;
+};
+inline CameraSample cameraSample(const OrthographicCamera& camera, const PixelSampler& sampler, std::uint32_t index, int px, int py,
+                                 bool motionBlur) {
+  const glm::vec2 offset = sampleFilterOffset(sampler.get2D(index, dims::kPixel));
+  Ray ray = camera.generate(pixelCentre(px, py) + offset);
+  if (motionBlur) ray.time = sampler.get2D(index, dims::kTime).x;
+  return {offset, ray};
+}
 
 // The camera for a description and resolution, its ray-start plane clear of everything in `bounds`.
 OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, int height, const Bounds& bounds);
