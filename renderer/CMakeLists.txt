@@ -20,6 +20,7 @@ add_library(hashire_renderer
   image_output.cpp
   integrator.cpp
   open_ground.cpp
+  packet_trace.cpp
   quality_benchmark.cpp
   render_frame.cpp
   render_settings.cpp

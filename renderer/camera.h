@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/scene_description.h"
+#include "renderer/simd.h"
 
 namespace hashire::render {
 
@@ -30,6 +31,13 @@ class OrthographicCamera {
     const float sx = (film.x * invWidth_ - 0.5f) * viewWidth_;
     const float sy = (0.5f - film.y * invHeight_) * viewHeight_;
     return Ray{planeOrigin_ + right_ * sx + up_ * sy, forward_};
+  }
+
+  // generate's ray origins for four image positions, lane by lane the same bits.
+  simd::V4 origins(simd::F4 x, simd::F4 y) const {
+    const simd::F4 sx = (x * invWidth_ - 0.5f) * viewWidth_;
+    const simd::F4 sy = (0.5f - y * invHeight_) * viewHeight_;
+    return {planeOrigin_.x + right_.x * sx + up_.x * sy, planeOrigin_.y + right_.y * sx + up_.y * sy, planeOrigin_.z + right_.z * sx + up_.z * sy};
   }
 
   glm::vec3 forward() const { return forward_; }  // the direction every ray travels

@@ -23,6 +23,15 @@ glm::vec2 sampleFilterOffset(glm::vec2 u) {
   return {r * sc.y, r * sc.x};
 }
 
+void sampleFilterOffset(simd::F4 ux, simd::F4 uy, simd::F4& x, simd::F4& y) {
+  constexpr float tail = 1.0f - 0.011108996538242306f;
+  const simd::F4 v = 1.0f - ux * tail;
+  const simd::F4 r = kFilterSigma * simd::sqrt(-2.0f * simd::F4{std::log(v[0]), std::log(v[1]), std::log(v[2]), std::log(v[3])});
+  const simd::SinCos4 sc = simd::sinCosTurn(uy);
+  x = r * sc.cos;
+  y = r * sc.sin;
+}
+
 OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, int height, const Bounds& bounds) {
   const OrthographicCamera probe(desc, width, height, 0.0f);
   float distance = 10.0f;  // at least this far, so that Z is comparable between frames of a walk
@@ -46,12 +55,21 @@ OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, 
 
 namespace {
 
-void renderPixel(const Integrator& integrator, const OrthographicCamera& camera, const RenderSettings& settings, bool motionBlur, int px, int py,
-                 float* out, RayCounts& counts) {
+// `packets`: four samples at a time through Integrator::tracePacket (the same bits as one by one).
+void renderPixel(const Integrator& integrator, const OrthographicCamera& camera, const RenderSettings& settings, bool motionBlur, bool packets,
+                 int px, int py, float* out, RayCounts& counts) {
   const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed, settings.spp,
                              settings.bounces);
   PixelAccumulator acc;
-  for (int s = 0; s < settings.spp; ++s) {
+  int s = 0;
+  if (packets)
+    for (; s + 4 <= settings.spp; s += 4) {
+      const CameraSamples4 c = cameraSamples(camera, sampler, static_cast<std::uint32_t>(s), px, py, motionBlur);
+      PathSample samples[4];
+      integrator.tracePacket(c.rays, sampler, static_cast<std::uint32_t>(s), samples, counts);
+      for (int k = 0; k < 4; ++k) acc.add(samples[k], {c.offsetX[k], c.offsetY[k]});
+    }
+  for (; s < settings.spp; ++s) {
     const auto index = static_cast<std::uint32_t>(s);
     const CameraSample c = cameraSample(camera, sampler, index, px, py, motionBlur);
     acc.add(integrator.trace(c.ray, sampler, index, counts), c.offset);
@@ -89,8 +107,9 @@ FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& des
     });
   };
   if (!settings.adaptive()) {
+    const bool packets = settings.packets && integrator.packetsApply(result.camera.forward());
     eachPixel([&](int x, int y, RayCounts& counts) {
-      renderPixel(integrator, result.camera, settings, motionBlur, x, y, result.film.pixel(x, y), counts);
+      renderPixel(integrator, result.camera, settings, motionBlur, packets, x, y, result.film.pixel(x, y), counts);
     });
   } else {
     std::optional<OpenGround> ground;

@@ -20,6 +20,9 @@ struct RenderSettings {
   // With adaptive sampling, the open ground's known answer as a control variate (renderer/open_ground.h);
   // not a command-line option: `hashire bench --quality` turns it off to measure what it buys.
   bool openGroundModel = true;
+  // Four samples at a time through the SIMD packet tracer where it applies; the image is the same to
+  // the bit either way (PacketTrace.*). Off only to measure it (`hashire bench`) and to test that.
+  bool packets = true;
 };
 
 // Limits (docs/renderer.md). The memory one is what the film and the output conversion need, so a

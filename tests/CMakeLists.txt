@@ -43,6 +43,7 @@ add_executable(renderer_tests
   renderer/image_check_test.cpp
   renderer/image_output_test.cpp
   renderer/motion_blur_test.cpp
+  renderer/packet_trace_test.cpp
   renderer/quality_benchmark_test.cpp
   renderer/sampler_test.cpp
   renderer/settings_test.cpp

@@ -77,6 +77,15 @@ TEST(Sampler, TheFastFormIsTheTextbookOne) {
   for (std::uint32_t x : {0u, 1u, 0x80000000u, 0x12345678u, 0xffffffffu}) EXPECT_EQ(reverseBits(sobolDimension1(x)), reversedSobolDimension1(x));
 }
 
+TEST(Sampler, TheTableIsTheLoop) {
+  // Every index below 2^16 and a spread of larger ones, so that each of the four byte tables is used.
+  for (std::uint32_t i = 0; i < (1u << 16); ++i) ASSERT_EQ(reversedSobolDimension1Fast(i), reversedSobolDimension1(i)) << i;
+  for (std::uint64_t h = 1; h < 4096; ++h) {
+    const auto i = static_cast<std::uint32_t>(mix64(h));
+    ASSERT_EQ(reversedSobolDimension1Fast(i), reversedSobolDimension1(i)) << i;
+  }
+}
+
 TEST(Sampler, PixelsAndPairsAreDecorrelated) {
   const PixelSampler a(0, 0, 0, 0, 16, 1), b(1, 0, 0, 0, 16, 1), c(0, 0, 1, 0, 16, 1);
   EXPECT_NE(a.get2D(0, 0), b.get2D(0, 0));
