@@ -3,6 +3,8 @@
 // from (azimuth, elevation). Image x grows to the right, y downwards; the image's up is world +Y
 // projected onto the image plane.
 
+#include <cmath>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -19,6 +21,10 @@ struct Ray {
   float tfar = 1e30f;
   float time = 0.0f;  // within the shutter, [0, 1]: for motion-blurred geometry
 };
+
+// The box test's reciprocal of a direction component (Bounds::mayHit): a zero becomes a tiny number
+// of its sign, whose huge reciprocal puts that slab's interval at ±infinity exactly as the limit does.
+inline float slabInverse(float d) { return 1.0f / (std::abs(d) < 1e-30f ? std::copysign(1e-30f, d) : d); }
 
 class OrthographicCamera {
  public:
@@ -41,6 +47,7 @@ class OrthographicCamera {
   }
 
   glm::vec3 forward() const { return forward_; }  // the direction every ray travels
+  glm::vec3 inverseForward() const { return inverseForward_; }  // slabInverse of each component
   glm::vec3 right() const { return right_; }
   glm::vec3 up() const { return up_; }
   float viewWidth() const { return viewWidth_; }
@@ -53,7 +60,7 @@ class OrthographicCamera {
   glm::mat4 worldToCamera() const;
 
  private:
-  glm::vec3 forward_, right_, up_, planeOrigin_;
+  glm::vec3 forward_, right_, up_, planeOrigin_, inverseForward_;
   float viewWidth_, viewHeight_, invWidth_, invHeight_;
 };
 

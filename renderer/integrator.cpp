@@ -3,20 +3,29 @@
 namespace hashire::render {
 
 PathSample Integrator::trace(const Ray& cameraRay, const PixelSampler& sampler, std::uint32_t sampleIndex, RayCounts& counts) const {
-  PathSample out;
   SurfaceHit hit;
   ++counts.camera;
   if (!scene_.intersect(cameraRay, hit)) {
+    PathSample out;
     out.radiance = sky_.radiance(cameraRay.direction);
     return out;
   }
-  out.depth = hit.t;
-  out.object = hit.object;
-  out.normal = hit.normal;
-  out.openGround = hit.object == kGroundId;
+  return traceFrom(hit, cameraRay.time, sampler, sampleIndex, counts);
+}
 
-  glm::vec3 throughput(1.0f);
-  for (std::uint32_t vertex = 0;; ++vertex) {
+PathSample Integrator::traceFrom(const SurfaceHit& first, float time, const PixelSampler& sampler, std::uint32_t sampleIndex, RayCounts& counts) const {
+  PathSample out;
+  out.depth = first.t;
+  out.object = first.object;
+  out.normal = first.normal;
+  out.openGround = first.object == kGroundId;
+  continuePath(first, 0, glm::vec3(1.0f), time, sampler, sampleIndex, out, counts);
+  return out;
+}
+
+void Integrator::continuePath(SurfaceHit hit, std::uint32_t vertex, glm::vec3 throughput, float time, const PixelSampler& sampler,
+                              std::uint32_t sampleIndex, PathSample& out, RayCounts& counts) const {
+  for (;; ++vertex) {
     const glm::vec3 albedo = albedo_.at(hit.object, hit.position);
     if (vertex == 0) out.albedo = albedo;
     const glm::vec3 origin = offsetFromSurface(hit.position, hit.normal);
@@ -26,7 +35,7 @@ PathSample Integrator::trace(const Ray& cameraRay, const PixelSampler& sampler, 
       const float cosTheta = glm::dot(wi, hit.normal);
       if (cosTheta > 0.0f) {
         ++counts.shadow;
-        if (!scene_.occluded(Ray{origin, wi, 0.0f, 1e30f, cameraRay.time}))
+        if (!scene_.occluded(Ray{origin, wi, 0.0f, 1e30f, time}))
           out.radiance += throughput * albedo * (cosTheta / kPi) * sun_.irradiance();
         else
           out.openGround = false;
@@ -37,13 +46,12 @@ PathSample Integrator::trace(const Ray& cameraRay, const PixelSampler& sampler, 
     const glm::vec3 wi = sampleCosineHemisphere(Frame(hit.normal), sampler.get2D(sampleIndex, dims::bounce(vertex)));
     throughput *= albedo;
     ++counts.bounce;
-    if (!scene_.intersect(Ray{origin, wi, 0.0f, 1e30f, cameraRay.time}, hit)) {
+    if (!scene_.intersect(Ray{origin, wi, 0.0f, 1e30f, time}, hit)) {
       out.radiance += throughput * sky_.radiance(wi);
       break;
     }
     out.openGround = false;
   }
-  return out;
 }
 
 }  // namespace hashire::render

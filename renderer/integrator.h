@@ -41,6 +41,8 @@ struct CameraPacket {
   simd::V4 origin;
   simd::F4 time{};
   glm::vec3 direction{0.0f};
+  glm::vec3 inverseDirection{0.0f};  // slabInverse of each component, made once per frame
+  PixelSampler::Lanes lanes{simd::U4{}};  // the samples' indices
   Ray ray(int lane) const { return Ray{{origin.x[lane], origin.y[lane], origin.z[lane]}, direction, 0.0f, 1e30f, time[lane]}; }
 };
 
@@ -50,6 +52,8 @@ class Integrator {
       : scene_(scene), albedo_(desc), sun_(desc.sun), sky_(desc.sky), bounces_(bounces), groundFrame_(glm::vec3(0.0f, 1.0f, 0.0f)) {}
 
   PathSample trace(const Ray& cameraRay, const PixelSampler& sampler, std::uint32_t sampleIndex, RayCounts& counts) const;
+  // trace once the camera ray's hit is known (`time`: the ray's).
+  PathSample traceFrom(const SurfaceHit& first, float time, const PixelSampler& sampler, std::uint32_t sampleIndex, RayCounts& counts) const;
 
   // Whether tracePacket may be used for camera rays of this direction: they come down on the
   // analytic ground, and the body's box culls (the packet follows the open ground's path).
@@ -60,6 +64,10 @@ class Integrator {
   void tracePacket(const CameraPacket& rays, const PixelSampler& sampler, std::uint32_t first, PathSample out[4], RayCounts& counts) const;
 
  private:
+  // trace's loop from the path's vertex-th hit, `out` holding what the vertices before it gave.
+  void continuePath(SurfaceHit hit, std::uint32_t vertex, glm::vec3 throughput, float time, const PixelSampler& sampler, std::uint32_t sampleIndex,
+                    PathSample& out, RayCounts& counts) const;
+
   const TraceableScene& scene_;
   SurfaceAlbedo albedo_;
   Sunlight sun_;

@@ -5,9 +5,9 @@
 //
 // Every operation below is trace's own, in the same order (with the ground's normal (0, 1, 0)
 // written out), so a lane's result is trace's to the bit: PacketTrace.* tests compare them sample by
-// sample and frame by frame. A lane that leaves the path — its camera ray or its bounce meets a
-// body, or it lies beyond the lane-wise checker's range — is traced again alone by trace, and only
-// the packet's own lanes are counted here.
+// sample and frame by frame. A lane that leaves the path goes on alone through trace's own code:
+// from the body its camera ray or its bounce met, or (beyond the lane-wise checker's range, or when
+// the ground is in front of the body) from the start.
 
 #include "renderer/integrator.h"
 
@@ -26,8 +26,11 @@ Ray laneRay(const V4& origin, const V4& direction, F4 time, int k) {
   return Ray{{origin.x[k], origin.y[k], origin.z[k]}, {direction.x[k], direction.y[k], direction.z[k]}, 0.0f, 1e30f, time[k]};
 }
 
-// intersectGround's and occluded's test: the ray meets y = 0 within (0, 1e30).
+// intersectGround's and occluded's test, that the ray meets y = 0 within (0, 1e30), for rays from
+// the lifted ground point: when they all go up, as lit and bounced ones do, the quotient t is
+// negative and needs no division.
 I4 meetsGround(const V4& origin, const V4& direction) {
+  if (all((origin.y > 0.0f) & (direction.y >= 0.0f))) return splat(0);
   const F4 t = -origin.y / direction.y;
   return (direction.y != 0.0f) & (t > 0.0f) & (t < 1e30f);
 }
@@ -35,18 +38,24 @@ I4 meetsGround(const V4& origin, const V4& direction) {
 }  // namespace
 
 void Integrator::tracePacket(const CameraPacket& rays, const PixelSampler& sampler, std::uint32_t first, PathSample out[4], RayCounts& counts) const {
-  const U4 index = splat(first) + U4{0, 1, 2, 3};
-  const V4 down{splat(rays.direction.x), splat(rays.direction.y), splat(rays.direction.z)};
-  I4 alone = splat(0);  // the lanes handed to trace
+  // Lanes that leave the path before its end: handed to trace, or to traceFrom with the body their
+  // camera ray met, or (`bounced`) to continuePath from the body their bounce met.
+  I4 alone = splat(0), seesBody = splat(0), bounced = splat(0);
+  SurfaceHit bodyHit[4];
 
   // The camera ray: the ground (packetsApply: the rays come down), unless a body is in front.
   const F4 t = -rays.origin.y / rays.direction.y;
   alone |= ~((t > 0.0f) & (t < 1e30f));
-  if (const I4 box = scene_.bodyBounds().mayHit(rays.origin, down, 0.0f, 1e30f) & ~alone; any(box))
-    for (int k = 0; k < 4; ++k) {
-      SurfaceHit body;
-      if (box[k] && scene_.intersectEmbree(rays.ray(k), body)) alone[k] = -1;
-    }
+  if (const I4 box = scene_.bodyBounds().mayHitParallel(rays.origin, rays.inverseDirection, 0.0f, 1e30f) & ~alone; any(box))
+    for (int k = 0; k < 4; ++k)
+      if (box[k] && scene_.intersectEmbree(rays.ray(k), bodyHit[k])) {
+        // intersect() takes the ground when it is nearer (a body partly below it): trace does that.
+        if (t[k] < bodyHit[k].t)
+          alone[k] = -1;
+        else
+          seesBody[k] = -1;
+      }
+  alone |= seesBody;
   const V4 p{rays.origin.x + rays.direction.x * t, splat(0.0f), rays.origin.z + rays.direction.z * t};
   I4 beyondChecker;
   const V4 albedo = albedo_.ground(p.x, p.z, beyondChecker);
@@ -59,7 +68,7 @@ void Integrator::tracePacket(const CameraPacket& rays, const PixelSampler& sampl
   I4 open = splat(-1), lit = splat(0);
   if (sun_.enabled()) {
     F4 ux, uy;
-    sampler.get2D(index, dims::sun(0), ux, uy);
+    sampler.get2D(rays.lanes, dims::sun(0), ux, uy);
     const V4 wi = sun_.sampleDirection(ux, uy);
     const F4 cosTheta = (wi.x * 0.0f + wi.y * 1.0f) + wi.z * 0.0f;  // dot(wi, normal)
     lit = (cosTheta > 0.0f) & ~alone;
@@ -75,25 +84,32 @@ void Integrator::tracePacket(const CameraPacket& rays, const PixelSampler& sampl
     radiance = {select(reached, radiance.x + albedo.x * c * e.x, radiance.x), select(reached, radiance.y + albedo.y * c * e.y, radiance.y),
                 select(reached, radiance.z + albedo.z * c * e.z, radiance.z)};
   }
+  V4 radianceAtGround = radiance;  // before the bounce's sky
   if (bounces_ > 0) {
     F4 ux, uy;
-    sampler.get2D(index, dims::bounce(0), ux, uy);
+    sampler.get2D(rays.lanes, dims::bounce(0), ux, uy);
     const V4 wi = sampleCosineHemisphere(groundFrame_, ux, uy);
     // intersect(): the box and Embree, then the ground; a bounce that meets either leaves the path.
     if (const I4 box = ~alone & scene_.bodyBounds().mayHit(origin, wi, 0.0f, 1e30f); any(box))
-      for (int k = 0; k < 4; ++k) {
-        SurfaceHit body;
-        if (box[k] && scene_.intersectEmbree(laneRay(origin, wi, rays.time, k), body)) alone[k] = -1;
-      }
-    alone |= meetsGround(origin, wi);
-    // It escaped: the throughput is the albedo.
+      for (int k = 0; k < 4; ++k)
+        if (box[k] && scene_.intersectEmbree(laneRay(origin, wi, rays.time, k), bodyHit[k])) bounced[k] = -1;
+    // The ground is below an upward bounce; should it not be, trace decides.
+    alone |= meetsGround(origin, wi) & ~alone;
+    bounced &= ~alone;
+    // It escaped (unless `bounced`): the throughput is the albedo.
     const V4 sky = sky_.radiance(wi);
     radiance = {radiance.x + albedo.x * sky.x, radiance.y + albedo.y * sky.y, radiance.z + albedo.z * sky.z};
   }
 
   for (int k = 0; k < 4; ++k) {
+    const std::uint32_t index = first + static_cast<std::uint32_t>(k);
+    if (seesBody[k]) {
+      ++counts.camera;
+      out[k] = traceFrom(bodyHit[k], rays.time[k], sampler, index, counts);
+      continue;
+    }
     if (alone[k]) {
-      out[k] = trace(rays.ray(k), sampler, first + static_cast<std::uint32_t>(k), counts);
+      out[k] = trace(rays.ray(k), sampler, index, counts);
       continue;
     }
     ++counts.camera;
@@ -106,6 +122,11 @@ void Integrator::tracePacket(const CameraPacket& rays, const PixelSampler& sampl
     s.depth = t[k];
     s.object = kGroundId;
     s.openGround = open[k] != 0;
+    if (bounced[k]) {
+      s.openGround = false;
+      s.radiance = {radianceAtGround.x[k], radianceAtGround.y[k], radianceAtGround.z[k]};
+      continuePath(bodyHit[k], 1, s.albedo, rays.time[k], sampler, index, s, counts);
+    }
   }
 }
 

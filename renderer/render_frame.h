@@ -43,15 +43,17 @@ struct CameraSamples4 {
 };
 inline CameraSamples4 cameraSamples(const OrthographicCamera& camera, const PixelSampler& sampler, std::uint32_t first, int px, int py,
                                     bool motionBlur) {
-  const simd::U4 index = simd::splat(first) + simd::U4{0, 1, 2, 3};
+  const PixelSampler::Lanes lanes(simd::splat(first) + simd::U4{0, 1, 2, 3});
   CameraSamples4 c;
   simd::F4 ux, uy;
-  sampler.get2D(index, dims::kPixel, ux, uy);
+  sampler.get2D(lanes, dims::kPixel, ux, uy);
   sampleFilterOffset(ux, uy, c.offsetX, c.offsetY);
   const glm::vec2 centre = pixelCentre(px, py);
   c.rays.origin = camera.origins(centre.x + c.offsetX, centre.y + c.offsetY);
   c.rays.direction = camera.forward();
-  if (motionBlur) sampler.get2D(index, dims::kTime, c.rays.time, uy);
+  c.rays.inverseDirection = camera.inverseForward();
+  c.rays.lanes = lanes;
+  if (motionBlur) sampler.get2D(lanes, dims::kTime, c.rays.time, uy);
   return c;
 }
 

@@ -145,10 +145,15 @@ class PixelSampler {
     return {toUnitFloat(reverseBits(laineKarras(i, s.x))), toUnitFloat(reverseBits(laineKarras(reversedSobolDimension1Fast(i), s.y)))};
   }
 
+  // Four sample indices, bit-reversed once for all the pairs that sample them.
+  struct Lanes {
+    simd::U4 reversedIndex;
+    explicit Lanes(simd::U4 sampleIndex) : reversedIndex(simd::reverseBits(sampleIndex)) {}
+  };
   // get2D of four sample indices at once, lane by lane the same bits.
-  void get2D(simd::U4 sampleIndex, std::uint32_t pair, simd::F4& x, simd::F4& y) const {
+  void get2D(const Lanes& lanes, std::uint32_t pair, simd::F4& x, simd::F4& y) const {
     const Seeds& s = seeds_[pair];
-    const simd::U4 i = simd::reverseBits(simd::laineKarras(simd::reverseBits(sampleIndex), s.shuffle)) & indexMask_;
+    const simd::U4 i = simd::reverseBits(simd::laineKarras(lanes.reversedIndex, s.shuffle)) & indexMask_;
     x = simd::toUnitFloat(simd::reverseBits(simd::laineKarras(i, s.x)));
     y = simd::toUnitFloat(simd::reverseBits(simd::laineKarras(simd::reversedSobolDimension1(i, indexMask_), s.y)));
   }

@@ -29,8 +29,9 @@ struct Bounds {
   }
   // Conservative: true unless the ray certainly misses the box within [tnear, tfar].
   bool mayHit(const Ray& ray) const;
-  // mayHit of four rays, lane by lane the same answer.
+  // mayHit of four rays, lane by lane the same answer; of four parallel ones, given inverse(direction).
   simd::I4 mayHit(const simd::V4& origin, const simd::V4& direction, float tnear, float tfar) const;
+  simd::I4 mayHitParallel(const simd::V4& origin, glm::vec3 inverseDirection, float tnear, float tfar) const;
 };
 
 // Object ids as written to the `id` channel: 0 the ground, 1.. the capsules then the spheres in file
@@ -121,12 +122,10 @@ class TraceableScene {
 // The per-ray tests, here so that the integrator's loop inlines them (they run for every ray; the
 // Embree calls behind them for one in eight).
 inline bool Bounds::mayHit(const Ray& ray) const {
-  // Slab test without branches on the direction: a zero component becomes a tiny one of the same
-  // sign, whose huge reciprocal puts that slab's interval at ±infinity exactly as the limit does.
+  // Slab test without branches on the direction (slabInverse).
   float tmin = ray.tnear, tmax = ray.tfar;
   for (int a = 0; a < 3; ++a) {
-    const float d = std::abs(ray.direction[a]) < 1e-30f ? std::copysign(1e-30f, ray.direction[a]) : ray.direction[a];
-    const float inv = 1.0f / d;
+    const float inv = slabInverse(ray.direction[a]);
     const float t0 = (lo[a] - ray.origin[a]) * inv, t1 = (hi[a] - ray.origin[a]) * inv;
     tmin = std::max(tmin, std::min(t0, t1));
     tmax = std::min(tmax, std::max(t0, t1));
@@ -144,6 +143,18 @@ inline simd::I4 Bounds::mayHit(const simd::V4& origin, const simd::V4& direction
     const F4 d = select(abs(*dir[a]) < 1e-30f, tiny, *dir[a]);
     const F4 inv = 1.0f / d;
     const F4 t0 = (lo[a] - *o[a]) * inv, t1 = (hi[a] - *o[a]) * inv;
+    tmin = max(tmin, min(t0, t1));
+    tmax = min(tmax, max(t0, t1));
+  }
+  return ~(tmax < tmin);
+}
+
+inline simd::I4 Bounds::mayHitParallel(const simd::V4& origin, glm::vec3 inverseDirection, float tnear, float tfar) const {
+  using namespace simd;
+  F4 tmin = splat(tnear), tmax = splat(tfar);
+  const F4* o[3] = {&origin.x, &origin.y, &origin.z};
+  for (int a = 0; a < 3; ++a) {
+    const F4 t0 = (lo[a] - *o[a]) * inverseDirection[a], t1 = (hi[a] - *o[a]) * inverseDirection[a];
     tmin = max(tmin, min(t0, t1));
     tmax = min(tmax, max(t0, t1));
   }

@@ -55,7 +55,7 @@ TEST(Simd, SamplerLanesAreGet2D) {
       for (std::uint32_t pair = 0; pair < dims::count(2); ++pair)
         for (std::uint32_t first = 0; first < 64; first += 4) {
           F4 x, y;
-          sampler.get2D(simd::splat(first) + U4{0, 1, 2, 3}, pair, x, y);
+          sampler.get2D(PixelSampler::Lanes(simd::splat(first) + U4{0, 1, 2, 3}), pair, x, y);
           for (std::uint32_t k = 0; k < 4; ++k) {
             const glm::vec2 s = sampler.get2D(first + k, pair);
             ASSERT_EQ(bitsOf(x[k]), bitsOf(s.x)) << "spp " << spp << " pair " << pair << " index " << first + k;
