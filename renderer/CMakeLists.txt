@@ -20,7 +20,9 @@ add_library(hashire_renderer
   image_output.cpp
   integrator.cpp
   open_ground.cpp
-  packet_trace.cpp
+  packet/kernel_avx2.cpp
+  packet/kernel_sse2.cpp
+  packet/packet_scene.cpp
   quality_benchmark.cpp
   render_frame.cpp
   render_settings.cpp
@@ -32,4 +34,7 @@ target_link_libraries(hashire_renderer
 # Whatever links the renderer can load the image library: it is built first, and its build path is
 # the loader's second place to look (the first is beside the executable).
 add_dependencies(hashire_renderer hashire_images)
+# The packet kernel's AVX2 build (packet/packet_scene.h): AVX2's instructions, never a fused multiply-add,
+# so that it gives the bits of the SSE2 build; the CPU is asked before it runs.
+set_property(SOURCE packet/kernel_avx2.cpp APPEND PROPERTY COMPILE_OPTIONS -mavx2 -mno-fma)
 set_property(SOURCE image_library.cpp APPEND PROPERTY COMPILE_DEFINITIONS HASHIRE_IMAGE_LIBRARY_BUILD_PATH="$<TARGET_FILE:hashire_images>")

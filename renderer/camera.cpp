@@ -10,7 +10,6 @@ namespace hashire::render {
 OrthographicCamera::OrthographicCamera(const ObliqueOrthographicCamera& desc, int width, int height, float planeDistance) {
   const auto [right, up, w] = cameraAxes(desc);
   forward_ = glm::vec3(-w);
-  inverseForward_ = {slabInverse(forward_.x), slabInverse(forward_.y), slabInverse(forward_.z)};
   up_ = glm::vec3(up);
   right_ = glm::vec3(right);
   planeOrigin_ = glm::vec3(desc.target + w * static_cast<double>(planeDistance));

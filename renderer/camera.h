@@ -10,7 +10,6 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/scene_description.h"
-#include "renderer/simd.h"
 
 namespace hashire::render {
 
@@ -39,19 +38,13 @@ class OrthographicCamera {
     return Ray{planeOrigin_ + right_ * sx + up_ * sy, forward_};
   }
 
-  // generate's ray origins for four image positions, lane by lane the same bits.
-  simd::V4 origins(simd::F4 x, simd::F4 y) const {
-    const simd::F4 sx = (x * invWidth_ - 0.5f) * viewWidth_;
-    const simd::F4 sy = (0.5f - y * invHeight_) * viewHeight_;
-    return {planeOrigin_.x + right_.x * sx + up_.x * sy, planeOrigin_.y + right_.y * sx + up_.y * sy, planeOrigin_.z + right_.z * sx + up_.z * sy};
-  }
-
   glm::vec3 forward() const { return forward_; }  // the direction every ray travels
-  glm::vec3 inverseForward() const { return inverseForward_; }  // slabInverse of each component
   glm::vec3 right() const { return right_; }
   glm::vec3 up() const { return up_; }
   float viewWidth() const { return viewWidth_; }
   float viewHeight() const { return viewHeight_; }
+  float invWidth() const { return invWidth_; }  // 1 / width in pixels
+  float invHeight() const { return invHeight_; }
   glm::vec3 planeOrigin() const { return planeOrigin_; }                                 // world position of the image centre's ray start
   float pixelArea() const { return viewWidth_ * invWidth_ * viewHeight_ * invHeight_; }  // m² per pixel
 
@@ -60,7 +53,7 @@ class OrthographicCamera {
   glm::mat4 worldToCamera() const;
 
  private:
-  glm::vec3 forward_, right_, up_, planeOrigin_, inverseForward_;
+  glm::vec3 forward_, right_, up_, planeOrigin_;
   float viewWidth_, viewHeight_, invWidth_, invHeight_;
 };
 

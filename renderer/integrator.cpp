@@ -13,7 +13,8 @@ PathSample Integrator::trace(const Ray& cameraRay, const PixelSampler& sampler, 
   return traceFrom(hit, cameraRay.time, sampler, sampleIndex, counts);
 }
 
-PathSample Integrator::traceFrom(const SurfaceHit& first, float time, const PixelSampler& sampler, std::uint32_t sampleIndex, RayCounts& counts) const {
+PathSample Integrator::traceFrom(const SurfaceHit& first, float time, const PixelSampler& sampler, std::uint32_t sampleIndex,
+                                 RayCounts& counts) const {
   PathSample out;
   out.depth = first.t;
   out.object = first.object;

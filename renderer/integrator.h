@@ -36,44 +36,32 @@ struct PathSample {
   bool openGround = false;
 };
 
-// Four camera rays of a pixel, one per lane, with the direction every orthographic ray shares.
-struct CameraPacket {
-  simd::V4 origin;
-  simd::F4 time{};
-  glm::vec3 direction{0.0f};
-  glm::vec3 inverseDirection{0.0f};  // slabInverse of each component, made once per frame
-  PixelSampler::Lanes lanes{simd::U4{}};  // the samples' indices
-  Ray ray(int lane) const { return Ray{{origin.x[lane], origin.y[lane], origin.z[lane]}, direction, 0.0f, 1e30f, time[lane]}; }
-};
-
 class Integrator {
  public:
   Integrator(const TraceableScene& scene, const SceneDescription& desc, int bounces)
-      : scene_(scene), albedo_(desc), sun_(desc.sun), sky_(desc.sky), bounces_(bounces), groundFrame_(glm::vec3(0.0f, 1.0f, 0.0f)) {}
+      : scene_(scene), albedo_(desc), sun_(desc.sun), sky_(desc.sky), bounces_(bounces) {}
 
   PathSample trace(const Ray& cameraRay, const PixelSampler& sampler, std::uint32_t sampleIndex, RayCounts& counts) const;
   // trace once the camera ray's hit is known (`time`: the ray's).
   PathSample traceFrom(const SurfaceHit& first, float time, const PixelSampler& sampler, std::uint32_t sampleIndex, RayCounts& counts) const;
 
-  // Whether tracePacket may be used for camera rays of this direction: they come down on the
-  // analytic ground, and the body's box culls (the packet follows the open ground's path).
-  bool packetsApply(glm::vec3 cameraDirection) const;
-  // trace of samples first..first+3 of a pixel, lane k being camera ray k: the same PathSamples and
-  // ray counts, bit for bit (packet_trace.cpp). The lanes do the ground's arithmetic together in
-  // SIMD; a lane that sees a body, or whose bounce meets one, is traced again alone.
-  void tracePacket(const CameraPacket& rays, const PixelSampler& sampler, std::uint32_t first, PathSample out[4], RayCounts& counts) const;
-
- private:
-  // trace's loop from the path's vertex-th hit, `out` holding what the vertices before it gave.
+  // trace's loop from the path's vertex-th hit, `out` holding what the vertices before it gave (the
+  // packet kernel hands a lane over with it, packet/kernel.inl).
   void continuePath(SurfaceHit hit, std::uint32_t vertex, glm::vec3 throughput, float time, const PixelSampler& sampler, std::uint32_t sampleIndex,
                     PathSample& out, RayCounts& counts) const;
 
+  const TraceableScene& scene() const { return scene_; }
+  const SurfaceAlbedo& albedo() const { return albedo_; }
+  const Sunlight& sun() const { return sun_; }
+  const Skylight& sky() const { return sky_; }
+  int bounces() const { return bounces_; }
+
+ private:
   const TraceableScene& scene_;
   SurfaceAlbedo albedo_;
   Sunlight sun_;
   Skylight sky_;
   int bounces_;
-  Frame groundFrame_;  // about the ground's upward normal, made once instead of per bounce
 };
 
 // Secondary rays start a little off the surface so that they do not hit it again; the offset grows

@@ -11,25 +11,16 @@
 
 #include "renderer/adaptive_sampling.h"
 #include "renderer/open_ground.h"
+#include "renderer/packet/packet_scene.h"
 #include "renderer/pixel_accumulator.h"
 
 namespace hashire::render {
 
 glm::vec2 sampleFilterOffset(glm::vec2 u) {
   // Radial inverse CDF of the 2D Gaussian restricted to r ≤ R (Box–Muller with the tail cut off).
-  constexpr float tail = 1.0f - 0.011108996538242306f;  // 1 − exp(−R²/2σ²) for R = 3σ
-  const float r = kFilterSigma * std::sqrt(-2.0f * std::log(1.0f - u.x * tail));
+  const float r = kFilterSigma * std::sqrt(-2.0f * std::log(1.0f - u.x * kFilterTail));
   const glm::vec2 sc = sinCosTurn(u.y);
   return {r * sc.y, r * sc.x};
-}
-
-void sampleFilterOffset(simd::F4 ux, simd::F4 uy, simd::F4& x, simd::F4& y) {
-  constexpr float tail = 1.0f - 0.011108996538242306f;
-  const simd::F4 v = 1.0f - ux * tail;
-  const simd::F4 r = kFilterSigma * simd::sqrt(-2.0f * simd::F4{std::log(v[0]), std::log(v[1]), std::log(v[2]), std::log(v[3])});
-  const simd::SinCos4 sc = simd::sinCosTurn(uy);
-  x = r * sc.cos;
-  y = r * sc.sin;
 }
 
 OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, int height, const Bounds& bounds) {
@@ -55,24 +46,26 @@ OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, 
 
 namespace {
 
-// `packets`: four samples at a time through Integrator::tracePacket (the same bits as one by one).
-void renderPixel(const Integrator& integrator, const OrthographicCamera& camera, const RenderSettings& settings, bool motionBlur, bool packets,
-                 int px, int py, float* out, RayCounts& counts) {
+// `packets`, when given: as many samples as whole packets hold through the SIMD kernel (the same
+// bits as one by one, packet/packet_scene.h), a batch at a time, the rest alone.
+void renderPixel(const Integrator& integrator, const OrthographicCamera& camera, const RenderSettings& settings, bool motionBlur,
+                 const PacketScene* packets, int px, int py, float* out, RayCounts& counts) {
   const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed, settings.spp,
                              settings.bounces);
   PixelAccumulator acc;
-  int s = 0;
-  if (packets)
-    for (; s + 4 <= settings.spp; s += 4) {
-      const CameraSamples4 c = cameraSamples(camera, sampler, static_cast<std::uint32_t>(s), px, py, motionBlur);
-      PathSample samples[4];
-      integrator.tracePacket(c.rays, sampler, static_cast<std::uint32_t>(s), samples, counts);
-      for (int k = 0; k < 4; ++k) acc.add(samples[k], {c.offsetX[k], c.offsetY[k]});
+  constexpr int kBatch = 32;
+  PathSample samples[kBatch];
+  glm::vec2 offsets[kBatch];
+  for (int base = 0; base < settings.spp; base += kBatch) {
+    const int count = std::min(kBatch, settings.spp - base);
+    const auto first = static_cast<std::uint32_t>(base);
+    const int packed = packets ? tracePackets(settings.packets, *packets, sampler, px, py, first, count, samples, offsets, counts) : 0;
+    for (int i = packed; i < count; ++i) {
+      const CameraSample c = cameraSample(camera, sampler, first + static_cast<std::uint32_t>(i), px, py, motionBlur);
+      samples[i] = integrator.trace(c.ray, sampler, first + static_cast<std::uint32_t>(i), counts);
+      offsets[i] = c.offset;
     }
-  for (; s < settings.spp; ++s) {
-    const auto index = static_cast<std::uint32_t>(s);
-    const CameraSample c = cameraSample(camera, sampler, index, px, py, motionBlur);
-    acc.add(integrator.trace(c.ray, sampler, index, counts), c.offset);
+    for (int i = 0; i < count; ++i) acc.add(samples[i], offsets[i]);
   }
   acc.write(out, settings.spp);
 }
@@ -107,9 +100,10 @@ FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& des
     });
   };
   if (!settings.adaptive()) {
-    const bool packets = settings.packets && integrator.packetsApply(result.camera.forward());
+    std::optional<PacketScene> packets;
+    if (settings.packets != Packets::kOff) packets = makePacketScene(scene, integrator, result.camera, motionBlur);
     eachPixel([&](int x, int y, RayCounts& counts) {
-      renderPixel(integrator, result.camera, settings, motionBlur, packets, x, y, result.film.pixel(x, y), counts);
+      renderPixel(integrator, result.camera, settings, motionBlur, packets ? &*packets : nullptr, x, y, result.film.pixel(x, y), counts);
     });
   } else {
     std::optional<OpenGround> ground;

@@ -18,8 +18,8 @@ namespace hashire::render {
 // sample lands where the filter puts weight, with weight 1), so pixels never share samples.
 constexpr float kFilterSigma = 0.5f;
 constexpr float kFilterRadius = 1.5f;
+constexpr float kFilterTail = 1.0f - 0.011108996538242306f;  // 1 − exp(−R²/2σ²): the share of the Gaussian within R = 3σ
 glm::vec2 sampleFilterOffset(glm::vec2 u);
-void sampleFilterOffset(simd::F4 ux, simd::F4 uy, simd::F4& x, simd::F4& y);  // four lanes of it
 inline glm::vec2 pixelCentre(int px, int py) { return {static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f}; }
 
 // Sample `index` of pixel (px, py), as fixed and adaptive sampling both take it: where the filter
@@ -34,27 +34,6 @@ inline CameraSample cameraSample(const OrthographicCamera& camera, const PixelSa
   Ray ray = camera.generate(pixelCentre(px, py) + offset);
   if (motionBlur) ray.time = sampler.get2D(index, dims::kTime).x;
   return {offset, ray};
-}
-
-// cameraSample of samples first..first+3, one per lane: the same offsets and rays, bit for bit.
-struct CameraSamples4 {
-  simd::F4 offsetX, offsetY;
-  CameraPacket rays;
-};
-inline CameraSamples4 cameraSamples(const OrthographicCamera& camera, const PixelSampler& sampler, std::uint32_t first, int px, int py,
-                                    bool motionBlur) {
-  const PixelSampler::Lanes lanes(simd::splat(first) + simd::U4{0, 1, 2, 3});
-  CameraSamples4 c;
-  simd::F4 ux, uy;
-  sampler.get2D(lanes, dims::kPixel, ux, uy);
-  sampleFilterOffset(ux, uy, c.offsetX, c.offsetY);
-  const glm::vec2 centre = pixelCentre(px, py);
-  c.rays.origin = camera.origins(centre.x + c.offsetX, centre.y + c.offsetY);
-  c.rays.direction = camera.forward();
-  c.rays.inverseDirection = camera.inverseForward();
-  c.rays.lanes = lanes;
-  if (motionBlur) sampler.get2D(lanes, dims::kTime, c.rays.time, uy);
-  return c;
 }
 
 // The camera for a description and resolution, its ray-start plane clear of everything in `bounds`.

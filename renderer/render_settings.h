@@ -5,6 +5,8 @@
 
 namespace hashire::render {
 
+enum class Packets { kOff, kSse2, kAvx2, kFastest };
+
 struct RenderSettings {
   int width = 1280;
   int height = 720;
@@ -20,9 +22,10 @@ struct RenderSettings {
   // With adaptive sampling, the open ground's known answer as a control variate (renderer/open_ground.h);
   // not a command-line option: `hashire bench --quality` turns it off to measure what it buys.
   bool openGroundModel = true;
-  // Four samples at a time through the SIMD packet tracer where it applies; the image is the same to
-  // the bit either way (PacketTrace.*). Off only to measure it (`hashire bench`) and to test that.
-  bool packets = true;
+  // Several samples at a time through the SIMD packet tracer where it applies (packet/packet_scene.h),
+  // in the widest instruction set the CPU has; the image is the same to the bit whichever is used
+  // (PacketTrace.*). Chosen only to measure them (`hashire bench`) and to test that.
+  Packets packets = Packets::kFastest;
 };
 
 // Limits (docs/renderer.md). The memory one is what the film and the output conversion need, so a

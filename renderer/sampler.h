@@ -11,8 +11,6 @@
 
 #include <glm/vec2.hpp>
 
-#include "renderer/simd.h"
-
 namespace hashire::render {
 
 // SplitMix64's finaliser: a good 64-bit mixing function (Steele, Lea, Flood 2014).
@@ -78,32 +76,6 @@ inline std::uint32_t reversedSobolDimension1Fast(std::uint32_t i) {
   return t[0][i & 0xffu] ^ t[1][(i >> 8) & 0xffu] ^ t[2][(i >> 16) & 0xffu] ^ t[3][i >> 24];
 }
 
-// Four lanes of the above (simd.h), the same bits: a byte swap is shifts and masks in SSE2, and the
-// Sobol' matrix is applied column by column without a branch.
-namespace simd {
-inline U4 reverseBits(U4 x) {
-  x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
-  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
-  x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
-  return (x << 24) | ((x & 0xff00u) << 8) | ((x >> 8) & 0xff00u) | (x >> 24);
-}
-inline U4 laineKarras(U4 x, std::uint32_t seed) {
-  x ^= x * 0x3d20adeau;
-  x += seed;
-  x *= (seed >> 16) | 1u;
-  x ^= x * 0x05526c56u;
-  x ^= x * 0x53a22864u;
-  return x;
-}
-// reversedSobolDimension1 of indices that have no bit above `mask`'s.
-inline U4 reversedSobolDimension1(U4 i, std::uint32_t mask) {
-  U4 r = splat(0u);
-  for (std::uint32_t k = 0; k < 32 && (mask >> k) != 0; ++k) r ^= (0u - ((i >> k) & 1u)) & kReversedSobol.byte[k / 8][1u << (k % 8)];
-  return r;
-}
-inline F4 toUnitFloat(U4 x) { return __builtin_convertvector((I4)(x >> 8), F4) * 0x1p-24f; }
-}  // namespace simd
-
 // [0, 1) from the top 24 bits, so the result is exactly representable and never rounds up to 1.
 constexpr float toUnitFloat(std::uint32_t x) { return static_cast<float>(x >> 8) * 0x1p-24f; }
 
@@ -145,23 +117,14 @@ class PixelSampler {
     return {toUnitFloat(reverseBits(laineKarras(i, s.x))), toUnitFloat(reverseBits(laineKarras(reversedSobolDimension1Fast(i), s.y)))};
   }
 
-  // Four sample indices, bit-reversed once for all the pairs that sample them.
-  struct Lanes {
-    simd::U4 reversedIndex;
-    explicit Lanes(simd::U4 sampleIndex) : reversedIndex(simd::reverseBits(sampleIndex)) {}
-  };
-  // get2D of four sample indices at once, lane by lane the same bits.
-  void get2D(const Lanes& lanes, std::uint32_t pair, simd::F4& x, simd::F4& y) const {
-    const Seeds& s = seeds_[pair];
-    const simd::U4 i = simd::reverseBits(simd::laineKarras(lanes.reversedIndex, s.shuffle)) & indexMask_;
-    x = simd::toUnitFloat(simd::reverseBits(simd::laineKarras(i, s.x)));
-    y = simd::toUnitFloat(simd::reverseBits(simd::laineKarras(simd::reversedSobolDimension1(i, indexMask_), s.y)));
-  }
-
- private:
+  // The per-pair seeds and the shuffle's index mask, for the packet kernel's get2D (lanes.inl).
   struct Seeds {
     std::uint32_t shuffle, x, y;
   };
+  const Seeds& seeds(std::uint32_t pair) const { return seeds_[pair]; }
+  std::uint32_t indexMask() const { return indexMask_; }
+
+ private:
   Seeds seeds_[kMaxPairs];
   std::uint32_t pairs_;
   std::uint32_t indexMask_;

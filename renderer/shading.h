@@ -16,7 +16,6 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/scene_description.h"
-#include "renderer/simd.h"
 #include "renderer/traceable_scene.h"
 
 namespace hashire::render {
@@ -35,9 +34,6 @@ struct Frame {
     b = glm::vec3(c, sign + n.y * n.y * a, -n.y);
   }
   glm::vec3 toWorld(glm::vec3 v) const { return t * v.x + b * v.y + n * v.z; }
-  simd::V4 toWorld(const simd::V4& v) const {
-    return {t.x * v.x + b.x * v.y + n.x * v.z, t.y * v.x + b.y * v.y + n.y * v.z, t.z * v.x + b.z * v.y + n.z * v.z};
-  }
 };
 
 // std::nearbyint and std::floor without a libm call (the x86-64 baseline has no SSE4.1 round): adding
@@ -79,12 +75,6 @@ inline glm::vec3 sampleCosineHemisphere(const Frame& frame, glm::vec2 u) {
   const float z = std::sqrt(std::max(0.0f, 1.0f - u.x));
   return frame.toWorld(glm::vec3(r * sc.y, r * sc.x, z));
 }
-inline simd::V4 sampleCosineHemisphere(const Frame& frame, simd::F4 ux, simd::F4 uy) {
-  const simd::F4 r = simd::sqrt(ux);
-  const simd::SinCos4 sc = simd::sinCosTurn(uy);
-  const simd::F4 z = simd::sqrt(simd::max(simd::splat(0.0f), 1.0f - ux));
-  return frame.toWorld(simd::V4{r * sc.cos, r * sc.sin, z});
-}
 
 class Sunlight {
  public:
@@ -101,14 +91,10 @@ class Sunlight {
     const glm::vec2 sc = sinCosTurn(u.y);
     return frame_.toWorld(glm::vec3(sinTheta * sc.y, sinTheta * sc.x, cosTheta));
   }
-  simd::V4 sampleDirection(simd::F4 ux, simd::F4 uy) const {
-    const simd::F4 cosTheta = 1.0f - ux * (1.0f - cosMax_);
-    const simd::F4 sinTheta = simd::sqrt(simd::max(simd::splat(0.0f), 1.0f - cosTheta * cosTheta));
-    const simd::SinCos4 sc = simd::sinCosTurn(uy);
-    return frame_.toWorld(simd::V4{sinTheta * sc.cos, sinTheta * sc.sin, cosTheta});
-  }
   glm::vec3 irradiance() const { return irradiance_; }
   bool enabled() const { return irradiance_.x > 0.0f || irradiance_.y > 0.0f || irradiance_.z > 0.0f; }
+  const Frame& frame() const { return frame_; }  // about the sun's centre
+  float cosMax() const { return cosMax_; }       // of the disc's angular radius
 
  private:
   Frame frame_;
@@ -124,10 +110,8 @@ class Skylight {
     const float h = std::clamp(direction.y, 0.0f, 1.0f);
     return horizon_ + (zenith_ - horizon_) * h;
   }
-  simd::V4 radiance(const simd::V4& direction) const {
-    const simd::F4 h = simd::clamp(direction.y, simd::splat(0.0f), simd::splat(1.0f));
-    return {horizon_.x + (zenith_.x - horizon_.x) * h, horizon_.y + (zenith_.y - horizon_.y) * h, horizon_.z + (zenith_.z - horizon_.z) * h};
-  }
+  glm::vec3 zenith() const { return zenith_; }
+  glm::vec3 horizon() const { return horizon_; }
 
  private:
   glm::vec3 zenith_, horizon_;
@@ -147,17 +131,9 @@ class SurfaceAlbedo {
     const auto cz = static_cast<long>(floorExact(p.z * invChecker_));
     return ((cx + cz) & 1) ? checker_ : ground_;
   }
-  // at() of four ground points (x, z), where `outOfRange` is false: a coordinate over 2^22 checker
-  // cells, which the lane-wise floor does not take, sets it.
-  simd::V4 ground(simd::F4 x, simd::F4 z, simd::I4& outOfRange) const {
-    using namespace simd;
-    const F4 gx = x * invChecker_, gz = z * invChecker_;
-    outOfRange = ~((abs(gx) < 0x1p22f) & (abs(gz) < 0x1p22f));
-    const F4 cx = select(outOfRange, splat(0.0f), floorSmall(gx)), cz = select(outOfRange, splat(0.0f), floorSmall(gz));
-    const I4 odd = ((__builtin_convertvector(cx, I4) + __builtin_convertvector(cz, I4)) & 1) != 0;
-    return {select(odd, splat(checker_.x), splat(ground_.x)), select(odd, splat(checker_.y), splat(ground_.y)),
-            select(odd, splat(checker_.z), splat(ground_.z))};
-  }
+  glm::vec3 ground() const { return ground_; }  // the ground's albedo, and the checker's other cells'
+  glm::vec3 checker() const { return checker_; }
+  float cellsPerMetre() const { return invChecker_; }
 
  private:
   glm::vec3 ground_, checker_;

@@ -15,7 +15,6 @@
 #include "geometry/scene_description.h"
 #include "renderer/camera.h"
 #include "renderer/embree_device.h"
-#include "renderer/simd.h"
 
 namespace hashire::render {
 
@@ -29,9 +28,6 @@ struct Bounds {
   }
   // Conservative: true unless the ray certainly misses the box within [tnear, tfar].
   bool mayHit(const Ray& ray) const;
-  // mayHit of four rays, lane by lane the same answer; of four parallel ones, given inverse(direction).
-  simd::I4 mayHit(const simd::V4& origin, const simd::V4& direction, float tnear, float tfar) const;
-  simd::I4 mayHitParallel(const simd::V4& origin, glm::vec3 inverseDirection, float tnear, float tfar) const;
 };
 
 // Object ids as written to the `id` channel: 0 the ground, 1.. the capsules then the spheres in file
@@ -131,34 +127,6 @@ inline bool Bounds::mayHit(const Ray& ray) const {
     tmax = std::min(tmax, std::max(t0, t1));
   }
   return !(tmax < tmin);  // NaN compares false: keep the ray
-}
-
-inline simd::I4 Bounds::mayHit(const simd::V4& origin, const simd::V4& direction, float tnear, float tfar) const {
-  using namespace simd;
-  F4 tmin = splat(tnear), tmax = splat(tfar);
-  const F4* o[3] = {&origin.x, &origin.y, &origin.z};
-  const F4* dir[3] = {&direction.x, &direction.y, &direction.z};
-  for (int a = 0; a < 3; ++a) {
-    const F4 tiny = floats(bits(splat(1e-30f)) | (bits(*dir[a]) & 0x80000000u));  // copysign
-    const F4 d = select(abs(*dir[a]) < 1e-30f, tiny, *dir[a]);
-    const F4 inv = 1.0f / d;
-    const F4 t0 = (lo[a] - *o[a]) * inv, t1 = (hi[a] - *o[a]) * inv;
-    tmin = max(tmin, min(t0, t1));
-    tmax = min(tmax, max(t0, t1));
-  }
-  return ~(tmax < tmin);
-}
-
-inline simd::I4 Bounds::mayHitParallel(const simd::V4& origin, glm::vec3 inverseDirection, float tnear, float tfar) const {
-  using namespace simd;
-  F4 tmin = splat(tnear), tmax = splat(tfar);
-  const F4* o[3] = {&origin.x, &origin.y, &origin.z};
-  for (int a = 0; a < 3; ++a) {
-    const F4 t0 = (lo[a] - *o[a]) * inverseDirection[a], t1 = (hi[a] - *o[a]) * inverseDirection[a];
-    tmin = max(tmin, min(t0, t1));
-    tmax = min(tmax, max(t0, t1));
-  }
-  return ~(tmax < tmin);
 }
 
 inline bool TraceableScene::intersectGround(const Ray& ray, float tfar, SurfaceHit& hit) const {

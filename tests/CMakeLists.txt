@@ -58,6 +58,11 @@ hashire_gtests(renderer_tests)
 
 # The architecture as a test: motion/ and geometry/ never see Embree or OIIO; renderer/ never sees motion/.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+# The AVX2 packet kernel shares no code with the rest and fuses no multiply-add (renderer/packet/).
+find_program(NM NAMES nm REQUIRED)
+find_program(OBJDUMP NAMES objdump REQUIRED)
+add_test(NAME packet_kernel_isa COMMAND ${CMAKE_COMMAND} "-DOBJECTS=$<TARGET_OBJECTS:hashire_renderer>" -DNM=${NM} -DOBJDUMP=${OBJDUMP}
+                                        -P ${CMAKE_CURRENT_SOURCE_DIR}/packet_isa.cmake)
 # Process start: hashire maps no OIIO until its first image (renderer/image_library.h).
 add_test(NAME start_maps_no_oiio COMMAND ${CMAKE_COMMAND} -DHASHIRE=$<TARGET_FILE:hashire> -P ${CMAKE_CURRENT_SOURCE_DIR}/start_libraries.cmake)
 # The code as .clang-format formats it.

@@ -1,6 +1,6 @@
 # The code is formatted by .clang-format: fails naming the first file that is not.
 # -DSOURCE_DIR=... -DCLANG_FORMAT=clang-format-14
-execute_process(COMMAND git ls-files "*.cpp" "*.h" WORKING_DIRECTORY "${SOURCE_DIR}" OUTPUT_VARIABLE files RESULT_VARIABLE code)
+execute_process(COMMAND git ls-files "*.cpp" "*.h" "*.inl" WORKING_DIRECTORY "${SOURCE_DIR}" OUTPUT_VARIABLE files RESULT_VARIABLE code)
 if(NOT code EQUAL 0)
   # Not a git checkout (an unpacked tarball): every source file under the libraries and tests.
   file(GLOB_RECURSE files RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/base/*.h" "${SOURCE_DIR}/geometry/*.[ch]*" "${SOURCE_DIR}/motion/*.[ch]*"

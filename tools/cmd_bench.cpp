@@ -11,6 +11,7 @@
 #include "geometry/scene_json.h"
 #include "renderer/bare_trace.h"
 #include "renderer/embree_device.h"
+#include "renderer/packet/packet_scene.h"
 #include "renderer/quality_benchmark.h"
 #include "renderer/render_frame.h"
 #include "renderer/traceable_scene.h"
@@ -222,11 +223,24 @@ int run(const Args& args) {
   const render::TraceableScene full(device, scene, {.analyticGround = true, .cullByBounds = true});
   // The floor is the bare one (hashed random numbers); beside it, the same with the renderer's
   // sampler, whose difference is the sampler's share.
+  // The frame uses the widest packets the CPU runs; what packets buy is measured beside it.
+  const bool avx2 = render::packetsSupported(render::Packets::kAvx2);
   std::vector<Measurement> m = {{"floor (hashed random numbers)", 1e30, {}},
                                 {"floor, the renderer's sampler", 1e30, {}},
-                                {"frame", 1e30, {}},
+                                {avx2 ? "frame (AVX2 packets)" : "frame (SSE2 packets)", 1e30, {}},
                                 {"frame, ground as Embree quad", 1e30, {}},
-                                {"frame, no box culling", 1e30, {}}};
+                                {"frame, no box culling", 1e30, {}},
+                                {"frame, SSE2 packets", 1e30, {}},
+                                {"frame, no packets", 1e30, {}}};
+  struct Variant {
+    const render::TraceableScene* scene;
+    render::Packets packets;
+  };
+  const Variant variants[] = {{&full, render::Packets::kFastest},
+                              {&embreeGround, render::Packets::kFastest},
+                              {&analyticGround, render::Packets::kFastest},
+                              {&full, render::Packets::kSse2},
+                              {&full, render::Packets::kOff}};
   auto keep = [](Measurement& into, double seconds, const render::RayCounts& rays) {
     if (seconds < into.seconds) into.seconds = seconds, into.rays = rays;
   };
@@ -235,9 +249,10 @@ int run(const Args& args) {
       const auto floor = render::traceFloor(device, scene, settings, f == 0 ? render::FloorRandom::kHash : render::FloorRandom::kRendererSampler);
       keep(m[f], floor.seconds, floor.rays);
     }
-    const render::TraceableScene* variants[] = {&full, &embreeGround, &analyticGround};
-    for (int v = 0; v < 3; ++v) {
-      const auto frame = render::renderFrame(*variants[v], scene, settings);
+    for (std::size_t v = 0; v < std::size(variants); ++v) {
+      render::RenderSettings s = settings;
+      s.packets = variants[v].packets;
+      const auto frame = render::renderFrame(*variants[v].scene, scene, s);
       keep(m[2 + v], frame.seconds, frame.rays);
     }
   }

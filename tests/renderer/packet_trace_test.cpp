@@ -1,23 +1,36 @@
 // The SIMD packet tracer is an optimisation, not a second renderer: every lane must carry the bits the
-// scalar code gives, function by function (Simd.*) and path by path, frame by frame (PacketTrace.*).
+// scalar code gives, function by function (Simd.*, the SSE2 build of packet/lanes.inl) and path by
+// path, frame by frame, in every build the CPU runs (PacketTrace.*).
 
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numbers>
 #include <vector>
 
+#include <emmintrin.h>
 #include <gtest/gtest.h>
 
 #include "geometry/scene_json.h"
+#include "renderer/packet/packet_scene.h"
 #include "renderer/render_frame.h"
 #include "test_scenes.h"
 
 namespace hashire::render {
+
+// The lane functions, built here as kernel_sse2.cpp builds them.
+namespace lanes4 {
+#define HASHIRE_LANES 4
+#include "renderer/packet/lanes.inl"
+#undef HASHIRE_LANES
+}  // namespace lanes4
+
 namespace {
 
-using simd::F4;
-using simd::U4;
+using lanes4::F;
+using lanes4::U;
+using F4 = lanes4::F;
 
 std::uint32_t bitsOf(float x) { return std::bit_cast<std::uint32_t>(x); }
 
@@ -39,11 +52,12 @@ void inLanes(const std::vector<float>& in, Check&& check) {
 TEST(Simd, SinCosTurnIsTheScalarOne) {
   const auto u = unitFloats();
   inLanes(u, [&](F4 lanes, std::size_t i) {
-    const simd::SinCos4 v = simd::sinCosTurn(lanes);
+    F sine, cosine;
+    lanes4::sinCosTurn(lanes, sine, cosine);
     for (int k = 0; k < 4; ++k) {
       const glm::vec2 s = sinCosTurn(u[i + k]);
-      ASSERT_EQ(bitsOf(v.sin[k]), bitsOf(s.x)) << u[i + k];
-      ASSERT_EQ(bitsOf(v.cos[k]), bitsOf(s.y)) << u[i + k];
+      ASSERT_EQ(bitsOf(sine[k]), bitsOf(s.x)) << u[i + k];
+      ASSERT_EQ(bitsOf(cosine[k]), bitsOf(s.y)) << u[i + k];
     }
   });
 }
@@ -55,7 +69,7 @@ TEST(Simd, SamplerLanesAreGet2D) {
       for (std::uint32_t pair = 0; pair < dims::count(2); ++pair)
         for (std::uint32_t first = 0; first < 64; first += 4) {
           F4 x, y;
-          sampler.get2D(PixelSampler::Lanes(simd::splat(first) + U4{0, 1, 2, 3}), pair, x, y);
+          lanes4::get2D(sampler, lanes4::reverseBits(lanes4::laneIndices(first)), pair, x, y);
           for (std::uint32_t k = 0; k < 4; ++k) {
             const glm::vec2 s = sampler.get2D(first + k, pair);
             ASSERT_EQ(bitsOf(x[k]), bitsOf(s.x)) << "spp " << spp << " pair " << pair << " index " << first + k;
@@ -65,32 +79,26 @@ TEST(Simd, SamplerLanesAreGet2D) {
     }
 }
 
-TEST(Simd, FilterCameraAndLightsAreTheScalarOnes) {
+TEST(Simd, LightsAndFramesAreTheScalarOnes) {
   const auto u = unitFloats();
   const SceneDescription scene = loadScene(HASHIRE_SOURCE_DIR "/scenes/bench/pose.json");
-  const OrthographicCamera camera(scene.camera, 1280, 720, 12.0f);
   const Sunlight sun(scene.sun);
-  const Skylight sky(scene.sky);
   const Frame frame(glm::normalize(glm::vec3(0.3f, -0.8f, 0.52f)));
-  auto same = [](const simd::V4& v, int k, glm::vec3 s) {
+  auto same = [](const lanes4::V3& v, int k, glm::vec3 s) {
     return bitsOf(v.x[k]) == bitsOf(s.x) && bitsOf(v.y[k]) == bitsOf(s.y) && bitsOf(v.z[k]) == bitsOf(s.z);
   };
-  inLanes(u, [&](F4 a, std::size_t i) {
+  inLanes(u, [&](F a, std::size_t i) {
     // The second coordinate runs the other way, so that the pairs are not all on the diagonal.
-    const F4 b{u[u.size() - 1 - i], u[u.size() - 2 - i], u[u.size() - 3 - i], u[u.size() - 4 - i]};
-    F4 ox, oy;
-    sampleFilterOffset(a, b, ox, oy);
-    const simd::V4 origins = camera.origins(a * 1280.0f, b * 720.0f);
-    const simd::V4 toSun = sun.sampleDirection(a, b);
-    const simd::V4 bounce = sampleCosineHemisphere(frame, a, b);
-    const simd::V4 skyward = sky.radiance(simd::V4{a, b - 0.5f, a * b});
+    const F b{u[u.size() - 1 - i], u[u.size() - 2 - i], u[u.size() - 3 - i], u[u.size() - 4 - i]};
+    F sine, cosine;
+    lanes4::sinCosTurn(b, sine, cosine);
+    const F cosSun = 1.0f - a * (1.0f - sun.cosMax());
+    const F sinSun = lanes4::sqrt(lanes4::max(lanes4::splat(0.0f), 1.0f - cosSun * cosSun));
+    const lanes4::V3 toSun = lanes4::toWorld(sun.frame().t, sun.frame().b, sun.frame().n, {sinSun * cosine, sinSun * sine, cosSun});
+    const lanes4::V3 turned = lanes4::toWorld(frame.t, frame.b, frame.n, {a, b, a * b});
     for (int k = 0; k < 4; ++k) {
-      const glm::vec2 o = sampleFilterOffset({a[k], b[k]});
-      ASSERT_TRUE(bitsOf(ox[k]) == bitsOf(o.x) && bitsOf(oy[k]) == bitsOf(o.y)) << a[k] << ", " << b[k];
-      ASSERT_TRUE(same(origins, k, camera.generate({a[k] * 1280.0f, b[k] * 720.0f}).origin)) << a[k] << ", " << b[k];
       ASSERT_TRUE(same(toSun, k, sun.sampleDirection({a[k], b[k]}))) << a[k] << ", " << b[k];
-      ASSERT_TRUE(same(bounce, k, sampleCosineHemisphere(frame, {a[k], b[k]}))) << a[k] << ", " << b[k];
-      ASSERT_TRUE(same(skyward, k, sky.radiance({a[k], b[k] - 0.5f, a[k] * b[k]}))) << a[k] << ", " << b[k];
+      ASSERT_TRUE(same(turned, k, frame.toWorld({a[k], b[k], a[k] * b[k]}))) << a[k] << ", " << b[k];
     }
   });
 }
@@ -107,7 +115,7 @@ TEST(Simd, BoxTestIsTheScalarOne) {
   constexpr float nan = std::numeric_limits<float>::quiet_NaN();
   int hits = 0;
   for (int n = 0; n < 20000; ++n) {
-    simd::V4 o, d;
+    lanes4::V3 o, d;
     for (int k = 0; k < 4; ++k) {
       o.x[k] = next(), o.y[k] = next() + 1.0f, o.z[k] = next();
       d.x[k] = next(), d.y[k] = next(), d.z[k] = next();
@@ -115,10 +123,13 @@ TEST(Simd, BoxTestIsTheScalarOne) {
       if (n % 11 == k) d.x[k] = -0.0f;
       if (n == 5 && k == 2) d.z[k] = nan;  // kept, as mayHit keeps it
     }
-    const simd::I4 lanes = box.mayHit(o, d, 0.0f, 1e30f);
+    const lanes4::I lanes = lanes4::mayHit(box.lo, box.hi, o, d);
+    const glm::vec3 shared(d.x[0], d.y[0], d.z[0]);  // and four parallel rays
+    const lanes4::I parallel = lanes4::mayHitParallel(box.lo, box.hi, o, {slabInverse(shared.x), slabInverse(shared.y), slabInverse(shared.z)});
     for (int k = 0; k < 4; ++k) {
       const bool scalar = box.mayHit(Ray{{o.x[k], o.y[k], o.z[k]}, {d.x[k], d.y[k], d.z[k]}});
       ASSERT_EQ(lanes[k] != 0, scalar) << n << " lane " << k;
+      ASSERT_EQ(parallel[k] != 0, box.mayHit(Ray{{o.x[k], o.y[k], o.z[k]}, shared})) << n << " lane " << k;
       hits += scalar;
     }
   }
@@ -143,7 +154,8 @@ struct Variant {
   glm::dvec3 target{0.2, 0.9, 0.0};
 };
 
-// Every lane of every packet of a small frame against trace, sample by sample, and the ray counts.
+// Every lane of every packet of a small frame against cameraSample + trace, sample by sample, and
+// the ray counts, for each build of the kernel the CPU runs.
 void expectPacketsAreTrace(const Variant& v) {
   SceneDescription scene = loadScene(HASHIRE_SOURCE_DIR "/scenes/bench/pose.json");
   if (!v.sun) scene.sun.irradiance = glm::dvec3(0.0);
@@ -157,36 +169,39 @@ void expectPacketsAreTrace(const Variant& v) {
   EmbreeDevice device;
   TraceableScene traceable(device, instants);
   const Integrator integrator(traceable, scene, v.bounces);
-  const int width = 96, height = 54, spp = 8;
+  const int width = 96, height = 54;
   const OrthographicCamera camera = makeCamera(scene.camera, width, height, traceable.bodyBounds());
-  ASSERT_TRUE(integrator.packetsApply(camera.forward()));
-  RayCounts packetCounts, aloneCounts;
-  int bodyLanes = 0, shadowedLanes = 0;
-  for (int py = 0; py < height; ++py)
-    for (int px = 0; px < width; ++px) {
-      const PixelSampler sampler(px, py, 3, 9, spp, v.bounces);
-      for (std::uint32_t first = 0; first < spp; first += 4) {
-        const CameraSamples4 c = cameraSamples(camera, sampler, first, px, py, v.blur);
-        PathSample lanes[4];
-        integrator.tracePacket(c.rays, sampler, first, lanes, packetCounts);
-        for (std::uint32_t k = 0; k < 4; ++k) {
-          const CameraSample alone = cameraSample(camera, sampler, first + k, px, py, v.blur);
-          const Ray lane = c.rays.ray(static_cast<int>(k));
-          ASSERT_EQ(std::memcmp(&alone.ray, &lane, sizeof(Ray)), 0);
-          const PathSample s = integrator.trace(alone.ray, sampler, first + k, aloneCounts);
+  const std::optional<PacketScene> packetScene = makePacketScene(traceable, integrator, camera, v.blur);
+  ASSERT_TRUE(packetScene);
+  for (const Packets packets : {Packets::kSse2, Packets::kAvx2}) {
+    if (!packetsSupported(packets)) continue;  // no AVX2 here: the fastest is SSE2, tested
+    // 12 samples: an eight-lane packet and a four-lane one in the AVX2 build, three in SSE2's.
+    constexpr int spp = 12;
+    RayCounts packetCounts, aloneCounts;
+    int bodyLanes = 0, shadowedLanes = 0;
+    for (int py = 0; py < height; ++py)
+      for (int px = 0; px < width; ++px) {
+        const PixelSampler sampler(px, py, 3, 9, spp, v.bounces);
+        PathSample lanes[spp];
+        glm::vec2 offsets[spp];
+        ASSERT_EQ(tracePackets(packets, *packetScene, sampler, px, py, 0, spp, lanes, offsets, packetCounts), spp);
+        for (std::uint32_t k = 0; k < spp; ++k) {
+          const CameraSample alone = cameraSample(camera, sampler, k, px, py, v.blur);
+          ASSERT_EQ(std::memcmp(&alone.offset, &offsets[k], sizeof(glm::vec2)), 0) << v.name;
+          const PathSample s = integrator.trace(alone.ray, sampler, k, aloneCounts);
           expectSameSample(lanes[k], s, v.name);
           bodyLanes += s.object > 0;
           shadowedLanes += s.object == kGroundId && !s.openGround;
         }
       }
+    EXPECT_EQ(packetCounts.camera, aloneCounts.camera) << v.name;
+    EXPECT_EQ(packetCounts.shadow, aloneCounts.shadow) << v.name;
+    EXPECT_EQ(packetCounts.bounce, aloneCounts.bounce) << v.name;
+    // The frame tested both ways out of the packet's path, or the comparison proves little.
+    if (v.target == Variant{}.target) {
+      EXPECT_GT(bodyLanes, 100) << v.name;
+      EXPECT_GT(shadowedLanes, 100) << v.name;
     }
-  EXPECT_EQ(packetCounts.camera, aloneCounts.camera) << v.name;
-  EXPECT_EQ(packetCounts.shadow, aloneCounts.shadow) << v.name;
-  EXPECT_EQ(packetCounts.bounce, aloneCounts.bounce) << v.name;
-  // The frame tested both ways out of the packet's path, or the comparison proves little.
-  if (v.target == Variant{}.target) {
-    EXPECT_GT(bodyLanes, 100) << v.name;
-    EXPECT_GT(shadowedLanes, 100) << v.name;
   }
 }
 
@@ -206,14 +221,22 @@ TEST(PacketTrace, FramesAreBitIdenticalWithAndWithoutPackets) {
   const SceneDescription scene = loadScene(HASHIRE_SOURCE_DIR "/scenes/bench/pose.json");
   EmbreeDevice device;
   TraceableScene traceable(device, scene);
-  for (int spp : {4, 6, 16}) {  // 6: a packet, then two samples alone
-    RenderSettings with = testing::settings(160, 90, spp, 1, 2);
-    RenderSettings without = with;
-    without.packets = false;
-    const FrameResult a = renderFrame(traceable, scene, with), b = renderFrame(traceable, scene, without);
-    ASSERT_EQ(a.film.data().size(), b.film.data().size());
-    EXPECT_EQ(0, std::memcmp(a.film.data().data(), b.film.data().data(), a.film.data().size() * sizeof(float))) << spp << " spp";
-    EXPECT_EQ(a.rays.total(), b.rays.total()) << spp << " spp";
+  // 6: a four-lane packet and two alone; 16 and 40: eight-lane packets (40 spans two of the
+  // renderer's batches of samples).
+  for (int spp : {4, 6, 16, 40}) {
+    RenderSettings alone = testing::settings(160, 90, spp, 1, 2);
+    alone.packets = Packets::kOff;
+    const FrameResult reference = renderFrame(traceable, scene, alone);
+    for (const Packets packets : {Packets::kSse2, Packets::kAvx2, Packets::kFastest}) {
+      if (!packetsSupported(packets)) continue;
+      RenderSettings with = alone;
+      with.packets = packets;
+      const FrameResult a = renderFrame(traceable, scene, with);
+      ASSERT_EQ(a.film.data().size(), reference.film.data().size());
+      EXPECT_EQ(0, std::memcmp(a.film.data().data(), reference.film.data().data(), a.film.data().size() * sizeof(float)))
+          << spp << " spp, packets " << static_cast<int>(packets);
+      EXPECT_EQ(a.rays.total(), reference.rays.total()) << spp << " spp";
+    }
   }
 }
 

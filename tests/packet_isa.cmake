@@ -1,0 +1,42 @@
+# The AVX2 packet kernel may only run where the CPU has AVX2, so its object must hold no code another
+# object could end up calling: every function it defines is in hashire::render::avx2 (an inline
+# function of a shared header, emitted here in AVX2 instructions, could be the copy the linker keeps
+# for the SSE2 code). And it holds no fused multiply-add, which would change the bits (lanes.inl).
+# OBJECTS: the renderer's object files; NM, OBJDUMP: binutils.
+set(object "")
+foreach(o IN LISTS OBJECTS)
+  if(o MATCHES "kernel_avx2\\.cpp\\.o$")
+    set(object "${o}")
+  endif()
+endforeach()
+if(NOT object)
+  message(FATAL_ERROR "no kernel_avx2 object among: ${OBJECTS}")
+endif()
+execute_process(COMMAND ${NM} --defined-only -C "${object}" OUTPUT_VARIABLE symbols RESULT_VARIABLE code)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${object}")
+endif()
+string(REPLACE "\n" ";" lines "${symbols}")
+set(functions 0)
+foreach(line IN LISTS lines)
+  # Code another object can link to: T global, W/w weak (inline functions), i indirect. Local ones
+  # (t: the anonymous namespace, a sanitizer's module constructor) are called from here only.
+  if(line MATCHES "^[0-9a-f]+ ([TWwi]) (.*)$")
+    math(EXPR functions "${functions} + 1")
+    set(name "${CMAKE_MATCH_2}")
+    if(NOT name MATCHES "^hashire::render::avx2::")
+      message(FATAL_ERROR "kernel_avx2 defines ${name} outside hashire::render::avx2: an AVX2 copy the SSE2 code may call")
+    endif()
+  endif()
+endforeach()
+if(functions EQUAL 0)
+  message(FATAL_ERROR "no functions found in ${object}:\n${symbols}")
+endif()
+execute_process(COMMAND ${OBJDUMP} -d "${object}" OUTPUT_VARIABLE code)
+if(code MATCHES "vfn?m(add|sub)[0-9]")
+  message(FATAL_ERROR "kernel_avx2 contains a fused multiply-add")
+endif()
+if(NOT code MATCHES "vpmulld" OR NOT code MATCHES "vpshufb")
+  message(FATAL_ERROR "kernel_avx2 has no vpmulld or vpshufb: is it built for AVX2?")
+endif()
+message(STATUS "kernel_avx2: ${functions} linkable functions, all in hashire::render::avx2, no FMA")
