@@ -49,23 +49,30 @@ void AdaptiveFrame::sampleUpTo(PixelState& s, int px, int py, int target, RayCou
     for (int b = kErrorBlocks / 2; b < kErrorBlocks; ++b) s.blocks[b] = 0.0f;
   }
   const int blockSize = std::max(1, target / kErrorBlocks);
-  for (; s.taken < target; ++s.taken) {
-    const auto index = static_cast<std::uint32_t>(s.taken);
-    const CameraSample c = cameraSample(job_.camera, sampler, index, px, py, job_.motionBlur);
-    PathSample sample = job_.integrator.trace(c.ray, sampler, index, counts);
-    // With the control variate a sample counts as its difference from the open ground's
-    // prediction, and the pixel is the prediction's expectation plus their mean.
-    if (s.controlVariate) {
-      if (sample.openGround) {
-        sample.radiance = glm::vec3(0.0f), sample.albedo = glm::vec3(0.0f);  // exactly the prediction
-      } else {
-        const OpenGround::Value predicted = job_.ground->sample(c.ray, sampler, index);
-        sample.radiance -= predicted.radiance;
-        sample.albedo -= predicted.albedo;
+  PathSample samples[kSampleBatch];
+  glm::vec2 offsets[kSampleBatch];
+  while (s.taken < target) {
+    const int count = std::min(kSampleBatch, target - s.taken);
+    const auto first = static_cast<std::uint32_t>(s.taken);
+    job_.tracer.trace(sampler, px, py, first, count, samples, offsets, counts);
+    for (int i = 0; i < count; ++i, ++s.taken) {
+      PathSample& sample = samples[i];
+      // With the control variate a sample counts as its difference from the open ground's
+      // prediction, and the pixel is the prediction's expectation plus their mean.
+      if (s.controlVariate) {
+        if (sample.openGround) {
+          sample.radiance = glm::vec3(0.0f), sample.albedo = glm::vec3(0.0f);  // exactly the prediction
+        } else {
+          const auto index = first + static_cast<std::uint32_t>(i);
+          const CameraSample c = cameraSample(job_.tracer.camera, sampler, index, px, py, job_.tracer.motionBlur);
+          const OpenGround::Value predicted = job_.ground->sample(c.ray, sampler, index);
+          sample.radiance -= predicted.radiance;
+          sample.albedo -= predicted.albedo;
+        }
       }
+      s.acc.add(sample, offsets[i]);
+      s.blocks[std::min(kErrorBlocks - 1, s.taken / blockSize)] += luminance(sample.radiance);
     }
-    s.acc.add(sample, c.offset);
-    s.blocks[std::min(kErrorBlocks - 1, s.taken / blockSize)] += luminance(sample.radiance);
   }
 }
 

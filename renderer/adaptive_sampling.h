@@ -21,6 +21,7 @@
 #include "renderer/film.h"
 #include "renderer/integrator.h"
 #include "renderer/open_ground.h"
+#include "renderer/packet/packet_scene.h"
 #include "renderer/pixel_accumulator.h"
 #include "renderer/render_settings.h"
 
@@ -41,10 +42,8 @@ constexpr int kErrorBlocks = 8;
 double relativeError(const float (&blockMeans)[kErrorBlocks], double mean);
 
 struct AdaptiveJob {
-  const Integrator& integrator;
-  const OrthographicCamera& camera;
+  const SampleTracer& tracer;  // camera, integrator, packets
   const RenderSettings& settings;
-  bool motionBlur;
   const OpenGround* ground;  // the control variate (open_ground.h), or null
 };
 

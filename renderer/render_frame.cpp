@@ -46,25 +46,15 @@ OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, 
 
 namespace {
 
-// `packets`, when given: as many samples as whole packets hold through the SIMD kernel (the same
-// bits as one by one, packet/packet_scene.h), a batch at a time, the rest alone.
-void renderPixel(const Integrator& integrator, const OrthographicCamera& camera, const RenderSettings& settings, bool motionBlur,
-                 const PacketScene* packets, int px, int py, float* out, RayCounts& counts) {
+void renderPixel(const SampleTracer& tracer, const RenderSettings& settings, int px, int py, float* out, RayCounts& counts) {
   const PixelSampler sampler(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py), settings.frame, settings.seed, settings.spp,
                              settings.bounces);
   PixelAccumulator acc;
-  constexpr int kBatch = 32;
-  PathSample samples[kBatch];
-  glm::vec2 offsets[kBatch];
-  for (int base = 0; base < settings.spp; base += kBatch) {
-    const int count = std::min(kBatch, settings.spp - base);
-    const auto first = static_cast<std::uint32_t>(base);
-    const int packed = packets ? tracePackets(settings.packets, *packets, sampler, px, py, first, count, samples, offsets, counts) : 0;
-    for (int i = packed; i < count; ++i) {
-      const CameraSample c = cameraSample(camera, sampler, first + static_cast<std::uint32_t>(i), px, py, motionBlur);
-      samples[i] = integrator.trace(c.ray, sampler, first + static_cast<std::uint32_t>(i), counts);
-      offsets[i] = c.offset;
-    }
+  PathSample samples[kSampleBatch];
+  glm::vec2 offsets[kSampleBatch];
+  for (int base = 0; base < settings.spp; base += kSampleBatch) {
+    const int count = std::min(kSampleBatch, settings.spp - base);
+    tracer.trace(sampler, px, py, static_cast<std::uint32_t>(base), count, samples, offsets, counts);
     for (int i = 0; i < count; ++i) acc.add(samples[i], offsets[i]);
   }
   acc.write(out, settings.spp);
@@ -99,17 +89,16 @@ FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& des
       });
     });
   };
+  std::optional<PacketScene> packets;
+  if (settings.packets != Packets::kOff) packets = makePacketScene(scene, integrator, result.camera, motionBlur);
+  const SampleTracer tracer{integrator, result.camera, motionBlur, packets ? &*packets : nullptr, settings.packets};
   if (!settings.adaptive()) {
-    std::optional<PacketScene> packets;
-    if (settings.packets != Packets::kOff) packets = makePacketScene(scene, integrator, result.camera, motionBlur);
-    eachPixel([&](int x, int y, RayCounts& counts) {
-      renderPixel(integrator, result.camera, settings, motionBlur, packets ? &*packets : nullptr, x, y, result.film.pixel(x, y), counts);
-    });
+    eachPixel([&](int x, int y, RayCounts& counts) { renderPixel(tracer, settings, x, y, result.film.pixel(x, y), counts); });
   } else {
     std::optional<OpenGround> ground;
     if (settings.openGroundModel)
       ground = OpenGround::make(desc, result.camera, scene.bodyBounds(), settings.width, settings.height, settings.bounces);
-    const AdaptiveJob job{integrator, result.camera, settings, motionBlur, ground ? &*ground : nullptr};
+    const AdaptiveJob job{tracer, settings, ground ? &*ground : nullptr};
     AdaptiveFrame frame(job, result.film);
     do {
       eachPixel([&](int x, int y, RayCounts& counts) { frame.samplePixel(x, y, counts); });

@@ -36,6 +36,9 @@ inline CameraSample cameraSample(const OrthographicCamera& camera, const PixelSa
   return {offset, ray};
 }
 
+// Samples are traced kSampleBatch at a time into a pixel's own arrays (on the stack), then added up.
+constexpr int kSampleBatch = 32;
+
 // The camera for a description and resolution, its ray-start plane clear of everything in `bounds`.
 OrthographicCamera makeCamera(const ObliqueOrthographicCamera& desc, int width, int height, const Bounds& bounds);
 

@@ -228,8 +228,8 @@ int run(const Args& args) {
   std::vector<Measurement> m = {{"floor (hashed random numbers)", 1e30, {}},
                                 {"floor, the renderer's sampler", 1e30, {}},
                                 {avx2 ? "frame (AVX2 packets)" : "frame (SSE2 packets)", 1e30, {}},
-                                {"frame, ground as Embree quad", 1e30, {}},
-                                {"frame, no box culling", 1e30, {}},
+                                {"frame, ground as Embree quad (no packets)", 1e30, {}},
+                                {"frame, no box culling (no packets)", 1e30, {}},
                                 {"frame, SSE2 packets", 1e30, {}},
                                 {"frame, no packets", 1e30, {}}};
   struct Variant {

@@ -1,5 +1,7 @@
 #include "renderer/packet/packet_scene.h"
 
+#include "renderer/render_frame.h"
+
 namespace hashire::render {
 
 std::optional<PacketScene> makePacketScene(const TraceableScene& scene, const Integrator& integrator, const OrthographicCamera& camera,
@@ -55,6 +57,17 @@ int tracePackets(Packets packets, const PacketScene& scene, const PixelSampler& 
   // What is left over from eight-lane packets, in four.
   return done +
          sse2::tracePackets(scene, sampler, px, py, first + static_cast<std::uint32_t>(done), count - done, samples + done, offsets + done, counts);
+}
+
+void SampleTracer::trace(const PixelSampler& sampler, int px, int py, std::uint32_t first, int count, PathSample* samples, glm::vec2* offsets,
+                         RayCounts& counts) const {
+  const int packed = packets ? tracePackets(build, *packets, sampler, px, py, first, count, samples, offsets, counts) : 0;
+  for (int i = packed; i < count; ++i) {
+    const std::uint32_t index = first + static_cast<std::uint32_t>(i);
+    const CameraSample c = cameraSample(camera, sampler, index, px, py, motionBlur);
+    samples[i] = integrator.trace(c.ray, sampler, index, counts);
+    offsets[i] = c.offset;
+  }
 }
 
 }  // namespace hashire::render

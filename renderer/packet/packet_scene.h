@@ -55,6 +55,19 @@ bool packetsSupported(Packets packets);
 int tracePackets(Packets packets, const PacketScene& scene, const PixelSampler& sampler, int px, int py, std::uint32_t first, int count,
                  PathSample* samples, glm::vec2* offsets, RayCounts& counts);
 
+// A pixel's samples as fixed and adaptive sampling take them: in packets where they apply, the
+// rest alone (cameraSample + Integrator::trace), the same bits either way.
+struct SampleTracer {
+  const Integrator& integrator;
+  const OrthographicCamera& camera;
+  bool motionBlur = false;
+  const PacketScene* packets = nullptr;  // null: every sample alone
+  Packets build = Packets::kFastest;
+  // Samples first..first+count−1 of pixel (px, py): each PathSample and filter offset at i − first.
+  void trace(const PixelSampler& sampler, int px, int py, std::uint32_t first, int count, PathSample* samples, glm::vec2* offsets,
+             RayCounts& counts) const;
+};
+
 // The two builds (kernel_sse2.cpp, kernel_avx2.cpp).
 namespace sse2 {
 int tracePackets(const PacketScene&, const PixelSampler&, int px, int py, std::uint32_t first, int count, PathSample*, glm::vec2*, RayCounts&);

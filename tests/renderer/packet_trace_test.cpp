@@ -240,5 +240,26 @@ TEST(PacketTrace, FramesAreBitIdenticalWithAndWithoutPackets) {
   }
 }
 
+// Adaptive sampling takes its passes' samples through the same packets.
+TEST(PacketTrace, AdaptiveFramesAreBitIdenticalWithAndWithoutPackets) {
+  const SceneDescription scene = loadScene(HASHIRE_SOURCE_DIR "/scenes/bench/pose.json");
+  EmbreeDevice device;
+  TraceableScene traceable(device, scene);
+  for (const bool controlVariate : {false, true}) {
+    RenderSettings alone = testing::settings(160, 90, 128, 1, 2);
+    alone.noiseThreshold = 0.02;
+    alone.openGroundModel = controlVariate;
+    alone.packets = Packets::kOff;
+    RenderSettings with = alone;
+    with.packets = Packets::kFastest;
+    const FrameResult a = renderFrame(traceable, scene, with), b = renderFrame(traceable, scene, alone);
+    EXPECT_EQ(0, std::memcmp(a.film.data().data(), b.film.data().data(), a.film.data().size() * sizeof(float))) << controlVariate;
+    EXPECT_EQ(a.rays.total(), b.rays.total());
+    // Some pixels stopped early and some went on: the passes were tested, not only the first.
+    EXPECT_LT(a.rays.camera, 160u * 90u * 128u);
+    EXPECT_GT(a.rays.camera, 160u * 90u * 16u);
+  }
+}
+
 }  // namespace
 }  // namespace hashire::render
