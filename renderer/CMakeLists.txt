@@ -11,6 +11,7 @@ add_library(hashire_renderer
   bare_trace.cpp
   burn_in.cpp
   camera.cpp
+  camera_silhouette.cpp
   display_encoder.cpp
   embree_device.cpp
   filtered_checker.cpp

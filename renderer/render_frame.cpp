@@ -89,8 +89,12 @@ FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& des
       });
     });
   };
+  std::optional<CameraSilhouette> silhouette;
   std::optional<PacketScene> packets;
-  if (settings.packets != Packets::kOff) packets = makePacketScene(scene, integrator, result.camera, motionBlur);
+  if (settings.packets != Packets::kOff) {
+    silhouette.emplace(scene.bodyParts(), result.camera, settings.width, settings.height);
+    packets = makePacketScene(scene, integrator, result.camera, motionBlur, *silhouette, settings.width);
+  }
   const SampleTracer tracer{integrator, result.camera, motionBlur, packets ? &*packets : nullptr, settings.packets};
   if (!settings.adaptive()) {
     eachPixel([&](int x, int y, RayCounts& counts) { renderPixel(tracer, settings, x, y, result.film.pixel(x, y), counts); });

@@ -146,6 +146,7 @@ void TraceableScene::buildBody(Body& body) {
 
 void TraceableScene::writeBuffers(const std::vector<SceneDescription>& instants) {
   bounds_ = Bounds{};
+  parts_.assign(timeSteps_, {});
   ground_ = instants.front().ground.enabled;
   for (const auto& scene : instants)
     HASHIRE_CHECK(scene.capsules.size() == capsuleCount_ && scene.spheres.size() == sphereCount_,
@@ -181,6 +182,7 @@ void TraceableScene::writeStep(Body& body, const SceneDescription& scene, unsign
       q[4] = b.x, q[5] = b.y, q[6] = b.z, q[7] = r;
       bounds_.extend(a, r);
       bounds_.extend(b, r);
+      parts_[step].push_back({a, b, r});
     }
     rtcUpdateGeometryBuffer(body.capsules, RTC_BUFFER_TYPE_VERTEX, step);
     // The same (x, y, z, r) records, read as points: each end's sphere.
@@ -197,6 +199,7 @@ void TraceableScene::writeStep(Body& body, const SceneDescription& scene, unsign
       float* q = v + 4 * i;
       q[0] = c.x, q[1] = c.y, q[2] = c.z, q[3] = r;
       bounds_.extend(c, r);
+      parts_[step].push_back({c, c, r});
     }
     rtcUpdateGeometryBuffer(body.spheres, RTC_BUFFER_TYPE_VERTEX, step);
   }

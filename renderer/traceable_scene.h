@@ -30,6 +30,13 @@ struct Bounds {
   bool mayHit(const Ray& ray) const;
 };
 
+// A capsule (a sphere when a = b) of a body at one instant of the shutter, as Embree was given it.
+// TraceableScene::bodyParts holds them instant by instant, each instant's in the same order.
+struct BodyPart {
+  glm::vec3 a, b;
+  float radius;
+};
+
 // Object ids as written to the `id` channel: 0 the ground, 1.. the capsules then the spheres in file
 // order (SceneDescription::objectNames()), −1 nothing (sky).
 constexpr int kGroundId = 0;
@@ -78,8 +85,9 @@ class TraceableScene {
   bool intersectEmbree(const Ray& ray, SurfaceHit& hit) const;
   bool occludedEmbree(const Ray& ray) const;
 
-  // Every body's box together.
+  // Every body's box together, and every part of every body at every instant.
   const Bounds& bodyBounds() const { return bounds_; }
+  const std::vector<std::vector<BodyPart>>& bodyParts() const { return parts_; }
   bool groundEnabled() const { return ground_; }
   const TraceOptions& options() const { return options_; }
   std::size_t groupCount() const { return bodies_.size(); }
@@ -112,6 +120,7 @@ class TraceableScene {
   std::size_t capsuleCount_ = 0;
   std::size_t sphereCount_ = 0;
   Bounds bounds_;
+  std::vector<std::vector<BodyPart>> parts_;  // [instant][part]
   bool ground_ = true;
 };
 

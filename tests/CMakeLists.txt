@@ -34,6 +34,7 @@ add_executable(renderer_tests
   renderer/adaptive_sampling_test.cpp
   renderer/burn_in_test.cpp
   renderer/bare_trace_test.cpp
+  renderer/camera_silhouette_test.cpp
   renderer/camera_test.cpp
   renderer/determinism_test.cpp
   renderer/embree_device_test.cpp

@@ -275,7 +275,7 @@ int run(const Args& args) {
   fmt::print("bench: {}\n  {}x{}, {} spp, {} bounce, {} threads, best of {}\n", args.scene, settings.width, settings.height, settings.spp,
              settings.bounces, threads, args.repeat);
   for (const auto& x : m)
-    fmt::print("  {:<30} {:7.3f} s  {:6.2f} M rays (camera {:.2f}, shadow {:.2f}, bounce {:.2f})  {:6.1f} Mrays/s\n", x.name, x.seconds,
+    fmt::print("  {:<42} {:7.3f} s  {:6.2f} M rays (camera {:.2f}, shadow {:.2f}, bounce {:.2f})  {:6.1f} Mrays/s\n", x.name, x.seconds,
                render::millions(x.rays.total()), render::millions(x.rays.camera), render::millions(x.rays.shadow), render::millions(x.rays.bounce),
                x.mrays());
   fmt::print("  ratio frame/floor: {:.3f}; the renderer's sampler costs the floor {:+.3f} s\n", ratio, samplerSeconds);

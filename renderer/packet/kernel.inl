@@ -59,7 +59,8 @@ void tracePacket(const PacketScene& ps, const PixelSampler& sampler, int px, int
   // The camera ray: the ground (makePacketScene: the rays come down), unless a body is in front.
   const F t = -camera.y / ps.forward.y;
   alone |= ~((t > 0.0f) & (t < 1e30f));
-  if (const I box = mayHitParallel(ps.boxLo, ps.boxHi, camera, ps.inverseForward) & ~alone; any(box))
+  const bool bodyNear = ps.silhouette[static_cast<std::size_t>(py) * static_cast<std::size_t>(ps.width) + static_cast<std::size_t>(px)] != 0;
+  if (const I box = bodyNear ? mayHitParallel(ps.boxLo, ps.boxHi, camera, ps.inverseForward) & ~alone : splat(0); any(box))
     for (int k = 0; k < kLanes; ++k) {
       if (!box[k]) continue;
       setRay(ray, camera, down, time, k);

@@ -5,7 +5,7 @@
 namespace hashire::render {
 
 std::optional<PacketScene> makePacketScene(const TraceableScene& scene, const Integrator& integrator, const OrthographicCamera& camera,
-                                           bool motionBlur) {
+                                           bool motionBlur, const CameraSilhouette& silhouette, int width) {
   const TraceOptions& options = scene.options();
   if (!options.analyticGround || !options.cullByBounds || !scene.groundEnabled() || !(camera.forward().y < 0.0f)) return std::nullopt;
   PacketScene p;
@@ -23,6 +23,8 @@ std::optional<PacketScene> makePacketScene(const TraceableScene& scene, const In
   p.motionBlur = motionBlur;
   p.boxLo = scene.bodyBounds().lo;
   p.boxHi = scene.bodyBounds().hi;
+  p.silhouette = silhouette.pixels();
+  p.width = width;
   p.groundAlbedo = integrator.albedo().ground();
   p.checkerAlbedo = integrator.albedo().checker();
   p.cellsPerMetre = integrator.albedo().cellsPerMetre();

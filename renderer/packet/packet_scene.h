@@ -16,6 +16,7 @@
 #include <glm/vec3.hpp>
 
 #include "renderer/camera.h"
+#include "renderer/camera_silhouette.h"
 #include "renderer/integrator.h"
 #include "renderer/render_settings.h"
 
@@ -30,6 +31,9 @@ struct PacketScene {
   float viewWidth = 0, viewHeight = 0, invWidth = 0, invHeight = 0;
   bool motionBlur = false;
   glm::vec3 boxLo, boxHi;  // TraceableScene::bodyBounds
+  // CameraSilhouette::pixels, a byte a pixel, `width` to a row: where a camera ray may meet a body.
+  const std::uint8_t* silhouette = nullptr;
+  int width = 0;
   // SurfaceAlbedo's ground, Sunlight, Skylight, and the Frame about the ground's normal.
   glm::vec3 groundAlbedo, checkerAlbedo;
   float cellsPerMetre = 0;
@@ -43,8 +47,9 @@ struct PacketScene {
 
 // The packet scene of a frame, or nothing when the packet path does not apply: the ground is not
 // the analytic one, the box does not cull, or the camera does not look down.
+// `silhouette` is the frame's, kept alive by the caller (camera_silhouette.h).
 std::optional<PacketScene> makePacketScene(const TraceableScene& scene, const Integrator& integrator, const OrthographicCamera& camera,
-                                           bool motionBlur);
+                                           bool motionBlur, const CameraSilhouette& silhouette, int width);
 
 // Whether `packets` can run on this CPU (kFastest and kSse2 always can; kAvx2 needs AVX2).
 bool packetsSupported(Packets packets);

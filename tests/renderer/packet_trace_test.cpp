@@ -171,7 +171,8 @@ void expectPacketsAreTrace(const Variant& v) {
   const Integrator integrator(traceable, scene, v.bounces);
   const int width = 96, height = 54;
   const OrthographicCamera camera = makeCamera(scene.camera, width, height, traceable.bodyBounds());
-  const std::optional<PacketScene> packetScene = makePacketScene(traceable, integrator, camera, v.blur);
+  const CameraSilhouette silhouette(traceable.bodyParts(), camera, width, height);
+  const std::optional<PacketScene> packetScene = makePacketScene(traceable, integrator, camera, v.blur, silhouette, width);
   ASSERT_TRUE(packetScene);
   for (const Packets packets : {Packets::kSse2, Packets::kAvx2}) {
     if (!packetsSupported(packets)) continue;  // no AVX2 here: the fastest is SSE2, tested
