@@ -3,6 +3,8 @@
 #include <dlfcn.h>
 
 #include <filesystem>
+#include <future>
+#include <mutex>
 #include <stdexcept>
 #include <system_error>
 
@@ -55,9 +57,39 @@ const ImageLibrary* load() {
 
 }  // namespace
 
-const ImageLibrary& imageLibrary() {
-  static const ImageLibrary* const library = load();  // a throw leaves it unset: the next call tries again
-  return *library;
+namespace {
+
+// The load, once it has been asked for: a failed one is forgotten, so that the next call tries again.
+struct Loading {
+  std::mutex mutex;
+  std::shared_future<const ImageLibrary*> library;
+};
+Loading& loading() {
+  static Loading state;
+  return state;
 }
+
+std::shared_future<const ImageLibrary*> started(std::launch how) {
+  Loading& state = loading();
+  std::lock_guard lock(state.mutex);
+  if (!state.library.valid()) state.library = std::async(how, load).share();
+  return state.library;
+}
+
+}  // namespace
+
+const ImageLibrary& imageLibrary() {
+  std::shared_future<const ImageLibrary*> library = started(std::launch::deferred);
+  try {
+    return *library.get();
+  } catch (...) {
+    Loading& state = loading();
+    std::lock_guard lock(state.mutex);
+    state.library = {};
+    throw;
+  }
+}
+
+void preloadImageLibrary() { started(std::launch::async); }
 
 }  // namespace hashire::render

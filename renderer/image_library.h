@@ -64,4 +64,11 @@ struct ImageLibrary {
 // one line naming the places looked in, when it is missing or refuses to load.
 const ImageLibrary& imageLibrary();
 
+// Starts loading the library on a thread of its own, if it is not loaded or loading, and returns at
+// once; imageLibrary() then waits for it (and throws what it threw). A command that will write
+// images calls it once Embree and oneTBB are up and before the render, so that the loader's 0.3 s
+// run beside the render. Not earlier: the dynamic loader takes one lock for a whole dlopen, and
+// oneTBB's and Embree's start-up load libraries of their own (BENCHMARKS.md, "Process start").
+void preloadImageLibrary();
+
 }  // namespace hashire::render

@@ -1,10 +1,12 @@
 #include "renderer/image_output.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iterator>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -67,7 +69,14 @@ std::string unknownFormat(const fs::path& target) { return fmt::format("no image
 
 void checkOutputPath(const std::string& path) {
   checkTarget(path);
-  if (!imageLibrary().canWrite(path)) fail(path, unknownFormat(fs::path(path)));
+  // The formats hashire documents are in every OIIO build Debian ships: for them the library need
+  // not be loaded yet (the command preloads it beside the render, image_library.h). Any other
+  // extension is asked of the library now, so that an unknown one fails before the render.
+  std::string extension = fs::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  static constexpr std::string_view kDocumented[] = {".exr", ".png", ".jpg", ".jpeg", ".tif", ".tiff"};
+  if (std::find(std::begin(kDocumented), std::end(kDocumented), extension) == std::end(kDocumented) && !imageLibrary().canWrite(path))
+    fail(path, unknownFormat(fs::path(path)));
   ensureOutputFolder(path);
 }
 

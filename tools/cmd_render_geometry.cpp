@@ -5,6 +5,7 @@
 #include "base/user_error.h"
 #include "geometry/scene_json.h"
 #include "renderer/embree_device.h"
+#include "renderer/image_library.h"
 #include "renderer/render_frame.h"
 #include "renderer/traceable_scene.h"
 #include "sequence/frame_metadata.h"
@@ -33,6 +34,7 @@ int run(const Args& args) {
 
   const render::EmbreeDevice device;
   const render::TraceableScene traceable(device, scene);
+  render::preloadImageLibrary();  // beside the render, now that Embree and oneTBB have started
   const render::FrameResult frame = render::renderFrame(traceable, scene, args.render.settings);
   const auto metadata = sequence::describeRender(args.render.settings, scene, frame.camera, args.geometry);
   for (const auto& out : args.outputs) {
