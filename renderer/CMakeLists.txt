@@ -36,6 +36,8 @@ target_link_libraries(hashire_renderer
 # the loader's second place to look (the first is beside the executable).
 add_dependencies(hashire_renderer hashire_images)
 # The packet kernel's AVX2 build (packet/packet_scene.h): AVX2's instructions, never a fused multiply-add,
-# so that it gives the bits of the SSE2 build; the CPU is asked before it runs.
-set_property(SOURCE packet/kernel_avx2.cpp APPEND PROPERTY COMPILE_OPTIONS -mavx2 -mno-fma)
+# so that it gives the bits of the SSE2 build; the CPU is asked before it runs. Optimised even in a
+# Debug build: at -O0 the file would emit its own (AVX2) copies of the headers' trivial inline
+# functions, which the linker may keep for everyone (tests/packet_isa.cmake checks there are none).
+set_property(SOURCE packet/kernel_avx2.cpp APPEND PROPERTY COMPILE_OPTIONS -mavx2 -mno-fma $<$<CONFIG:Debug>:-O1>)
 set_property(SOURCE image_library.cpp APPEND PROPERTY COMPILE_DEFINITIONS HASHIRE_IMAGE_LIBRARY_BUILD_PATH="$<TARGET_FILE:hashire_images>")

@@ -42,9 +42,12 @@ CameraSilhouette::CameraSilhouette(const std::vector<std::vector<BodyPart>>& par
     : width_(width), height_(height), covered_(static_cast<std::size_t>(width) * height, 0) {
   const glm::dvec3 origin(camera.planeOrigin()), right(camera.right()), up(camera.up());
   const double viewW = camera.viewWidth(), viewH = camera.viewHeight();
-  // A sample lands within kFilterRadius of its pixel's centre; one pixel more covers every rounding
-  // between a film position and its ray (they are micrometres apart; a pixel is millimetres).
-  const double reach = (kFilterRadius + 1.0) * std::max(viewW / width, viewH / height);
+  // A sample lands within kFilterRadius of its pixel's centre, and a pixel more is a margin. Beside
+  // that, the ray's origin is float arithmetic on coordinates of the plane's size: a few float steps
+  // of them, which far from the origin is more than a pixel (3.9 mm at 40 km) and must be covered.
+  const glm::dvec3 far = glm::abs(origin);
+  const double floatStep = (std::max({far.x, far.y, far.z}) + viewW + viewH) * 0x1p-23;
+  const double reach = (kFilterRadius + 1.0) * std::max(viewW / width, viewH / height) + 8.0 * floatStep;
   // The image plane's coordinates, in metres from its centre: x right, y up.
   auto project = [&](glm::vec3 p) {
     const glm::dvec3 d = glm::dvec3(p) - origin;

@@ -31,6 +31,13 @@ std::vector<fs::path> candidates() {
   return places;
 }
 
+std::runtime_error notFound(const std::vector<fs::path>& places) {
+  std::string looked;
+  for (const fs::path& place : places) looked += (looked.empty() ? "" : ", ") + place.string();
+  return std::runtime_error(
+      fmt::format("cannot find the image library {}, which reads and writes every image (looked for {})", kImageLibraryFile, looked));
+}
+
 const ImageLibrary* load() {
   const std::vector<fs::path> places = candidates();
   for (const fs::path& place : places) {
@@ -49,10 +56,7 @@ const ImageLibrary* load() {
           fmt::format("the image library {} is not this build's (it has no {}): rebuild hashire", place.string(), kImageLibraryEntry));
     return entry();
   }
-  std::string looked;
-  for (const fs::path& place : places) looked += (looked.empty() ? "" : ", ") + place.string();
-  throw std::runtime_error(
-      fmt::format("cannot find the image library {}, which reads and writes every image (looked for {})", kImageLibraryFile, looked));
+  throw notFound(places);
 }
 
 }  // namespace
@@ -90,6 +94,15 @@ const ImageLibrary& imageLibrary() {
   }
 }
 
-void preloadImageLibrary() { started(std::launch::async); }
+// async | deferred: should no thread be had, the load waits for imageLibrary() instead of failing.
+void preloadImageLibrary() { started(std::launch::async | std::launch::deferred); }
+
+void requireImageLibraryFile() {
+  const std::vector<fs::path> places = candidates();
+  std::error_code ec;
+  for (const fs::path& place : places)
+    if (fs::exists(place, ec)) return;
+  throw notFound(places);
+}
 
 }  // namespace hashire::render

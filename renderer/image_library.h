@@ -71,4 +71,8 @@ const ImageLibrary& imageLibrary();
 // oneTBB's and Embree's start-up load libraries of their own (BENCHMARKS.md, "Process start").
 void preloadImageLibrary();
 
+// Throws what imageLibrary() would when the library's file is nowhere to be found, without loading
+// it: the output check calls it, so that a missing library still fails before the render.
+void requireImageLibraryFile();
+
 }  // namespace hashire::render

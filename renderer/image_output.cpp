@@ -28,6 +28,8 @@ namespace {
 void validate(const OutputOptions& options) {
   if (!(std::abs(options.exposureEv) <= 20.0f))  // NaN fails too
     throw UserError(SourceLocation{{}, 0, 0, "exposure"}, fmt::format("must be a finite number of stops in [-20, 20] (got {})", options.exposureEv));
+  if (options.exrChannels != "all" && options.exrChannels != "rgba")
+    throw UserError(SourceLocation{{}, 0, 0, "exr-channels"}, fmt::format("must be all or rgba (got '{}')", options.exrChannels));
   const std::string& codec = options.exrCompression;
   const auto colon = codec.find(':');
   const std::string name = codec.substr(0, colon), level = colon == std::string::npos ? "" : codec.substr(colon + 1);
@@ -75,6 +77,7 @@ void checkOutputPath(const std::string& path) {
   std::string extension = fs::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   static constexpr std::string_view kDocumented[] = {".exr", ".png", ".jpg", ".jpeg", ".tif", ".tiff"};
+  requireImageLibraryFile();
   if (std::find(std::begin(kDocumented), std::end(kDocumented), extension) == std::end(kDocumented) && !imageLibrary().canWrite(path))
     fail(path, unknownFormat(fs::path(path)));
   ensureOutputFolder(path);

@@ -27,6 +27,10 @@ struct OutputOptions {
   // and zips take a zlib level (zips:1), dwaa and dwab a quality (dwaa:45). The lossless codecs
   // give the same pixels back; pxr24 rounds 32-bit channels (Z, id) to 24 bits and b44/dwa are lossy.
   std::string exrCompression = "zips:1";
+  // The EXR's channels: "all" (every AOV, the table in docs/renderer.md) or "rgba" (the beauty image
+  // and its coverage alone: a third of the data, for a caller who wants no AOVs).
+  std::string exrChannels = "all";
+  bool exrAllChannels() const { return exrChannels != "rgba"; }
 };
 
 struct ImageMetadata {

@@ -27,6 +27,7 @@ ResolvedSettings resolveSettings(const LoadedScript& script, const FilmLook& loo
   r.exposureEv = look.output.exposureEv;
   r.floatExr = look.output.floatExr;
   r.exrCompression = look.output.exrCompression;
+  r.exrChannels = look.output.exrChannels;
   r.burnInFont = look.burnInFont;
   if (look.burnInFont) r.burnInFontHash = fnv1a(readTextFile(*look.burnInFont));
   if (!script.race.solo())
@@ -109,6 +110,7 @@ std::string toJson(const ResolvedSettings& r) {
   };
   // Written only when on: a film rendered without it keeps the settings hash it always had.
   if (r.noiseThreshold > 0.0) j["noise_threshold"] = r.noiseThreshold;
+  if (r.exrChannels != "all") j["exr_channels"] = r.exrChannels;  // likewise
   if (!r.runners.empty()) {
     j["runners"] = nlohmann::ordered_json::array();
     for (const auto& runner : r.runners) j["runners"].push_back(runnerJson(runner));
@@ -171,6 +173,7 @@ ResolvedSettings resolvedSettingsFromJson(const std::string& text, const std::st
   }
   r.software = f.string("software");
   f.read("noise_threshold", r.noiseThreshold);
+  f.read("exr_channels", r.exrChannels);
   if (const Json* runners = f.optional("runners")) {
     if (!runners->is_array()) f.fail("runners", "expected an array of each runner's settings");
     for (std::size_t i = 0; i < runners->size(); ++i) r.runners.push_back(runnerFromJson(doc, (*runners)[i], JsonDocument::index("runners", i), s));

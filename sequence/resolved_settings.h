@@ -40,6 +40,7 @@ struct ResolvedSettings {
   float exposureEv = 0.0f;
   bool floatExr = false;
   std::string exrCompression;
+  std::string exrChannels = "all";
   std::optional<std::string> burnInFont;
   std::string burnInFontHash;  // of the font's bytes, when burnt in
   std::string software = "hashire " HASHIRE_VERSION;

@@ -26,6 +26,9 @@ void addRenderOptions(CLI::App& command, RenderOptions& o, bool oneImage) {
       .add_option("--exr-compression", o.output.exrCompression,
                   "EXR codec: none, rle, zip[:level], zips[:level], piz, pxr24, b44, b44a, dwaa[:quality], dwab[:quality]")
       ->capture_default_str();
+  command.add_option("--exr-channels", o.output.exrChannels, "EXR channels: all (every AOV) or rgba (the beauty image alone)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"all", "rgba"}));
 }
 
 }  // namespace hashire::tools

@@ -21,15 +21,19 @@ void addMetadata(OIIO::ImageSpec& spec, const ImageMetadata& metadata) {
   for (const auto& [k, v] : metadata.floats) spec.attribute(k, v);
 }
 
+// Every channel of the film, or its first four (R, G, B, A: `exr_channels = rgba`).
 OIIO::ImageSpec linearSpec(const Film& film, const OutputOptions& options) {
   const OIIO::TypeDesc colour = options.floatExr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF;
-  OIIO::ImageSpec spec(film.width(), film.height(), Film::kChannels, colour);
-  spec.channelnames.assign(Film::kChannelNames.begin(), Film::kChannelNames.end());
-  spec.channelformats.assign(Film::kChannels, colour);
-  spec.channelformats[Film::kZ] = OIIO::TypeDesc::FLOAT;
-  spec.channelformats[Film::kId] = OIIO::TypeDesc::FLOAT;
+  const int channels = options.exrAllChannels() ? Film::kChannels : Film::kA + 1;
+  OIIO::ImageSpec spec(film.width(), film.height(), channels, colour);
+  spec.channelnames.assign(Film::kChannelNames.begin(), Film::kChannelNames.begin() + channels);
+  spec.channelformats.assign(static_cast<std::size_t>(channels), colour);
   spec.alpha_channel = Film::kA;
-  spec.z_channel = Film::kZ;
+  if (options.exrAllChannels()) {
+    spec.channelformats[Film::kZ] = OIIO::TypeDesc::FLOAT;
+    spec.channelformats[Film::kId] = OIIO::TypeDesc::FLOAT;
+    spec.z_channel = Film::kZ;
+  }
   spec.attribute("oiio:ColorSpace", "Linear");
   spec.attribute("compression", options.exrCompression);
   return spec;
@@ -46,8 +50,9 @@ void packLinearRows(const Film& film, int y0, int y1, std::vector<unsigned char>
 // a whole frame packed at once is 25 MB of new pages at 1280x720, and faulting them in cost more
 // than packing them. 16 rows is OpenEXR's largest zip block, so each call completes blocks.
 bool writeRows(OIIO::ImageOutput& out, const Film& film, const OIIO::ImageSpec& spec, bool linear, const OutputOptions& options) {
-  HASHIRE_CHECK(!linear || options.floatExr || spec.pixel_bytes(true) == kExrPixelBytes,
+  HASHIRE_CHECK(!linear || options.floatExr || !options.exrAllChannels() || spec.pixel_bytes(true) == kExrPixelBytes,
                 "the EXR channel formats do not match renderer/exr_pixels.h");
+  constexpr OIIO::stride_t kFilmPixel = Film::kChannels * sizeof(float);
   constexpr int kRows = 16;
   std::vector<unsigned char> rows;
   std::optional<DisplayEncoder> encode;  // its table costs about 8000 powf: for display formats only
@@ -55,7 +60,10 @@ bool writeRows(OIIO::ImageOutput& out, const Film& film, const OIIO::ImageSpec& 
   for (int y0 = 0; y0 < film.height(); y0 += kRows) {
     const int y1 = std::min(film.height(), y0 + kRows);
     bool ok = false;
-    if (linear && options.floatExr) {
+    if (linear && !options.exrAllChannels()) {
+      // The first four floats of each film record; OIIO converts them to half when asked.
+      ok = out.write_scanlines(y0, y1, 0, OIIO::TypeDesc::FLOAT, film.pixel(0, y0), kFilmPixel, kFilmPixel * film.width());
+    } else if (linear && options.floatExr) {
       ok = out.write_scanlines(y0, y1, 0, OIIO::TypeDesc::FLOAT, film.pixel(0, y0));
     } else if (linear) {
       packLinearRows(film, y0, y1, rows);

@@ -63,6 +63,20 @@ TEST(CameraSilhouette, CoversTheWholeShutter) {
   EXPECT_GT(n.pixelsSeeingABody, 200);
 }
 
+// Far from the origin a ray's origin is rounded by more than a pixel: the silhouette must cover that.
+TEST(CameraSilhouette, KeepsThePixelsOfABodyFarFromTheOrigin) {
+  SceneDescription scene = loadScene(HASHIRE_SOURCE_DIR "/scenes/bench/pose.json");
+  const glm::dvec3 away(4e4, 0.0, -2.8e4);  // the float step there is 3.9 mm
+  for (auto& c : scene.capsules) c.a += away, c.b += away;
+  for (auto& s : scene.spheres) s.center += away;
+  scene.camera.target += away;
+  scene.camera.view_height = 0.25;  // 1.4 mm pixels at 180 rows, a close-up of the hips
+  EmbreeDevice device;
+  const TraceableScene traceable(device, scene);
+  const Counts n = expectConservative(traceable, scene, 320, 180, 16, false);
+  EXPECT_GT(n.pixelsSeeingABody, 1000);
+}
+
 TEST(CameraSilhouette, AFrameWithoutBodiesKeepsNothing) {
   SceneDescription scene = loadScene(HASHIRE_SOURCE_DIR "/scenes/bench/pose.json");
   scene.capsules.clear();

@@ -74,6 +74,44 @@ TEST_F(ImageOutput, ExrHasStandardChannelsValuesAndMetadata) {
   EXPECT_EQ(files(), std::vector<std::string>{"frame.exr"});  // no temporary left behind
 }
 
+// exr_channels = rgba: the beauty image and its coverage alone, the same values, in half or float, and
+// the same metadata; taller than one write's 16 rows, so that the film's stride is crossed.
+TEST_F(ImageOutput, RgbaExrHasTheBeautyChannelsAlone) {
+  Film tall(6, 35);
+  for (int y = 0; y < tall.height(); ++y)
+    for (int x = 0; x < tall.width(); ++x)
+      for (int c = 0; c < Film::kChannels; ++c) tall.pixel(x, y)[c] = 0.01f * static_cast<float>(x + 7 * y + 300 * c) + 0.001f;
+  for (const bool floatExr : {false, true}) {
+    OutputOptions options;
+    options.exrChannels = "rgba";
+    options.floatExr = floatExr;
+    const std::string path = (dir_ / (floatExr ? "float.exr" : "half.exr")).string();
+    writeImage(tall, path, options, metadata_);
+    auto in = OIIO::ImageInput::open(path);
+    ASSERT_TRUE(in);
+    const OIIO::ImageSpec& spec = in->spec();
+    ASSERT_EQ(spec.channelnames, (std::vector<std::string>{"R", "G", "B", "A"}));
+    EXPECT_EQ(spec.channelformat(0), floatExr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
+    EXPECT_EQ(spec.alpha_channel, 3);
+    EXPECT_EQ(spec.get_int_attribute("hashire:spp"), 4);
+    EXPECT_TRUE(spec.find_attribute("worldToCamera"));
+    std::vector<float> pixels(spec.image_pixels() * 4);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, pixels.data()));
+    for (int y = 0; y < tall.height(); ++y)
+      for (int x = 0; x < tall.width(); ++x)
+        for (int c = 0; c < 4; ++c) {
+          const float got = pixels[(static_cast<std::size_t>(y) * tall.width() + x) * 4 + c], want = tall.pixel(x, y)[c];
+          if (floatExr)
+            ASSERT_EQ(got, want) << x << ", " << y << " channel " << c;
+          else
+            ASSERT_NEAR(got, want, std::abs(want) * 1e-3f) << x << ", " << y << " channel " << c;
+        }
+  }
+  OutputOptions wrong;
+  wrong.exrChannels = "rgb";
+  EXPECT_THROW(validate(wrong), UserError);
+}
+
 // The lossless codecs give back exactly what the default one does; the file says which was used.
 TEST_F(ImageOutput, LosslessExrCodecsGiveTheSamePixels) {
   auto read = [](const std::string& path, std::string& compression) {

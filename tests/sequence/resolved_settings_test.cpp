@@ -88,6 +88,7 @@ TEST(ResolvedSettings, TheHashChangesWhenAnythingThatDecidesPixelsChanges) {
       {"exposure", [](ResolvedSettings& r) { r.exposureEv = 0.5f; }},
       {"float EXR", [](ResolvedSettings& r) { r.floatExr = true; }},
       {"EXR codec", [](ResolvedSettings& r) { r.exrCompression = "piz"; }},
+      {"EXR channels", [](ResolvedSettings& r) { r.exrChannels = "rgba"; }},
       {"burn-in", [](ResolvedSettings& r) { r.burnInFont = "f.ttf", r.burnInFontHash = fnv1a("font"); }},
       {"burn-in font bytes", [](ResolvedSettings& r) { r.burnInFont = "f.ttf", r.burnInFontHash = fnv1a("another font"); }},
   };
