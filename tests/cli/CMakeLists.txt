@@ -330,6 +330,7 @@ cli_error(render_geometry.frame_negative "hashire: error: Could not convert: --f
 cli_error(render_geometry.exr_codec_empty "hashire: error: --exr-compression: needs a value (got an empty one)"
           ${rg} --exr-compression "")
 cli_error(render_geometry.exposure_nan "hashire: error: exposure: must be a finite number of stops in [-20, 20] (got nan)" ${rg} --exposure nan)
+cli_error(render_geometry.exr_channels_rgb "hashire: error: --exr-channels: rgb not in {all,rgba}" ${rg} --exr-channels rgb)
 cli_error(render_geometry.folder_is_a_file "hashire: error: bad/empty.json/x.exr: 'bad/empty.json' is a file, not a folder"
           render-geometry ${pose} -o bad/empty.json/x.exr)
 cli_error(render_geometry.second_output_uncreatable "hashire: error: /proc/sys/new/x.png: cannot create output folder '/proc/sys/new': No such file or directory"
