@@ -1,5 +1,6 @@
 # renderer/: light and pixels, no commands. Geometry description in, images out.
 find_package(Freetype REQUIRED)  # burn-in text (renderer/burn_in.*)
+find_package(OpenEXR CONFIG REQUIRED)  # EXR written directly (renderer/exr_writer.h)
 find_package(ZLIB REQUIRED)      # CRCs of PNG chunks (renderer/image_check.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)  # burn-in text decoding
@@ -14,6 +15,8 @@ add_library(hashire_renderer
   camera_silhouette.cpp
   display_encoder.cpp
   embree_device.cpp
+  exr_pixels.cpp
+  exr_writer.cpp
   filtered_checker.cpp
   image_check.cpp
   image_format.cpp
@@ -31,7 +34,7 @@ add_library(hashire_renderer
 target_include_directories(hashire_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hashire_renderer
   PUBLIC hashire_geometry embree glm::glm TBB::tbb
-  PRIVATE Freetype::Freetype PkgConfig::UTF8PROC ZLIB::ZLIB fmt::fmt ${CMAKE_DL_LIBS} hashire_warnings)
+  PRIVATE OpenEXR::OpenEXR Freetype::Freetype PkgConfig::UTF8PROC ZLIB::ZLIB fmt::fmt ${CMAKE_DL_LIBS} hashire_warnings)
 # Whatever links the renderer can load the image library: it is built first, and its build path is
 # the loader's second place to look (the first is beside the executable).
 add_dependencies(hashire_renderer hashire_images)

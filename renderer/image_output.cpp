@@ -1,6 +1,7 @@
 #include "renderer/image_output.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -13,6 +14,8 @@
 #include "base/atomic_file.h"
 #include "base/check.h"
 #include "base/user_error.h"
+#include "renderer/exr_writer.h"
+#include "renderer/image_format.h"
 #include "renderer/image_library.h"
 
 namespace hashire::render {
@@ -77,22 +80,36 @@ void checkOutputPath(const std::string& path) {
   std::string extension = fs::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   static constexpr std::string_view kDocumented[] = {".exr", ".png", ".jpg", ".jpeg", ".tif", ".tiff"};
-  requireImageLibraryFile();
-  if (std::find(std::begin(kDocumented), std::end(kDocumented), extension) == std::end(kDocumented) && !imageLibrary().canWrite(path))
-    fail(path, unknownFormat(fs::path(path)));
+  if (needsImageLibrary(path)) {
+    requireImageLibraryFile();
+    if (std::find(std::begin(kDocumented), std::end(kDocumented), extension) == std::end(kDocumented) && !imageLibrary().canWrite(path))
+      fail(path, unknownFormat(fs::path(path)));
+  }
   ensureOutputFolder(path);
 }
 
-void encodeImagesOnTheWritingThread() { imageLibrary().encodeOnTheWritingThread(); }
+bool needsImageLibrary(const std::string& path) { return !isLinearFormat(path); }
+
+namespace {
+std::atomic<bool> encodeOnTheWritingThread{false};
+}  // namespace
+
+void encodeImagesOnTheWritingThread() {
+  encodeOnTheWritingThread = true;
+  exrCompressOnTheCallingThread();
+}
 
 void writeImage(const Film& film, const std::string& path, const OutputOptions& options, const ImageMetadata& metadata) {
   checkTarget(path);
   const fs::path target(path);
-  const ImageLibrary& images = imageLibrary();  // before the temporary: a missing library leaves no file
-  AtomicFile file(path);                        // the temporary keeps the extension: OIIO picks the same format
+  const bool exr = !needsImageLibrary(path);
+  // Before the temporary: a missing library leaves no file.
+  const ImageLibrary* images = exr ? nullptr : &imageLibrary();
+  if (images && encodeOnTheWritingThread) images->encodeOnTheWritingThread();
+  AtomicFile file(path);  // the temporary keeps the extension: OIIO picks the same format
   const fs::path& temporary = file.temporary();
   bool unknown = false;
-  std::string why = images.write(film, temporary.string(), options, metadata, unknown);
+  std::string why = exr ? writeExr(film, temporary.string(), options, metadata) : images->write(film, temporary.string(), options, metadata, unknown);
   if (unknown) fail(path, unknownFormat(target));
   if (!why.empty()) {
     // OIIO names the file it was writing, our temporary: name the frame instead, which the user knows

@@ -49,6 +49,10 @@ void validate(const OutputOptions& options);
 // writeImage repeats only the cheap part of this for every frame.
 void checkOutputPath(const std::string& path);
 
+// Whether writing `path` needs the image library (image_library.h): every format but EXR, which
+// hashire writes through OpenEXR itself (exr_writer.h).
+bool needsImageLibrary(const std::string& path);
+
 void writeImage(const Film& film, const std::string& path, const OutputOptions& options, const ImageMetadata& metadata);
 
 // For a process whose images are written by a background thread while others trace: OpenEXR then

@@ -50,9 +50,7 @@ add_executable(renderer_tests
   renderer/settings_test.cpp
   renderer/silhouette_test.cpp
   renderer/instanced_bodies_test.cpp
-  renderer/traceable_scene_test.cpp
-  # Only the image library (renderer/oiio/) links the EXR packing; its test compiles its own.
-  ${PROJECT_SOURCE_DIR}/renderer/exr_pixels.cpp)
+  renderer/traceable_scene_test.cpp)
 target_link_libraries(renderer_tests PRIVATE hashire_renderer OpenImageIO::OpenImageIO GTest::gtest_main hashire_warnings)
 target_compile_definitions(renderer_tests PRIVATE HASHIRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hashire_gtests(renderer_tests)

@@ -34,7 +34,8 @@ int run(const Args& args) {
 
   const render::EmbreeDevice device;
   const render::TraceableScene traceable(device, scene);
-  render::preloadImageLibrary();  // beside the render, now that Embree and oneTBB have started
+  // Beside the render, now that Embree and oneTBB have started (image_library.h), if an output needs it.
+  if (std::any_of(args.outputs.begin(), args.outputs.end(), render::needsImageLibrary)) render::preloadImageLibrary();
   const render::FrameResult frame = render::renderFrame(traceable, scene, args.render.settings);
   const auto metadata = sequence::describeRender(args.render.settings, scene, frame.camera, args.geometry);
   for (const auto& out : args.outputs) {

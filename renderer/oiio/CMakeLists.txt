@@ -8,10 +8,9 @@ add_library(hashire_images MODULE
   oiio_read.cpp
   oiio_tile_sheet.cpp
   oiio_write.cpp
-  # The pixel formats it writes, compiled here too (the executable keeps its own copy of the display
-  # encoder, for the reports' plots).
+  # The display encoder and the format test, compiled here too (the executable keeps its own copies:
+  # the reports' plots, and EXR, which it writes itself).
   ../display_encoder.cpp
-  ../exr_pixels.cpp
   ../image_format.cpp)
 set_target_properties(hashire_images PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools
