@@ -58,7 +58,8 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
 // For a process whose images are written by a background thread while others trace: OpenEXR then
 // compresses on the writing thread itself instead of fanning out to a pool of its own, which on a
 // machine whose cores the tracing already fills only adds threads to preempt it (and 10 % more CPU
-// for the same file). Files are byte-identical either way. Process-wide (an OIIO attribute).
+// for the same file). Files are byte-identical either way. Process-wide (OpenEXR's thread count, and
+// an OIIO attribute once the image library is loaded).
 void encodeImagesOnTheWritingThread();
 
 // The film's colour as a JPEG in memory (the live view's frames), with the display transfer of

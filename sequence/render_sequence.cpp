@@ -141,8 +141,8 @@ SequenceReport renderSequence(const render::EmbreeDevice& device, const Sequence
   const double fps = runners.front().script().settings.fps;
   const double shutterSeconds = job.shutterDeg / 360.0 / fps;
   SequenceReport report;
-  // The writer runs beside the tracing threads (below). Before the clock starts: the process's first
-  // call loads the image library (renderer/image_library.h), half a second that is no frame's.
+  // The writer runs beside the tracing threads (below), so it compresses on its own thread. EXR needs
+  // no image library; a display format loads it at the first write, beside the next frame's tracing.
   render::encodeImagesOnTheWritingThread();
   const auto start = Clock::now();
   render::RenderSettings settings = job.settings;
