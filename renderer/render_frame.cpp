@@ -67,7 +67,7 @@ FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& des
   validate(settings);
   const auto start = std::chrono::steady_clock::now();
   const bool reusable = recycled.width() == settings.width && recycled.height() == settings.height;
-  FrameResult result{reusable ? std::move(recycled) : Film(settings.width, settings.height),
+  FrameResult result{reusable ? std::move(recycled) : Film::toBeOverwritten(settings.width, settings.height),
                      makeCamera(desc.camera, settings.width, settings.height, scene.bodyBounds()),
                      {},
                      0.0};

@@ -54,8 +54,9 @@ struct FrameResult {
 // within a tile's time rather than a frame's.
 // `recycled`, when it has the frame's size, is the film rendered into (every value of it is
 // overwritten): a sequence hands back the film of a frame already written instead of allocating a
-// new one. A fresh film is 48 bytes a pixel of new pages, and faulting them in is serial work
-// before the tiles start: 0.12 s at 1280x720 on the development VM, 6 % of a bench frame.
+// new one. A fresh film is 48 bytes a pixel of new pages, and faulting them in was serial work
+// before the tiles started (0.12 s at 1280x720 on the development VM): it is now left unzeroed
+// (Film::toBeOverwritten), so that the tiles fault in their own pages, on every core.
 FrameResult renderFrame(const TraceableScene& scene, const SceneDescription& desc, const RenderSettings& settings,
                         const std::atomic<bool>* cancel = nullptr, Film recycled = {});
 
