@@ -1,8 +1,8 @@
 #pragma once
 // The film's pixels in the EXR file's own layout: per pixel, in channel order, R G B A as half, Z as
-// float, N.X N.Y N.Z albedo.R albedo.G albedo.B as half, id as float (28 bytes). OIIO handed this
-// buffer writes it as it is; handed floats, it converts one value at a time through a generic path
-// that cost more than the zip compression itself.
+// float, N.X N.Y N.Z albedo.R albedo.G albedo.B as half, id as float (28 bytes): what exr_writer.cpp
+// hands OpenEXR for a half EXR (OIIO, which wrote EXR before it, converted floats one value at a time
+// through a generic path that cost more than the zip compression itself).
 
 #include <cstddef>
 

@@ -35,7 +35,7 @@ std::runtime_error notFound(const std::vector<fs::path>& places) {
   std::string looked;
   for (const fs::path& place : places) looked += (looked.empty() ? "" : ", ") + place.string();
   return std::runtime_error(
-      fmt::format("cannot find the image library {}, which reads and writes every image (looked for {})", kImageLibraryFile, looked));
+      fmt::format("cannot find the image library {}, which reads images and writes PNG, JPEG and TIFF (looked for {})", kImageLibraryFile, looked));
 }
 
 const ImageLibrary* load() {

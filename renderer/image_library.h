@@ -1,9 +1,10 @@
 #pragma once
 // Every call into OpenImageIO, as a table of functions in a library of its own, libhashire_images.so,
-// which the process loads (dlopen) the first time it reads or writes an image. OIIO 2.4 on Debian
-// brings about 250 shared libraries (GDAL, OpenCV, libheif, ...) whose loading and relocation were
-// half a second of every hashire process, images or not (BENCHMARKS.md, "Process start"): a command
-// that writes no image (plan, export, analyze, --version) now never maps them.
+// which the process loads (dlopen) the first time it reads an image or writes a display one (EXR is
+// written through OpenEXR itself, exr_writer.h). OIIO 2.4 on Debian brings about 250 shared
+// libraries (GDAL, OpenCV, libheif, ...) whose loading and relocation were half a second of every
+// hashire process, images or not (BENCHMARKS.md, "Process start"): a command that writes no image
+// (plan, export, analyze, --version), or only EXR, now never maps them.
 //
 // Only renderer/image_output.cpp, renderer/image_check.cpp and sequence/report/contact_sheet.cpp call
 // the table; the rest of hashire calls their functions as before. Both sides are built from the same tree in the same

@@ -74,14 +74,15 @@ std::string unknownFormat(const fs::path& target) { return fmt::format("no image
 
 void checkOutputPath(const std::string& path) {
   checkTarget(path);
-  // The formats hashire documents are in every OIIO build Debian ships: for them the library need
-  // not be loaded yet (the command preloads it beside the render, image_library.h). Any other
-  // extension is asked of the library now, so that an unknown one fails before the render.
-  std::string extension = fs::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  static constexpr std::string_view kDocumented[] = {".exr", ".png", ".jpg", ".jpeg", ".tif", ".tiff"};
+  // EXR needs no library (exr_writer.h). The display formats hashire documents are in every OIIO
+  // build Debian ships: for them the library's file must exist, but it need not be loaded yet (the
+  // command preloads it beside the render, image_library.h). Any other extension is asked of the
+  // library now, so that an unknown one fails before the render.
   if (needsImageLibrary(path)) {
     requireImageLibraryFile();
+    std::string extension = fs::path(path).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    static constexpr std::string_view kDocumented[] = {".png", ".jpg", ".jpeg", ".tif", ".tiff"};
     if (std::find(std::begin(kDocumented), std::end(kDocumented), extension) == std::end(kDocumented) && !imageLibrary().canWrite(path))
       fail(path, unknownFormat(fs::path(path)));
   }
@@ -106,7 +107,7 @@ void writeImage(const Film& film, const std::string& path, const OutputOptions& 
   // Before the temporary: a missing library leaves no file.
   const ImageLibrary* images = exr ? nullptr : &imageLibrary();
   if (images && encodeOnTheWritingThread) images->encodeOnTheWritingThread();
-  AtomicFile file(path);  // the temporary keeps the extension: OIIO picks the same format
+  AtomicFile file(path);  // the temporary keeps the extension, which picks the format
   const fs::path& temporary = file.temporary();
   bool unknown = false;
   std::string why = exr ? writeExr(film, temporary.string(), options, metadata) : images->write(film, temporary.string(), options, metadata, unknown);
