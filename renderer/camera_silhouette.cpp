@@ -62,10 +62,14 @@ CameraSilhouette::CameraSilhouette(const std::vector<std::vector<BodyPart>>& par
     lo -= r, hi += r;
     // Column x has its centre at ((x + 0.5) / width − 0.5) · viewWidth, row y at
     // (0.5 − (y + 0.5) / height) · viewHeight (OrthographicCamera::generate).
-    const int x0 = std::max(0, static_cast<int>(std::floor((lo.x / viewW + 0.5) * width - 0.5)));
-    const int x1 = std::min(width - 1, static_cast<int>(std::ceil((hi.x / viewW + 0.5) * width - 0.5)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((0.5 - hi.y / viewH) * height - 0.5)));
-    const int y1 = std::min(height - 1, static_cast<int>(std::ceil((0.5 - lo.y / viewH) * height - 0.5)));
+    // Clamped as doubles first: a part far out of the frame (a race's runner kilometres away) would
+    // not fit an int.
+    auto column = [&](double x) { return static_cast<int>(std::clamp(x, -1.0, static_cast<double>(width))); };
+    auto row = [&](double y) { return static_cast<int>(std::clamp(y, -1.0, static_cast<double>(height))); };
+    const int x0 = std::max(0, column(std::floor((lo.x / viewW + 0.5) * width - 0.5)));
+    const int x1 = std::min(width - 1, column(std::ceil((hi.x / viewW + 0.5) * width - 0.5)));
+    const int y0 = std::max(0, row(std::floor((0.5 - hi.y / viewH) * height - 0.5)));
+    const int y1 = std::min(height - 1, row(std::ceil((0.5 - lo.y / viewH) * height - 0.5)));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         std::uint8_t& covered = covered_[static_cast<std::size_t>(y) * width + x];

@@ -77,6 +77,19 @@ TEST(CameraSilhouette, KeepsThePixelsOfABodyFarFromTheOrigin) {
   EXPECT_GT(n.pixelsSeeingABody, 1000);
 }
 
+// A part far outside the frame (kilometres off, beyond an int's pixels) marks nothing and breaks
+// nothing (the sanitized build checks the conversions).
+TEST(CameraSilhouette, APartFarOutOfTheFrameKeepsNothing) {
+  SceneDescription scene = loadScene(HASHIRE_SOURCE_DIR "/scenes/bench/pose.json");
+  for (auto& c : scene.capsules) c.a.x += 9e3, c.b.x += 9e3;
+  for (auto& s : scene.spheres) s.center.x -= 9e3;
+  scene.camera.view_height = 1e-5;  // ten micrometres: the parts are 10^10 pixels away
+  EmbreeDevice device;
+  const TraceableScene traceable(device, scene);
+  const OrthographicCamera camera = makeCamera(scene.camera, 64, 36, traceable.bodyBounds());
+  EXPECT_EQ(CameraSilhouette(traceable.bodyParts(), camera, 64, 36).coverage(), 0.0);
+}
+
 TEST(CameraSilhouette, AFrameWithoutBodiesKeepsNothing) {
   SceneDescription scene = loadScene(HASHIRE_SOURCE_DIR "/scenes/bench/pose.json");
   scene.capsules.clear();
