@@ -54,7 +54,7 @@ int tracePackets(Packets packets, const PacketScene& scene, const PixelSampler& 
                  PathSample* samples, glm::vec2* offsets, RayCounts& counts) {
   int done = 0;
   if (packets == Packets::kOff) return 0;
-  if (packets == Packets::kAvx2 || (packets == Packets::kFastest && cpuHasAvx2()))
+  if ((packets == Packets::kAvx2 || packets == Packets::kFastest) && cpuHasAvx2())  // never AVX2 on a CPU without it
     done = avx2::tracePackets(scene, sampler, px, py, first, count, samples, offsets, counts);
   // What is left over from eight-lane packets, in four.
   return done +

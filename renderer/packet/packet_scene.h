@@ -51,7 +51,8 @@ struct PacketScene {
 std::optional<PacketScene> makePacketScene(const TraceableScene& scene, const Integrator& integrator, const OrthographicCamera& camera,
                                            bool motionBlur, const CameraSilhouette& silhouette, int width);
 
-// Whether `packets` can run on this CPU (kFastest and kSse2 always can; kAvx2 needs AVX2).
+// Whether `packets` runs as asked on this CPU (kFastest and kSse2 always do; kAvx2 needs AVX2, and
+// without it runs the SSE2 build).
 bool packetsSupported(Packets packets);
 
 // Samples first..first+count−1 of pixel (px, py) in packets, as many as whole packets hold: each
