@@ -39,12 +39,11 @@ void setCompression(Imf::Header& header, const std::string& codec) {
   const auto colon = codec.find(':');
   const std::string name = codec.substr(0, colon);
   const std::string level = colon == std::string::npos ? "" : codec.substr(colon + 1);
-  static const std::pair<const char*, Imf::Compression> kCodecs[] = {
-      {"none", Imf::NO_COMPRESSION},   {"rle", Imf::RLE_COMPRESSION},     {"zip", Imf::ZIP_COMPRESSION}, {"zips", Imf::ZIPS_COMPRESSION},
-      {"piz", Imf::PIZ_COMPRESSION},   {"pxr24", Imf::PXR24_COMPRESSION}, {"b44", Imf::B44_COMPRESSION}, {"b44a", Imf::B44A_COMPRESSION},
-      {"dwaa", Imf::DWAA_COMPRESSION}, {"dwab", Imf::DWAB_COMPRESSION}};
-  for (const auto& [codecName, compression] : kCodecs)
-    if (name == codecName) header.compression() = compression;
+  static_assert(Imf::NO_COMPRESSION == 0 && Imf::RLE_COMPRESSION == 1 && Imf::ZIPS_COMPRESSION == 2 && Imf::ZIP_COMPRESSION == 3 &&
+                    Imf::PIZ_COMPRESSION == 4 && Imf::PXR24_COMPRESSION == 5 && Imf::B44_COMPRESSION == 6 && Imf::B44A_COMPRESSION == 7 &&
+                    Imf::DWAA_COMPRESSION == 8 && Imf::DWAB_COMPRESSION == 9,
+                "kExrCodecs (image_output.h) numbers the codecs as OpenEXR does");
+  if (const ExrCodec* c = exrCodec(name)) header.compression() = static_cast<Imf::Compression>(c->openexr);
   if (!level.empty() && (name == "zip" || name == "zips")) header.zipCompressionLevel() = std::atoi(level.c_str());
   if (!level.empty() && (name == "dwaa" || name == "dwab")) header.dwaCompressionLevel() = std::strtof(level.c_str(), nullptr);
 }

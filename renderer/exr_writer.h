@@ -1,6 +1,6 @@
 #pragma once
 // EXR files written through OpenEXR itself, not through the image library (image_library.h): a frame
-// to EXR then maps OpenEXR's five libraries instead of OpenImageIO's 250, whose loading was 0.3 s of
+// to EXR then maps OpenEXR's four libraries instead of OpenImageIO's 250, whose loading was 0.3 s of
 // CPU in every single-image render (BENCHMARKS.md, "Against Cycles"). The files are as the library
 // wrote them: the same channels, types, compression and attributes (ImageOutput.* and ExrWriter.*
 // tests read them back through OpenImageIO).

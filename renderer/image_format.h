@@ -5,6 +5,7 @@
 
 namespace hashire::render {
 
-bool isLinearFormat(const std::string& path);  // .exr: linear radiance with AOVs; the rest display RGB
+bool isLinearFormat(const std::string& path);             // .exr: linear radiance with AOVs; the rest display RGB
+std::string lowercaseExtension(const std::string& path);  // ".exr" for "a/B.EXR"
 
 }  // namespace hashire::render

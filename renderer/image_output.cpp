@@ -37,9 +37,11 @@ void validate(const OutputOptions& options) {
   const auto colon = codec.find(':');
   const std::string name = codec.substr(0, colon), level = colon == std::string::npos ? "" : codec.substr(colon + 1);
   const SourceLocation where{{}, 0, 0, "exr-compression"};
-  static const char* const kCodecs[] = {"none", "rle", "zip", "zips", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"};
-  if (std::find(std::begin(kCodecs), std::end(kCodecs), name) == std::end(kCodecs))
-    throw UserError(where, fmt::format("unknown EXR codec '{}' (none, rle, zip, zips, piz, pxr24, b44, b44a, dwaa, dwab)", name));
+  if (!exrCodec(name)) {
+    std::string names;
+    for (const ExrCodec& c : kExrCodecs) names += (names.empty() ? "" : ", ") + std::string(c.name);
+    throw UserError(where, fmt::format("unknown EXR codec '{}' ({})", name, names));
+  }
   if (colon == std::string::npos) return;
   // OIIO reads the level with atoi/atof and would take "zip:x" as level 0 without a word.
   char* end = nullptr;
@@ -80,8 +82,7 @@ void checkOutputPath(const std::string& path) {
   // library now, so that an unknown one fails before the render.
   if (needsImageLibrary(path)) {
     requireImageLibraryFile();
-    std::string extension = fs::path(path).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string extension = lowercaseExtension(path);
     static constexpr std::string_view kDocumented[] = {".png", ".jpg", ".jpeg", ".tif", ".tiff"};
     if (std::find(std::begin(kDocumented), std::end(kDocumented), extension) == std::end(kDocumented) && !imageLibrary().canWrite(path))
       fail(path, unknownFormat(fs::path(path)));

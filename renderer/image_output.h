@@ -9,6 +9,7 @@
 // failed or interrupted write never leaves a partial image under the real name.
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -19,6 +20,19 @@
 #include "renderer/image_format.h"
 
 namespace hashire::render {
+
+// The EXR codecs by name, each with its number in OpenEXR's Imf::Compression (the file format's).
+struct ExrCodec {
+  const char* name;
+  int openexr;
+};
+inline constexpr ExrCodec kExrCodecs[] = {{"none", 0},  {"rle", 1}, {"zip", 3},  {"zips", 2}, {"piz", 4},
+                                          {"pxr24", 5}, {"b44", 6}, {"b44a", 7}, {"dwaa", 8}, {"dwab", 9}};
+inline const ExrCodec* exrCodec(std::string_view name) {
+  for (const ExrCodec& c : kExrCodecs)
+    if (name == c.name) return &c;
+  return nullptr;
+}
 
 struct OutputOptions {
   bool floatExr = false;
